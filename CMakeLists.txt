@@ -1,0 +1,24 @@
+cmake_minimum_required(VERSION 3.22)
+project(bendcap VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+option(BENDCAP_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(BENDCAP_BUILD_BENCHMARKS "Build the benchmark binaries" ON)
+
+include(cmake/Warnings.cmake)
+include(cmake/Dependencies.cmake)
+
+if(BENDCAP_BUILD_TESTS)
+  enable_testing()
+  include(GoogleTest)
+endif()
+
+add_subdirectory(common)
+add_subdirectory(axisym)

@@ -1,0 +1,19 @@
+# bendcap::axisym — the meridional boundary-element solver, and the bendcap-axisym binary.
+add_library(bendcap_axisym STATIC
+  meridian_basis.cpp meridian_quadrature.cpp membrane_mechanics.cpp boundary_integral.cpp capsule_model.cpp)
+add_library(bendcap::axisym ALIAS bendcap_axisym)
+target_link_libraries(bendcap_axisym PUBLIC bendcap::common PRIVATE bendcap::warnings)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(bendcap_axisym PUBLIC OpenMP::OpenMP_CXX)
+endif()
+
+add_executable(bendcap-axisym main.cpp)
+target_link_libraries(bendcap-axisym PRIVATE bendcap::axisym bendcap::warnings)
+
+if(BENDCAP_BUILD_TESTS)
+  file(GLOB BENDCAP_AXISYM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*_test.cpp)
+  add_executable(bendcap_axisym_tests ${BENDCAP_AXISYM_TESTS})
+  target_link_libraries(bendcap_axisym_tests PRIVATE bendcap::axisym bendcap::warnings GTest::gtest_main)
+  target_compile_definitions(bendcap_axisym_tests PRIVATE BENDCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(bendcap_axisym_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+endif()

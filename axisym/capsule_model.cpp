@@ -1,0 +1,156 @@
+#include "axisym/capsule_model.hpp"
+
+#include <Eigen/LU>
+#include <cmath>
+#include <functional>
+#include <numbers>
+#include <string>
+
+#include "common/imposed_flow.hpp"
+#include "common/output.hpp"
+#include "common/reference_shapes.hpp"
+
+namespace bendcap::axisym {
+namespace {
+
+// Largest value of a smooth function of theta near the best of the markers: golden-section
+// search on the spectral interpolant over the two neighbouring intervals.
+double refined_maximum(const std::function<double(double)>& f, double theta_best, double h) {
+  double lo = std::max(0.0, theta_best - h), hi = std::min(std::numbers::pi, theta_best + h);
+  const double ratio = 0.5 * (std::sqrt(5.0) - 1.0);
+  double c = hi - ratio * (hi - lo), d = lo + ratio * (hi - lo);
+  double fc = f(c), fd = f(d);
+  for (int it = 0; it < 60; ++it) {
+    if (fc > fd) {
+      hi = d, d = c, fd = fc;
+      c = hi - ratio * (hi - lo), fc = f(c);
+    } else {
+      lo = c, c = d, fc = fd;
+      d = lo + ratio * (hi - lo), fd = f(d);
+    }
+  }
+  return std::max({fc, fd, f(theta_best)});
+}
+
+}  // namespace
+
+CapsuleModel::CapsuleModel(const RunParams& params)
+    : params_(params),
+      basis_(params.discretization.elements, params.discretization.filter),
+      operators_(basis_),
+      integral_(basis_, params.discretization.quadrature_points),
+      diagnostics_points_(gauss_points(basis_, params.discretization.quadrature_points, 1)),
+      membrane_(MembraneLaw::from_params(params.membrane)),
+      bending_(BendingLaw::from_params(params.bending)) {
+  const ReferenceShape shape(params.shape);
+  const int n = basis_.nodes();
+  initial_state_.resize(2 * n);
+  for (int j = 0; j < n; ++j) {
+    const Eigen::Vector2d p = shape.meridian(basis_.theta(j));
+    initial_state_(j) = p(0);
+    initial_state_(n + j) = j == 0 || j == n - 1 ? 0.0 : p(1);
+  }
+  // The reference of the elastic tensions is the initial shape, as discretised (initial stretches
+  // are exactly 1); the reference curvatures follow [bending] reference.
+  const MeridianGeometry g = meridian_geometry(operators_, initial_state_.head(n), initial_state_.tail(n));
+  reference_.s_t = g.s_t;
+  reference_.sigma = g.sigma;
+  reference_.sigma_t = g.sigma_t;
+  if (params.bending.reference == BendingReference::initial) {
+    reference_.kappa_s = g.kappa_s;
+    reference_.kappa_phi = g.kappa_phi;
+  } else {
+    const double kappa = uniform_reference_curvature(params.bending.reference, params.shape.equivalent_radius);
+    reference_.kappa_s = Eigen::VectorXd::Constant(n, kappa);
+    reference_.kappa_phi = Eigen::VectorXd::Constant(n, kappa);
+  }
+}
+
+CapsuleEvaluation CapsuleModel::evaluate(const Eigen::VectorXd& state) const {
+  const int n = basis_.nodes();
+  const Eigen::VectorXd x = state.head(n), sigma = state.tail(n);
+  CapsuleEvaluation out;
+  out.geometry = meridian_geometry(operators_, x, sigma);
+  out.loads = membrane_loads(operators_, out.geometry, reference_, membrane_, bending_);
+
+  const double mu = params_.fluid.viscosity;
+  const double lambda = params_.fluid.viscosity_ratio;
+  Eigen::VectorXd u_inf(2 * n);
+  for (int j = 0; j < n; ++j) {
+    const Eigen::Vector2d u = imposed_velocity_axisymmetric(params_.flow, Eigen::Vector2d(x(j), sigma(j)));
+    u_inf(j) = u(0);
+    u_inf(n + j) = u(1);
+  }
+  const Eigen::VectorXd S = integral_.single_layer(x, sigma, out.loads.df_x, out.loads.df_sigma);
+  if (lambda == 1.0) {
+    // Eq. (2.2) with lambda = 1: u = u_inf - 1/(8 pi mu) int M Delta f dl.
+    out.velocity = u_inf - S / (8.0 * std::numbers::pi * mu);
+  } else {
+    // Eq. (2.2): (I - (1-lambda)/(1+lambda) A / (4 pi)) u = 2/(1+lambda) u_inf - S / (4 pi mu (1+lambda)).
+    // The system is small and dense: LU. The radial velocity of the poles is zero by symmetry.
+    const double c = (1.0 - lambda) / (1.0 + lambda);
+    Eigen::MatrixXd system = Eigen::MatrixXd::Identity(2 * n, 2 * n) - c / (4.0 * std::numbers::pi) * integral_.double_layer_operator(x, sigma);
+    Eigen::VectorXd rhs = 2.0 / (1.0 + lambda) * u_inf - S / (4.0 * std::numbers::pi * mu * (1.0 + lambda));
+    for (int pole : {n, 2 * n - 1}) {
+      system.row(pole).setZero();
+      system(pole, pole) = 1.0;
+      rhs(pole) = 0.0;
+    }
+    out.velocity = system.partialPivLu().solve(rhs);
+  }
+  out.velocity(n) = out.velocity(2 * n - 1) = 0.0;
+  return out;
+}
+
+ShapeDiagnostics CapsuleModel::diagnostics(const Eigen::VectorXd& state) const {
+  const int n = basis_.nodes();
+  const Eigen::VectorXd x = state.head(n), sigma = state.tail(n);
+  const PointSet& pts = diagnostics_points_;
+  const Eigen::VectorXd xq = pts.even * x, sq = pts.odd * sigma;
+  const Eigen::VectorXd x_t = pts.even_d1 * x, s_t = pts.odd_d1 * sigma;
+  ShapeDiagnostics d;
+  for (int p = 0; p < pts.size(); ++p) {
+    d.volume += pts.weight[p] * std::numbers::pi * sq(p) * sq(p) * x_t(p);              // pi int sigma^2 dx
+    d.area += pts.weight[p] * 2.0 * std::numbers::pi * sq(p) * std::hypot(x_t(p), s_t(p));  // 2 pi int sigma ds
+  }
+  const Eigen::VectorXd cx = basis_.coefficients(Parity::even, x), cs = basis_.coefficients(Parity::odd, sigma);
+  const double h = basis_.theta(1);
+  Eigen::Index jmax, jmin, jsig;
+  x.maxCoeff(&jmax);
+  x.minCoeff(&jmin);
+  sigma.maxCoeff(&jsig);
+  const double x_max = refined_maximum([&](double t) { return basis_.evaluate(Parity::even, cx, t); }, basis_.theta(int(jmax)), h);
+  const double x_min = -refined_maximum([&](double t) { return -basis_.evaluate(Parity::even, cx, t); }, basis_.theta(int(jmin)), h);
+  d.a = 0.5 * (x_max - x_min);
+  d.b = refined_maximum([&](double t) { return basis_.evaluate(Parity::odd, cs, t); }, basis_.theta(int(jsig)), h);
+  d.D = taylor_deformation(d.a, d.b);
+  return d;
+}
+
+std::vector<std::string> CapsuleModel::timeseries_columns() const { return {"t", "volume", "area", "a", "b", "D"}; }
+
+std::vector<double> CapsuleModel::timeseries_row(double t, const Eigen::VectorXd& state) const {
+  const ShapeDiagnostics d = diagnostics(state);
+  return {t, d.volume, d.area, d.a, d.b, d.D};
+}
+
+void CapsuleModel::write_snapshot(const std::filesystem::path& dir, double t, const Eigen::VectorXd& state) const {
+  const CapsuleEvaluation ev = evaluate(state);
+  const MeridianGeometry& g = ev.geometry;
+  const MembraneLoads& L = ev.loads;
+  const int n = basis_.nodes();
+  std::vector<std::vector<double>> rows;
+  for (int j = 0; j < n; ++j) {
+    rows.push_back({basis_.theta(j), g.x(j), g.sigma(j), g.kappa_s(j), g.kappa_phi(j), L.lambda_s(j), L.lambda_phi(j),
+                    L.tau_s(j), L.tau_phi(j), L.m_s(j), L.m_phi(j), L.q(j), L.df_n(j), L.df_t(j), ev.velocity(j),
+                    ev.velocity(n + j)});
+  }
+  char name[64];
+  std::snprintf(name, sizeof name, "meridian_t%.4f.csv", t);
+  write_csv(dir / name,
+            {"theta", "x", "sigma", "kappa_s", "kappa_phi", "lambda_s", "lambda_phi", "tau_s", "tau_phi", "m_s",
+             "m_phi", "q", "df_n", "df_t", "u_x", "u_sigma"},
+            rows);
+}
+
+}  // namespace bendcap::axisym

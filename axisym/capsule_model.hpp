@@ -1,0 +1,57 @@
+#pragma once
+// The axisymmetric capsule: markers on the meridian, their reference state, the membrane laws,
+// and the velocity of the markers from the boundary-integral equation (2.2) of [Pozrikidis2001].
+// The state vector is [x_0..x_N, sigma_0..sigma_N] (markers from the pole of smallest x).
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "axisym/boundary_integral.hpp"
+#include "axisym/membrane_mechanics.hpp"
+#include "axisym/meridian_basis.hpp"
+#include "common/diagnostics.hpp"
+#include "common/parameters.hpp"
+
+namespace bendcap::axisym {
+
+/// Everything computed from one state: what the snapshots show, and the marker velocity.
+struct CapsuleEvaluation {
+  MeridianGeometry geometry;
+  MembraneLoads loads;
+  Eigen::VectorXd velocity;  ///< [u_x; u_sigma] at the markers
+};
+
+class CapsuleModel {
+ public:
+  explicit CapsuleModel(const RunParams& params);
+
+  int markers() const { return basis_.nodes(); }
+  const Eigen::VectorXd& initial_state() const { return initial_state_; }
+
+  CapsuleEvaluation evaluate(const Eigen::VectorXd& state) const;
+  Eigen::VectorXd velocity(const Eigen::VectorXd& state) const { return evaluate(state).velocity; }
+
+  /// Volume and area by Gauss quadrature of the spectral meridian; a, b from its extrema.
+  ShapeDiagnostics diagnostics(const Eigen::VectorXd& state) const;
+
+  /// timeseries.csv: the shared columns t,volume,area,a,b,D.
+  std::vector<std::string> timeseries_columns() const;
+  std::vector<double> timeseries_row(double t, const Eigen::VectorXd& state) const;
+  /// snapshots/meridian_t<T>.csv: the markers with every membrane field (see the README).
+  void write_snapshot(const std::filesystem::path& dir, double t, const Eigen::VectorXd& state) const;
+
+ private:
+  RunParams params_;
+  MeridianBasis basis_;
+  NodeOperators operators_;
+  BoundaryIntegral integral_;
+  PointSet diagnostics_points_;
+  MembraneLaw membrane_;
+  BendingLaw bending_;
+  MembraneReference reference_;
+  Eigen::VectorXd initial_state_;
+};
+
+}  // namespace bendcap::axisym

@@ -1,0 +1,13 @@
+// bendcap-axisym: the axisymmetric boundary-element solver (meridional line integrals with ring
+// Green's functions) for a capsule with elastic tensions and bending moments.
+
+#include "axisym/capsule_model.hpp"
+#include "common/solver_main.hpp"
+
+int main(int argc, char** argv) {
+  return bendcap::solver_main(argc, argv, bendcap::SolverKind::axisym, "bendcap-axisym",
+                              "Axisymmetric BEM for a capsule with bending stiffness in Stokes flow "
+                              "(Pozrikidis, J. Fluid Mech. 440, 2001). Writes timeseries.csv, summary.json, "
+                              "config.toml and snapshots/meridian_t*.csv into the output directory.",
+                              [](const bendcap::RunParams& p) { return bendcap::axisym::CapsuleModel(p); });
+}

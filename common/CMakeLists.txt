@@ -1,0 +1,17 @@
+# bendcap::common — geometry, constitutive laws, Green's functions, quadrature, I/O.
+file(GLOB BENDCAP_COMMON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(bendcap_common STATIC ${BENDCAP_COMMON_SOURCES})
+add_library(bendcap::common ALIAS bendcap_common)
+target_include_directories(bendcap_common PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(bendcap_common PUBLIC BENDCAP_VERSION="${PROJECT_VERSION}")
+target_link_libraries(bendcap_common
+  PUBLIC Eigen3::Eigen GSL::gsl Boost::headers tomlplusplus::tomlplusplus bendcap_cli11
+  PRIVATE bendcap::warnings)
+
+if(BENDCAP_BUILD_TESTS)
+  file(GLOB BENDCAP_COMMON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*_test.cpp)
+  add_executable(bendcap_common_tests ${BENDCAP_COMMON_TESTS})
+  target_link_libraries(bendcap_common_tests PRIVATE bendcap::common bendcap::warnings GTest::gtest_main)
+  target_compile_definitions(bendcap_common_tests PRIVATE BENDCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(bendcap_common_tests DISCOVERY_TIMEOUT 60)
+endif()

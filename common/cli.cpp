@@ -1,0 +1,49 @@
+#include "common/cli.hpp"
+
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+namespace bendcap {
+
+std::string version_string() {
+#ifdef BENDCAP_VERSION
+  return std::string("bendcap ") + BENDCAP_VERSION;
+#else
+  return "bendcap 0.1.0";
+#endif
+}
+
+std::optional<CommandLine> parse_command_line(int argc, const char* const* argv, std::string_view program,
+                                              std::string_view description, int* exit_code) {
+  CommandLine cl;
+  CLI::App app{std::string(description), std::string(program)};
+  app.add_option("CONFIG", cl.config, "TOML configuration file")->type_name("FILE")->required();
+  app.add_option("--set", cl.overrides,
+                 "Override one configuration key, e.g. --set flow.rate=0.5 (repeatable)")
+      ->type_name("SECTION.KEY=VALUE")
+      ->expected(1)
+      ->allow_extra_args(false)  // one value per --set: never swallow CONFIG
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  app.add_option("--out", cl.out, "Output directory (created if missing)")->type_name("DIR");
+  app.add_flag("--overwrite", cl.overwrite, "Allow writing into a non-empty output directory");
+  app.add_flag("--quiet", cl.quiet, "Print no progress, only errors");
+  app.add_flag("--dry-run", cl.dry_run,
+               "Check the configuration, print it resolved, and exit without running");
+  app.set_version_flag("--version", version_string(), "Print the version and exit");
+  app.footer("Configuration keys, units and defaults: README.md, section \"Configuration\".");
+
+  try {
+    app.parse(argc, argv);
+    if (!cl.dry_run && cl.out.empty()) {
+      throw CLI::RequiredError("--out DIR is required (unless --dry-run)", CLI::ExitCodes::RequiredError);
+    }
+  } catch (const CLI::ParseError& e) {  // also --help and --version, with exit code 0
+    const int code = app.exit(e, std::cout, std::cerr);
+    *exit_code = code == 0 ? 0 : 2;
+    return std::nullopt;
+  }
+  return cl;
+}
+
+}  // namespace bendcap

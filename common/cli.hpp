@@ -1,0 +1,35 @@
+#pragma once
+// The command line shared by the solver binaries:
+//   PROGRAM CONFIG [--set section.key=value]... --out DIR [--overwrite] [--quiet] [--dry-run]
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace bendcap {
+
+/// What a solver binary was asked to do.
+struct CommandLine {
+  std::filesystem::path config;         ///< the TOML configuration file
+  std::vector<std::string> overrides;   ///< "section.key=value", in command-line order
+  std::filesystem::path out;            ///< the output directory (empty with --dry-run)
+  bool overwrite = false;               ///< write into a non-empty output directory
+  bool quiet = false;                   ///< no progress output
+  bool dry_run = false;                 ///< check and print the configuration, run nothing
+};
+
+/// Parses argv for a solver binary: positional CONFIG, repeated --set key=value, --out DIR
+/// (required unless --dry-run), --overwrite, --quiet, --dry-run, --version, --help (CLI11).
+/// `program` and `description` appear in --help, which lists every option and points to the
+/// README configuration reference.
+/// Returns std::nullopt when the program should exit at once with *exit_code: 0 after --help or
+/// --version (printed to stdout), 2 after a usage error (printed to stderr).
+std::optional<CommandLine> parse_command_line(int argc, const char* const* argv, std::string_view program,
+                                              std::string_view description, int* exit_code);
+
+/// "bendcap X.Y.Z": the BENDCAP_VERSION compile definition (a string literal) if defined, else 0.1.0.
+std::string version_string();
+
+}  // namespace bendcap

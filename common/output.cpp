@@ -1,0 +1,226 @@
+#include "common/output.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <system_error>
+
+namespace bendcap {
+
+namespace fs = std::filesystem;
+
+void prepare_output_dir(const fs::path& dir, bool overwrite) {
+  const std::string name = dir.string();
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
+    throw OutputError("output path " + name + " exists and is not a directory");
+  }
+  fs::create_directories(dir, ec);
+  if (ec) throw OutputError("cannot create output directory " + name + ": " + ec.message());
+  if (!overwrite && !fs::is_empty(dir, ec)) {
+    throw OutputError("output directory " + name + " is not empty (use --overwrite)");
+  }
+  // Being able to create the directory does not mean being able to write into it: try.
+  const fs::path probe = dir / ".bendcap-write-test";
+  if (!std::ofstream(probe)) throw OutputError("output directory " + name + " is not writable");
+  fs::remove(probe, ec);
+}
+
+void write_file_atomic(const fs::path& path, std::string_view contents) {
+  fs::path tmp = path;
+  tmp += ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
+    out.close();
+    if (!out) {
+      std::error_code ignored;
+      fs::remove(tmp, ignored);
+      throw OutputError("cannot write " + tmp.string());
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw OutputError("cannot rename " + tmp.string() + " to " + path.string());
+  }
+}
+
+std::string csv_number(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 17);
+  return std::string(buf, res.ptr);
+}
+
+namespace {
+
+/// Throws std::invalid_argument unless every column name can stand unquoted in a CSV header.
+void check_columns(const std::vector<std::string>& columns) {
+  for (const std::string& c : columns) {
+    if (c.empty() || c.find_first_of(",\"\r\n") != std::string::npos) {
+      throw std::invalid_argument("bad CSV column name '" + c + "'");
+    }
+  }
+}
+
+/// Appends one CSV line (values joined by commas, then a newline).
+template <class Item, class Format>
+void append_line(std::string& out, std::span<const Item> items, Format format) {
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (i > 0) out += ',';
+    out += format(items[i]);
+  }
+  out += '\n';
+}
+
+std::string header_line(const std::vector<std::string>& columns) {
+  std::string line;
+  append_line(line, std::span<const std::string>(columns), [](const std::string& c) { return c; });
+  return line;
+}
+
+std::string row_line(std::span<const double> values, std::size_t column_count) {
+  if (values.size() != column_count) {
+    throw std::invalid_argument("CSV row has " + std::to_string(values.size()) + " values for " +
+                                std::to_string(column_count) + " columns");
+  }
+  std::string line;
+  append_line(line, values, csv_number);
+  return line;
+}
+
+}  // namespace
+
+CsvWriter::CsvWriter(const fs::path& path, std::vector<std::string> columns)
+    : path_(path), columns_(std::move(columns)) {
+  check_columns(columns_);
+  out_.open(path_, std::ios::binary | std::ios::trunc);
+  if (!out_) throw OutputError("cannot create " + path_.string());
+  out_ << header_line(columns_) << std::flush;
+  if (!out_) throw OutputError("cannot write " + path_.string());
+}
+
+void CsvWriter::row(std::span<const double> values) {
+  out_ << row_line(values, columns_.size()) << std::flush;
+  if (!out_) throw OutputError("cannot write " + path_.string());
+}
+
+void write_csv(const fs::path& path, const std::vector<std::string>& columns,
+               const std::vector<std::vector<double>>& rows) {
+  check_columns(columns);
+  std::string text = header_line(columns);
+  for (const std::vector<double>& r : rows) text += row_line(r, columns.size());
+  write_file_atomic(path, text);
+}
+
+std::string json_string(std::string_view s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\b': out += "\\b"; break;
+      case '\f': out += "\\f"; break;
+      case '\n': out += "\\n"; break;
+      case '\r': out += "\\r"; break;
+      case '\t': out += "\\t"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          static constexpr char hex[] = "0123456789abcdef";
+          out += "\\u00";
+          out += hex[(c >> 4) & 0xf];
+          out += hex[c & 0xf];
+        } else {
+          out += c;  // UTF-8 passes through unchanged
+        }
+    }
+  }
+  out += '"';
+  return out;
+}
+
+std::string json_number(double v) {
+  if (!std::isfinite(v)) return "null";
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  std::string text(buf, res.ptr);
+  if (text.find_first_of(".e") == std::string::npos) text += ".0";
+  return text;
+}
+
+JsonObject& JsonObject::put(std::string key, std::string text,
+                            std::shared_ptr<const JsonObject> object) {
+  const auto same = [&](const Entry& e) { return e.key == key; };
+  if (auto it = std::find_if(entries_.begin(), entries_.end(), same); it != entries_.end()) {
+    it->text = std::move(text);
+    it->object = std::move(object);
+  } else {
+    entries_.push_back({std::move(key), std::move(text), std::move(object)});
+  }
+  return *this;
+}
+
+JsonObject& JsonObject::set(std::string key, double v) {
+  return put(std::move(key), json_number(v), nullptr);
+}
+
+JsonObject& JsonObject::set(std::string key, long long v) {
+  return put(std::move(key), std::to_string(v), nullptr);
+}
+
+JsonObject& JsonObject::set(std::string key, bool v) {
+  return put(std::move(key), v ? "true" : "false", nullptr);
+}
+
+JsonObject& JsonObject::set(std::string key, std::string_view v) {
+  return put(std::move(key), json_string(v), nullptr);
+}
+
+JsonObject& JsonObject::set(std::string key, const std::vector<double>& v) {
+  std::string text = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) text += (i > 0 ? ", " : "") + json_number(v[i]);
+  text += "]";
+  return put(std::move(key), std::move(text), nullptr);
+}
+
+JsonObject& JsonObject::set(std::string key, const JsonObject& v) {
+  return put(std::move(key), {}, std::make_shared<const JsonObject>(v));
+}
+
+JsonObject& JsonObject::set_raw(std::string key, std::string json_text) {
+  return put(std::move(key), std::move(json_text), nullptr);
+}
+
+std::string JsonObject::dump(int indent) const {
+  std::string out;
+  dump_to(out, std::max(indent, 0), 0);
+  return out;
+}
+
+/// Appends this object at nesting `depth` (the depth of the line holding its opening brace).
+void JsonObject::dump_to(std::string& out, int indent, int depth) const {
+  if (entries_.empty()) {
+    out += "{}";
+    return;
+  }
+  const auto pad = [&](int level) { return std::string(static_cast<std::size_t>(indent * level), ' '); };
+  const std::string newline = indent > 0 ? "\n" : "";
+  out += "{" + newline;
+  for (std::size_t i = 0; i < entries_.size(); ++i) {
+    const Entry& e = entries_[i];
+    out += pad(depth + 1) + json_string(e.key) + ": ";
+    if (e.object) {
+      e.object->dump_to(out, indent, depth + 1);
+    } else {
+      // Multi-line raw text: indent its continuation lines to this depth.
+      for (const char c : e.text) out += c == '\n' ? "\n" + pad(depth + 1) : std::string(1, c);
+    }
+    out += i + 1 < entries_.size() ? (indent > 0 ? ",\n" : ", ") : newline;
+  }
+  out += pad(depth) + "}";
+}
+
+}  // namespace bendcap

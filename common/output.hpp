@@ -1,0 +1,96 @@
+#pragma once
+// Output helpers shared by the solver binaries: the output directory, crash-safe file writes,
+// CSV tables and a small JSON builder for summary files. Every failure to create, open or write
+// is an OutputError naming the path.
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace bendcap {
+
+/// A failure to prepare or write an output; what() names the path concerned.
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Prepares an output directory: creates it (with parents). If it exists and is non-empty and
+/// !overwrite, throws "output directory DIR is not empty (use --overwrite)". With overwrite the
+/// existing files are kept (and overwritten one by one as the run writes them). A location that
+/// cannot be created or written is an OutputError naming it.
+void prepare_output_dir(const std::filesystem::path& dir, bool overwrite);
+
+/// Writes a whole file atomically: to "path.tmp", then renames it to path, so that a crash never
+/// leaves a half-written file under the final name.
+void write_file_atomic(const std::filesystem::path& path, std::string_view contents);
+
+/// A number as CSV text: 17 significant digits (reads back exactly); nan, inf, -inf otherwise.
+std::string csv_number(double v);
+
+/// A CSV file written row by row: the header on construction, then one line per row(), flushed
+/// after each row so that a crash loses nothing already written.
+class CsvWriter {
+ public:
+  /// Creates (truncates) the file and writes the header. Column names must be non-empty and
+  /// contain no comma, quote or line break (std::invalid_argument).
+  CsvWriter(const std::filesystem::path& path, std::vector<std::string> columns);
+
+  /// Appends one row; values.size() must equal the column count, else std::invalid_argument.
+  void row(std::span<const double> values);
+  const std::vector<std::string>& columns() const { return columns_; }
+
+ private:
+  std::filesystem::path path_;
+  std::vector<std::string> columns_;
+  std::ofstream out_;
+};
+
+/// Writes a whole table (header + rows) atomically; every row must have one value per column
+/// (std::invalid_argument).
+void write_csv(const std::filesystem::path& path, const std::vector<std::string>& columns,
+               const std::vector<std::vector<double>>& rows);
+
+/// Minimal JSON builder for summary files: an object whose keys keep their insertion order.
+/// Setting an existing key replaces its value in place. Non-finite doubles become null;
+/// strings are escaped.
+class JsonObject {
+ public:
+  JsonObject& set(std::string key, double v);
+  JsonObject& set(std::string key, long long v);
+  JsonObject& set(std::string key, int v) { return set(std::move(key), static_cast<long long>(v)); }
+  JsonObject& set(std::string key, bool v);
+  JsonObject& set(std::string key, std::string_view v);
+  JsonObject& set(std::string key, const char* v) { return set(std::move(key), std::string_view(v)); }
+  JsonObject& set(std::string key, const std::vector<double>& v);
+  JsonObject& set(std::string key, const JsonObject& v);
+  /// Already formatted JSON (e.g. to_json(params)); re-indented to its depth by dump().
+  JsonObject& set_raw(std::string key, std::string json_text);
+
+  /// The object as JSON text: indent > 0 puts one key per line, indented by `indent` spaces per
+  /// level; indent == 0 gives one line.
+  std::string dump(int indent = 2) const;
+
+ private:
+  struct Entry {
+    std::string key;
+    std::string text;                            ///< the value as JSON text, unless `object`
+    std::shared_ptr<const JsonObject> object;    ///< a nested object, laid out by dump()
+  };
+  JsonObject& put(std::string key, std::string text, std::shared_ptr<const JsonObject> object);
+  void dump_to(std::string& out, int indent, int depth) const;
+  std::vector<Entry> entries_;
+};
+
+/// A string as a JSON string literal (quoted and escaped).
+std::string json_string(std::string_view s);
+/// A number as JSON text: the shortest text that reads back exactly, with ".0" added to
+/// integral values so they stay floats; null when not finite.
+std::string json_number(double v);
+
+}  // namespace bendcap

@@ -1,0 +1,102 @@
+#pragma once
+// Run parameters shared by both solvers: one struct per configuration section, defaults
+// in-class, one comment per field with meaning and unit. Text parsing lives in config.cpp;
+// solvers only ever see these structs. The TOML schema mirrors them one to one
+// (section [fluid] <-> FluidParams, key viscosity <-> FluidParams::viscosity, ...).
+//
+// Units are any consistent system; every default is 1 so that mu = a_eq = 1.
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace bendcap {
+
+/// Which solver a configuration is checked for: some keys only make sense in one of them.
+enum class SolverKind { axisym, threed };
+
+struct FluidParams {
+  double viscosity = 1.0;        ///< mu, viscosity of the ambient fluid
+  double viscosity_ratio = 1.0;  ///< lambda = interior viscosity / mu
+};
+
+enum class ShapeKind { sphere, spheroid, biconcave };
+
+struct ShapeParams {
+  ShapeKind kind = ShapeKind::spheroid;
+  std::array<double, 3> axes = {1.0, 2.0, 2.0};      ///< semi-axis ratios along x, y, z (spheroid)
+  double equivalent_radius = 1.0;                    ///< a_eq: radius of the sphere of equal volume
+  std::array<double, 3> rotation = {0.0, 0.0, 0.0};  ///< 3D only: rotation about x, y, z [degrees]
+};
+
+enum class MembraneLawKind { pozrikidis2001, neo_hookean, skalak, none };
+
+struct MembraneParams {
+  MembraneLawKind law = MembraneLawKind::pozrikidis2001;  ///< eq. (4.5) | neo_hookean | skalak | none
+  double elastic_modulus = 0.0;  ///< E_s, surface modulus of elasticity [force/length]
+  double skalak_c = 1.0;         ///< C, Skalak area-dilatation parameter (skalak law only)
+  double surface_tension = 0.0;  ///< gamma, isotropic tension added to the elastic one [force/length]
+};
+
+enum class BendingLawKind { cartesian, zarda, zarda_reduced };
+enum class BendingReference { flat, sphere, initial };
+
+struct BendingParams {
+  double modulus = 0.0;  ///< kappa_B, bending modulus [force * length]
+  BendingReference reference = BendingReference::flat;  ///< flat | sphere (1/a_eq) | initial (axisym)
+  BendingLawKind law = BendingLawKind::cartesian;       ///< eq. (4.6) | eq. (4.8) | (4.8) with stretches 1, nu = 0
+  double poisson_ratio = 0.0;                           ///< nu in eq. (4.8)
+};
+
+enum class FlowKind { quiescent, simple_shear, uniaxial_extension, planar_extension };
+
+struct FlowParams {
+  FlowKind kind = FlowKind::quiescent;
+  double rate = 1.0;  ///< k, shear or extension rate [1/time]
+};
+
+struct DiscretizationParams {
+  int level = 3;              ///< 3D: octahedron subdivisions, 8 * 4^level six-node elements
+  int elements = 64;          ///< axisym: meridian elements (marker intervals) from pole to pole
+  int quadrature_points = 6;  ///< axisym: Gauss points per element; 3D: triangle-rule order
+  double filter = 36.0;       ///< axisym: exponential filter strength alpha (0 disables)
+};
+
+enum class IntegratorKind { euler, rk2, rk4 };
+
+struct TimeParams {
+  IntegratorKind integrator = IntegratorKind::euler;
+  double dt = 5e-4;    ///< time step [time]
+  double t_end = 0.75; ///< final time [time]
+};
+
+struct OutputParams {
+  double every = 0.01;                        ///< timeseries cadence [time]
+  std::vector<double> snapshots = {0.25, 0.5, 0.75};  ///< times of shape snapshots [time]
+  bool vtk = true;                            ///< 3D: also write .vtu snapshots
+};
+
+/// The full resolved configuration of one run.
+struct RunParams {
+  FluidParams fluid;
+  ShapeParams shape;
+  MembraneParams membrane;
+  BendingParams bending;
+  FlowParams flow;
+  DiscretizationParams discretization;
+  TimeParams time;
+  OutputParams output;
+};
+
+/// The paper's dimensionless groups (section 6), derived from the dimensional inputs.
+/// A group whose denominator vanishes (E_s = 0) is reported as infinity.
+struct DerivedGroups {
+  double capillary_G;    ///< G = mu k a_eq / E_s
+  double kappa_hat;      ///< kappa_hat = kappa_B / (a_eq^2 E_s)
+  double lambda;         ///< viscosity ratio
+  double bending_time;   ///< mu a_eq^3 / kappa_B, the time unit of figure 2
+};
+
+DerivedGroups derived_groups(const RunParams& p);
+
+}  // namespace bendcap

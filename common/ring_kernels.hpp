@@ -1,0 +1,57 @@
+#pragma once
+// Axisymmetric ring Green's functions: the 3D Stokeslet and stresslet integrated over the
+// azimuthal angle of a ring of point forces (Pozrikidis 1992, section 2.4). The axis of symmetry
+// is x; points of the meridional plane are (x, sigma), sigma = distance from the axis >= 0.
+// Axisymmetric vector fields have components (v_x, v_sigma).
+//
+// With the 3D kernels of stokes_green.hpp, for a ring source at x = (x, sigma) and a target
+// x0 = (x0, sigma0):
+//   int_0^{2 pi} G_ij f_j sigma dphi = M_ab(x0, x) f_b          (single layer, includes sigma)
+//   int_0^{2 pi} T_jik n_k u_j sigma dphi = D_ab(x0, x) u_b      (double layer, includes sigma)
+// so that u_a(x0) = -1/(8 pi mu) int M_ab f_b dl, dl the meridional arclength.
+//
+// Singular limit: as x -> x0 with sigma0 > 0, M_xx and M_ss behave as
+// kRingLogCoefficient * ln|x - x0| + bounded, M_xs and M_sx stay bounded. On a smooth meridian D
+// stays bounded (the log part of the 3D double layer points along e_phi, out of the meridional
+// plane), and int D_{a x} dl = -4 pi delta_{a x} over a closed surface (translation along x).
+// On the axis (sigma0 = 0) the kernels are bounded.
+//
+// The azimuthal integrals reduce to complete elliptic integrals K(k), E(k), with
+//   k^2 = 4 sigma sigma0 / (xhat^2 + (sigma + sigma0)^2),  xhat = x - x0.
+// K and E are evaluated through Carlson's R_F, R_D (GSL) from k'^2 = 1 - k^2 computed directly,
+// so that they keep full precision as k -> 1. (GSL's gsl_sf_ellint_Kcomp(k) takes the modulus k,
+// not m = k^2, and loses k' to cancellation near the ring: it is not used here.)
+
+#include <Eigen/Core>
+
+namespace bendcap {
+
+/// Coefficient of ln|x - x0| in the diagonal of the ring single layer M (see above).
+inline constexpr double kRingLogCoefficient = -2.0;
+
+/// Azimuthal moments J[m][j] = int_0^{2 pi} (1 - cos phi)^j / r^m dphi for m = 1, 3, 5 and
+/// j = 0..3, r^2 = xhat^2 + sigma^2 + sigma0^2 - 2 sigma sigma0 cos phi. Powers of (1 - cos phi)
+/// rather than cos phi keep the kernels free of cancellation near the ring (k -> 1).
+struct RingMoments {
+  double J1[2];  ///< m = 1, j = 0..1
+  double J3[3];  ///< m = 3, j = 0..2
+  double J5[4];  ///< m = 5, j = 0..3
+};
+
+/// Moments for the separation xhat = x - x0 and the two distances from the axis.
+RingMoments ring_moments(double xhat, double sigma, double sigma0);
+
+/// Ring single-layer kernel M [2 x 2], rows = target component (x, sigma), columns = source.
+Eigen::Matrix2d ring_single_layer(const Eigen::Vector2d& x0, const Eigen::Vector2d& x);
+
+/// Ring double-layer kernel D [2 x 2] for the unit normal n = (n_x, n_sigma) at the source x.
+Eigen::Matrix2d ring_double_layer(const Eigen::Vector2d& x0, const Eigen::Vector2d& x, const Eigen::Vector2d& n);
+
+/// Both kernels from one evaluation of the moments (what a solver with lambda != 1 needs).
+struct RingKernelPair {
+  Eigen::Matrix2d M;
+  Eigen::Matrix2d D;
+};
+RingKernelPair ring_kernel_pair(const Eigen::Vector2d& x0, const Eigen::Vector2d& x, const Eigen::Vector2d& n);
+
+}  // namespace bendcap

@@ -1,0 +1,391 @@
+// Tests of common/config: TOML -> RunParams, overrides, strict errors (with the corpus
+// data/cases/bad/*.toml), TOML/JSON output, enum spellings; and derived_groups.
+
+#include "common/config.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+namespace bendcap {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Expects every field of `a` and `b` to be equal.
+void expect_same(const RunParams& a, const RunParams& b) {
+  EXPECT_EQ(a.fluid.viscosity, b.fluid.viscosity);
+  EXPECT_EQ(a.fluid.viscosity_ratio, b.fluid.viscosity_ratio);
+  EXPECT_EQ(a.shape.kind, b.shape.kind);
+  EXPECT_EQ(a.shape.axes, b.shape.axes);
+  EXPECT_EQ(a.shape.equivalent_radius, b.shape.equivalent_radius);
+  EXPECT_EQ(a.shape.rotation, b.shape.rotation);
+  EXPECT_EQ(a.membrane.law, b.membrane.law);
+  EXPECT_EQ(a.membrane.elastic_modulus, b.membrane.elastic_modulus);
+  EXPECT_EQ(a.membrane.skalak_c, b.membrane.skalak_c);
+  EXPECT_EQ(a.membrane.surface_tension, b.membrane.surface_tension);
+  EXPECT_EQ(a.bending.modulus, b.bending.modulus);
+  EXPECT_EQ(a.bending.reference, b.bending.reference);
+  EXPECT_EQ(a.bending.law, b.bending.law);
+  EXPECT_EQ(a.bending.poisson_ratio, b.bending.poisson_ratio);
+  EXPECT_EQ(a.flow.kind, b.flow.kind);
+  EXPECT_EQ(a.flow.rate, b.flow.rate);
+  EXPECT_EQ(a.discretization.level, b.discretization.level);
+  EXPECT_EQ(a.discretization.elements, b.discretization.elements);
+  EXPECT_EQ(a.discretization.quadrature_points, b.discretization.quadrature_points);
+  EXPECT_EQ(a.discretization.filter, b.discretization.filter);
+  EXPECT_EQ(a.time.integrator, b.time.integrator);
+  EXPECT_EQ(a.time.dt, b.time.dt);
+  EXPECT_EQ(a.time.t_end, b.time.t_end);
+  EXPECT_EQ(a.output.every, b.output.every);
+  EXPECT_EQ(a.output.snapshots, b.output.snapshots);
+  EXPECT_EQ(a.output.vtk, b.output.vtk);
+}
+
+/// The defaults plus a bending modulus: figure 2 of the paper. (The bare defaults are rejected:
+/// with E_s = kappa_B = gamma = 0 and no flow nothing would happen.)
+RunParams figure2() {
+  RunParams p;
+  p.bending.modulus = 1.0;
+  return p;
+}
+
+/// The ConfigError message of parse_config(text, "case.toml", overrides, solver), or "" if none.
+std::string error_of(std::string_view text, const std::vector<std::string>& overrides,
+                     SolverKind solver = SolverKind::axisym) {
+  try {
+    parse_config(text, "case.toml", overrides, solver);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+/// A fresh, empty directory for this test.
+fs::path scratch_dir() {
+  const auto* info = testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path dir = fs::temp_directory_path() /
+                       (std::string("bendcap_config_test_") + info->test_suite_name() + "_" + info->name());
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+const char* const every_key_toml = R"(
+[fluid]
+viscosity = 2.5
+viscosity_ratio = 5.0
+
+[shape]
+kind = "biconcave"
+axes = [1.0, 3.0, 3.0]
+equivalent_radius = 0.5
+rotation = [0.0, 0.0, 0.0]
+
+[membrane]
+law = "skalak"
+elastic_modulus = 0.25
+skalak_c = 10.0
+surface_tension = 0.125
+
+[bending]
+modulus = 0.0625
+reference = "initial"
+law = "zarda_reduced"
+poisson_ratio = 0.3
+
+[flow]
+kind = "uniaxial_extension"
+rate = 2
+
+[discretization]
+level = 2
+elements = 128
+quadrature_points = 12
+filter = 0.0
+
+[time]
+integrator = "rk4"
+dt = 1e-4
+t_end = 1.5
+
+[output]
+every = 0.05
+snapshots = [1.0, 0.5]
+vtk = false
+)";
+
+TEST(ConfigParse, EverySectionAndKeyIsRead) {
+  const RunParams p = parse_config(every_key_toml, "every.toml", {}, SolverKind::axisym);
+  EXPECT_EQ(p.fluid.viscosity, 2.5);
+  EXPECT_EQ(p.fluid.viscosity_ratio, 5.0);
+  EXPECT_EQ(p.shape.kind, ShapeKind::biconcave);
+  EXPECT_EQ(p.shape.axes, (std::array<double, 3>{1.0, 3.0, 3.0}));
+  EXPECT_EQ(p.shape.equivalent_radius, 0.5);
+  EXPECT_EQ(p.membrane.law, MembraneLawKind::skalak);
+  EXPECT_EQ(p.membrane.elastic_modulus, 0.25);
+  EXPECT_EQ(p.membrane.skalak_c, 10.0);
+  EXPECT_EQ(p.membrane.surface_tension, 0.125);
+  EXPECT_EQ(p.bending.modulus, 0.0625);
+  EXPECT_EQ(p.bending.reference, BendingReference::initial);
+  EXPECT_EQ(p.bending.law, BendingLawKind::zarda_reduced);
+  EXPECT_EQ(p.bending.poisson_ratio, 0.3);
+  EXPECT_EQ(p.flow.kind, FlowKind::uniaxial_extension);
+  EXPECT_EQ(p.flow.rate, 2.0);  // an integer where a float is expected
+  EXPECT_EQ(p.discretization.level, 2);
+  EXPECT_EQ(p.discretization.elements, 128);
+  EXPECT_EQ(p.discretization.quadrature_points, 12);
+  EXPECT_EQ(p.discretization.filter, 0.0);
+  EXPECT_EQ(p.time.integrator, IntegratorKind::rk4);
+  EXPECT_EQ(p.time.dt, 1e-4);
+  EXPECT_EQ(p.time.t_end, 1.5);
+  EXPECT_EQ(p.output.every, 0.05);
+  EXPECT_EQ(p.output.snapshots, (std::vector<double>{0.5, 1.0}));  // sorted
+  EXPECT_FALSE(p.output.vtk);
+}
+
+TEST(ConfigParse, MissingKeysKeepTheirDefaults) {
+  const RunParams p = parse_config("[bending]\nmodulus = 1.0\n", "case.toml", {}, SolverKind::threed);
+  expect_same(p, figure2());
+}
+
+TEST(ConfigRoundTrip, DefaultsSurviveToTomlAndBack) {
+  const RunParams p = figure2();
+  expect_same(parse_config(to_toml(p), "resolved.toml", {}, SolverKind::axisym), p);
+}
+
+TEST(ConfigRoundTrip, NonDefaultValuesSurviveToTomlAndBack) {
+  // Awkward doubles on purpose: the text must read back bit for bit.
+  RunParams a = parse_config(every_key_toml, "every.toml", {}, SolverKind::axisym);
+  a.fluid.viscosity = 0.1 + 0.2;
+  a.time.dt = 1.0 / 3.0;
+  expect_same(parse_config(to_toml(a), "resolved.toml", {}, SolverKind::axisym), a);
+
+  RunParams t = figure2();
+  t.shape.rotation = {10.0, -20.5, 1e-7};
+  t.shape.axes = {1.0, 2.0, 3.0};
+  t.flow.kind = FlowKind::simple_shear;
+  t.output.snapshots = {};
+  expect_same(parse_config(to_toml(t), "resolved.toml", {}, SolverKind::threed), t);
+}
+
+TEST(ConfigRoundTrip, ToTomlWritesEverySectionInSchemaOrder) {
+  const std::string text = to_toml(figure2());
+  const std::vector<std::string> sections = {"[fluid]", "[shape]", "[membrane]", "[bending]",
+                                             "[flow]", "[discretization]", "[time]", "[output]"};
+  std::size_t last = 0;
+  for (const std::string& s : sections) {
+    const std::size_t at = text.find(s);
+    ASSERT_NE(at, std::string::npos) << s;
+    EXPECT_GE(at, last) << s;
+    last = at;
+  }
+  EXPECT_NE(text.find("kind = \"spheroid\""), std::string::npos);
+  EXPECT_NE(text.find("snapshots = [0.25, 0.5, 0.75]"), std::string::npos);
+}
+
+TEST(ConfigJson, ToJsonNestsSectionsAndSpellsEnums) {
+  const std::string json = to_json(figure2());
+  EXPECT_EQ(json.front(), '{');
+  EXPECT_NE(json.find("\"fluid\": {"), std::string::npos);
+  EXPECT_NE(json.find("\"kind\": \"spheroid\""), std::string::npos);
+  EXPECT_NE(json.find("\"axes\": [1.0, 2.0, 2.0]"), std::string::npos);
+  EXPECT_NE(json.find("\"level\": 3"), std::string::npos);
+  EXPECT_NE(json.find("\"vtk\": true"), std::string::npos);
+}
+
+TEST(ConfigNames, EnumsAreSpelledAsTheirEnumerators) {
+  EXPECT_EQ(name_of(ShapeKind::biconcave), "biconcave");
+  EXPECT_EQ(name_of(MembraneLawKind::pozrikidis2001), "pozrikidis2001");
+  EXPECT_EQ(name_of(BendingLawKind::zarda_reduced), "zarda_reduced");
+  EXPECT_EQ(name_of(BendingReference::initial), "initial");
+  EXPECT_EQ(name_of(FlowKind::simple_shear), "simple_shear");
+  EXPECT_EQ(name_of(IntegratorKind::rk2), "rk2");
+  EXPECT_EQ(name_of(SolverKind::threed), "threed");
+}
+
+TEST(ConfigOverrides, SetValuesReplaceFileValues) {
+  const RunParams p = parse_config("[bending]\nmodulus = 1.0\n[fluid]\nviscosity_ratio = 2.0\n",
+                                   "case.toml",
+                                   {"fluid.viscosity_ratio=5", "shape.kind=sphere",
+                                    "output.snapshots=[0.2, 0.1]", "output.vtk = false"},
+                                   SolverKind::axisym);
+  EXPECT_EQ(p.fluid.viscosity_ratio, 5.0);
+  EXPECT_EQ(p.shape.kind, ShapeKind::sphere);  // a bare word is a string
+  EXPECT_EQ(p.output.snapshots, (std::vector<double>{0.1, 0.2}));
+  EXPECT_FALSE(p.output.vtk);
+}
+
+TEST(ConfigOverrides, LaterSetWins) {
+  const RunParams p = parse_config("[bending]\nmodulus = 1.0\n", "case.toml",
+                                   {"flow.rate=0.5", "flow.rate=0.25"}, SolverKind::axisym);
+  EXPECT_EQ(p.flow.rate, 0.25);
+}
+
+TEST(ConfigOverrides, SetCanRepairAnOutOfRangeFileValue) {
+  const RunParams p = parse_config("[bending]\nmodulus = 1.0\n[fluid]\nviscosity = -1.0\n", "case.toml",
+                                   {"fluid.viscosity=2"}, SolverKind::axisym);
+  EXPECT_EQ(p.fluid.viscosity, 2.0);
+}
+
+TEST(ConfigOverrides, UnknownKeyIsAnErrorWithSuggestion) {
+  EXPECT_EQ(error_of("[bending]\nmodulus = 1.0\n", {"fluid.viscosty=2"}),
+            "--set: fluid.viscosty: unknown key (did you mean 'fluid.viscosity'?)");
+  EXPECT_EQ(error_of("[bending]\nmodulus = 1.0\n", {"fluids.viscosity=2"}),
+            "--set: fluids.viscosity: unknown key (did you mean 'fluid.viscosity'?)");
+}
+
+TEST(ConfigOverrides, WrongTypeIsAnErrorQuotingTheValue) {
+  EXPECT_EQ(error_of("[bending]\nmodulus = 1.0\n", {"fluid.viscosity=one"}),
+            "--set: fluid.viscosity: wrong type (got \"one\", expected a number)");
+  EXPECT_EQ(error_of("[bending]\nmodulus = 1.0\n", {"discretization.level=2.5"}),
+            "--set: discretization.level: wrong type (got 2.5, expected an integer)");
+}
+
+TEST(ConfigOverrides, OutOfRangeIsAnErrorFromSet) {
+  EXPECT_EQ(error_of("[bending]\nmodulus = 1.0\n", {"fluid.viscosity=-1e-2"}),
+            "--set: fluid.viscosity: out of range (got -1e-2, expected a number > 0)");
+}
+
+TEST(ConfigOverrides, MalformedSetIsAnError) {
+  EXPECT_EQ(error_of("[bending]\nmodulus = 1.0\n", {"fluid.viscosity"}),
+            "--set: 'fluid.viscosity' is not of the form section.key=value");
+  EXPECT_EQ(error_of("[bending]\nmodulus = 1.0\n", {"viscosity=2"}),
+            "--set: 'viscosity=2' is not of the form section.key=value");
+}
+
+TEST(ConfigCombinations, ElasticLawWithZeroModulusIsAllowed) {
+  const RunParams p = parse_config("[membrane]\nlaw = \"neo_hookean\"\nelastic_modulus = 0\n"
+                                   "[bending]\nmodulus = 1.0\n",
+                                   "case.toml", {}, SolverKind::threed);
+  EXPECT_EQ(p.membrane.law, MembraneLawKind::neo_hookean);
+  EXPECT_EQ(p.membrane.elastic_modulus, 0.0);
+}
+
+TEST(ConfigCombinations, QuadratureLimitDependsOnTheSolver) {
+  const std::string text = "[bending]\nmodulus = 1.0\n[discretization]\nquadrature_points = 12\n";
+  EXPECT_EQ(parse_config(text, "case.toml", {}, SolverKind::axisym).discretization.quadrature_points, 12);
+  EXPECT_NE(error_of(text, {}, SolverKind::threed).find("case.toml:4: discretization.quadrature_points"),
+            std::string::npos);
+}
+
+TEST(ConfigValidate, ReportsWithoutLocationAndFormatsTheValue) {
+  RunParams p = figure2();
+  p.fluid.viscosity = -1.0;
+  try {
+    validate(p, SolverKind::axisym);
+    FAIL() << "accepted a negative viscosity";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), "fluid.viscosity: out of range (got -1.0, expected a number > 0)");
+  }
+  EXPECT_NO_THROW(validate(figure2(), SolverKind::threed));
+  EXPECT_THROW(validate(RunParams{}, SolverKind::threed), ConfigError);  // nothing drives it
+}
+
+TEST(ConfigFile, MissingFileIsAnErrorNamingThePath) {
+  const fs::path missing = scratch_dir() / "no_such.toml";
+  try {
+    load_config(missing, {}, SolverKind::axisym);
+    FAIL() << "loaded a missing file";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(missing.string()), std::string::npos) << e.what();
+  }
+}
+
+TEST(ConfigFile, LoadConfigReadsTheFileAndNamesItInErrors) {
+  const fs::path file = scratch_dir() / "case.toml";
+  std::ofstream(file) << "[bending]\nmodulus = 2.0\n";
+  EXPECT_EQ(load_config(file, {}, SolverKind::axisym).bending.modulus, 2.0);
+  std::ofstream(file) << "[bending]\nmodulus = 2.0\nmodulos = 1\n";
+  try {
+    load_config(file, {}, SolverKind::axisym);
+    FAIL() << "accepted an unknown key";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), file.string() +
+                                         ":3: bending.modulos: unknown key (did you mean 'bending.modulus'?)");
+  }
+}
+
+// ---- The corpus of bad configurations: data/cases/bad/*.toml ----------------------------------
+// Each file starts with "# expect: SUBSTRING", "# solver: axisym|threed" and, when the error is
+// on a line, "# line: N".
+
+std::vector<fs::path> bad_files() {
+  std::vector<fs::path> files;
+  const fs::path dir = fs::path(BENDCAP_SOURCE_DIR) / "data" / "cases" / "bad";
+  if (!fs::is_directory(dir)) return files;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().extension() == ".toml") files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+/// The value of the header comment "# NAME: value" of a corpus file, or "" if absent.
+std::string header_value(const fs::path& file, const std::string& name) {
+  std::ifstream in(file);
+  const std::string prefix = "# " + name + ": ";
+  for (std::string line; std::getline(in, line) && line.starts_with("#");) {
+    if (line.starts_with(prefix)) return line.substr(prefix.size());
+  }
+  return "";
+}
+
+TEST(BadConfigCorpus, HasAtLeastThirtyFiles) { EXPECT_GE(bad_files().size(), 30u); }
+
+class BadConfig : public testing::TestWithParam<fs::path> {};
+
+TEST_P(BadConfig, IsRejectedWithTheExpectedLocatedMessage) {
+  const fs::path& file = GetParam();
+  const std::string expect = header_value(file, "expect");
+  const std::string solver_name = header_value(file, "solver");
+  const std::string line = header_value(file, "line");
+  ASSERT_FALSE(expect.empty()) << "no '# expect:' header";
+  ASSERT_TRUE(solver_name == "axisym" || solver_name == "threed") << "bad '# solver:' header";
+  const SolverKind solver = solver_name == "axisym" ? SolverKind::axisym : SolverKind::threed;
+  try {
+    load_config(file, {}, solver);
+    FAIL() << "accepted";
+  } catch (const ConfigError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find(expect), std::string::npos) << message;
+    const std::string prefix = file.string() + (line.empty() ? "" : ":" + line) + ": ";
+    EXPECT_TRUE(message.starts_with(prefix)) << message << "\n  expected prefix: " << prefix;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, BadConfig, testing::ValuesIn(bad_files()),
+                         [](const testing::TestParamInfo<fs::path>& param) {
+                           return param.param.stem().string();
+                         });
+
+// ---- derived_groups (common/parameters.cpp) ----------------------------------------------------
+
+TEST(DerivedGroups, FollowThePaperDefinitions) {
+  RunParams p;
+  p.fluid.viscosity = 2.0;
+  p.fluid.viscosity_ratio = 5.0;
+  p.shape.equivalent_radius = 0.5;
+  p.flow.rate = 3.0;
+  p.membrane.elastic_modulus = 4.0;
+  p.bending.modulus = 0.1;
+  const DerivedGroups g = derived_groups(p);
+  EXPECT_DOUBLE_EQ(g.capillary_G, 2.0 * 3.0 * 0.5 / 4.0);
+  EXPECT_DOUBLE_EQ(g.kappa_hat, 0.1 / (0.25 * 4.0));
+  EXPECT_EQ(g.lambda, 5.0);
+  EXPECT_DOUBLE_EQ(g.bending_time, 2.0 * 0.125 / 0.1);
+}
+
+TEST(DerivedGroups, VanishingDenominatorGivesInfinity) {
+  const DerivedGroups g = derived_groups(RunParams{});  // E_s = kappa_B = 0
+  EXPECT_EQ(g.capillary_G, std::numeric_limits<double>::infinity());
+  EXPECT_EQ(g.kappa_hat, std::numeric_limits<double>::infinity());
+  EXPECT_EQ(g.bending_time, std::numeric_limits<double>::infinity());
+}
+
+}  // namespace
+}  // namespace bendcap

@@ -1,0 +1,209 @@
+// Tests of common/output: output directory, atomic writes, CSV, JSON.
+
+#include "common/output.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <limits>
+#include <numbers>
+#include <sstream>
+
+namespace bendcap {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// A fresh, empty directory for this test.
+fs::path scratch_dir() {
+  const auto* info = testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path dir = fs::temp_directory_path() /
+                       (std::string("bendcap_output_test_") + info->test_suite_name() + "_" + info->name());
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string read_all(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// Splits a CSV line at commas.
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream s(line);
+  for (std::string cell; std::getline(s, cell, ',');) cells.push_back(cell);
+  return cells;
+}
+
+TEST(AtomicWrite, WritesTheWholeFileAndLeavesNoTmp) {
+  const fs::path file = scratch_dir() / "summary.json";
+  write_file_atomic(file, "first");
+  write_file_atomic(file, "second, longer contents");
+  EXPECT_EQ(read_all(file), "second, longer contents");
+  EXPECT_FALSE(fs::exists(file.string() + ".tmp"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(file.parent_path()), fs::directory_iterator()), 1);
+}
+
+TEST(AtomicWrite, UnwritableTargetThrowsOutputError) {
+  const fs::path dir = scratch_dir();
+  EXPECT_THROW(write_file_atomic(dir / "missing_subdir" / "x.txt", "x"), OutputError);
+}
+
+TEST(CsvWriter, RowsReadBackExactly) {
+  const fs::path file = scratch_dir() / "timeseries.csv";
+  const std::vector<std::vector<double>> rows = {
+      {0.0, 0.1, 1.0 / 3.0},
+      {std::numbers::pi, -1e-300, 123456789.123456789},
+      {std::nextafter(1.0, 2.0), 5e-324, -0.0},
+  };
+  {
+    CsvWriter csv(file, {"t", "volume", "D"});
+    EXPECT_EQ(csv.columns(), (std::vector<std::string>{"t", "volume", "D"}));
+    for (const auto& r : rows) csv.row(r);
+  }
+  std::ifstream in(file);
+  std::string line;
+  ASSERT_TRUE(std::getline(in, line));
+  EXPECT_EQ(line, "t,volume,D");
+  for (const auto& r : rows) {
+    ASSERT_TRUE(std::getline(in, line));
+    const std::vector<std::string> cells = split(line);
+    ASSERT_EQ(cells.size(), r.size()) << line;
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      EXPECT_EQ(std::strtod(cells[i].c_str(), nullptr), r[i]) << cells[i];
+    }
+  }
+  EXPECT_FALSE(std::getline(in, line));
+}
+
+TEST(CsvWriter, EachRowIsOnDiskBeforeTheNextIsWritten) {
+  const fs::path file = scratch_dir() / "timeseries.csv";
+  CsvWriter csv(file, {"t", "D"});
+  const std::vector<double> row = {0.5, 0.25};
+  csv.row(row);
+  EXPECT_EQ(read_all(file), "t,D\n0.5,0.25\n");  // the writer is still open
+}
+
+TEST(CsvWriter, NonFiniteValuesAreWrittenAsNanAndInf) {
+  const fs::path file = scratch_dir() / "t.csv";
+  {
+    CsvWriter csv(file, {"a", "b", "c"});
+    const std::vector<double> row = {std::numeric_limits<double>::quiet_NaN(),
+                                     std::numeric_limits<double>::infinity(),
+                                     -std::numeric_limits<double>::infinity()};
+    csv.row(row);
+  }
+  EXPECT_EQ(read_all(file), "a,b,c\nnan,inf,-inf\n");
+}
+
+TEST(CsvWriter, WrongRowLengthThrows) {
+  CsvWriter csv(scratch_dir() / "t.csv", {"t", "D"});
+  const std::vector<double> short_row = {1.0};
+  const std::vector<double> long_row = {1.0, 2.0, 3.0};
+  EXPECT_THROW(csv.row(short_row), std::invalid_argument);
+  EXPECT_THROW(csv.row(long_row), std::invalid_argument);
+}
+
+TEST(CsvWriter, ColumnNameWithCommaThrows) {
+  EXPECT_THROW(CsvWriter(scratch_dir() / "t.csv", {"t", "a,b"}), std::invalid_argument);
+}
+
+TEST(WriteCsv, WritesHeaderAndRowsAtomically) {
+  const fs::path file = scratch_dir() / "trace.csv";
+  write_csv(file, {"x", "r"}, {{0.0, 1.0}, {0.5, 0.75}});
+  EXPECT_EQ(read_all(file), "x,r\n0,1\n0.5,0.75\n");
+  EXPECT_FALSE(fs::exists(file.string() + ".tmp"));
+  EXPECT_THROW(write_csv(file, {"x", "r"}, {{0.0}}), std::invalid_argument);
+}
+
+TEST(OutputDir, CreatesMissingParents) {
+  const fs::path dir = scratch_dir() / "a" / "b" / "run";
+  prepare_output_dir(dir, false);
+  EXPECT_TRUE(fs::is_directory(dir));
+  EXPECT_TRUE(fs::is_empty(dir));  // the write probe is gone
+}
+
+TEST(OutputDir, RefusesANonEmptyDirectoryWithoutOverwrite) {
+  const fs::path dir = scratch_dir();
+  std::ofstream(dir / "old.csv") << "t\n";
+  try {
+    prepare_output_dir(dir, false);
+    FAIL() << "accepted a non-empty directory";
+  } catch (const OutputError& e) {
+    EXPECT_EQ(std::string(e.what()), "output directory " + dir.string() + " is not empty (use --overwrite)");
+  }
+}
+
+TEST(OutputDir, AcceptsANonEmptyDirectoryWithOverwrite) {
+  const fs::path dir = scratch_dir();
+  std::ofstream(dir / "old.csv") << "t\n";
+  EXPECT_NO_THROW(prepare_output_dir(dir, true));
+  EXPECT_TRUE(fs::exists(dir / "old.csv"));  // nothing is deleted
+}
+
+TEST(OutputDir, UncreatableLocationIsAnErrorNamingIt) {
+  const fs::path file = scratch_dir() / "plain_file";
+  std::ofstream(file) << "x";
+  const fs::path dir = file / "run";
+  try {
+    prepare_output_dir(dir, false);
+    FAIL() << "created a directory under a file";
+  } catch (const OutputError& e) {
+    EXPECT_NE(std::string(e.what()).find(dir.string()), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(prepare_output_dir(file, true), OutputError);  // exists, not a directory
+}
+
+TEST(Json, EscapesStrings) {
+  JsonObject o;
+  o.set("s", "quote\" backslash\\ newline\n tab\t bell\x07 caf\xc3\xa9");
+  EXPECT_EQ(o.dump(0), R"({"s": "quote\" backslash\\ newline\n tab\t bell\u0007 café"})");
+}
+
+TEST(Json, NonFiniteNumbersAreNull) {
+  JsonObject o;
+  o.set("nan", std::numeric_limits<double>::quiet_NaN());
+  o.set("inf", -std::numeric_limits<double>::infinity());
+  o.set("list", std::vector<double>{1.5, std::numeric_limits<double>::quiet_NaN()});
+  EXPECT_EQ(o.dump(0), R"({"nan": null, "inf": null, "list": [1.5, null]})");
+}
+
+TEST(Json, NumbersKeepTheirKind) {
+  JsonObject o;
+  o.set("float", 1.0).set("int", 3).set("long", 10000000000LL).set("tiny", 0.1).set("flag", false);
+  EXPECT_EQ(o.dump(0), R"({"float": 1.0, "int": 3, "long": 10000000000, "tiny": 0.1, "flag": false})");
+}
+
+TEST(Json, KeepsInsertionOrderAndReplacesInPlace) {
+  JsonObject o;
+  o.set("b", 1).set("a", 2).set("b", "x");
+  EXPECT_EQ(o.dump(0), R"({"b": "x", "a": 2})");
+}
+
+TEST(Json, NestsObjectsAndReindentsRawText) {
+  JsonObject inner;
+  inner.set("steps", 10);
+  JsonObject o;
+  o.set("version", "bendcap 0.1.0").set("run", inner).set_raw("config", "{\n  \"dt\": 0.5\n}");
+  o.set("empty", JsonObject{});
+  EXPECT_EQ(o.dump(),
+            "{\n"
+            "  \"version\": \"bendcap 0.1.0\",\n"
+            "  \"run\": {\n"
+            "    \"steps\": 10\n"
+            "  },\n"
+            "  \"config\": {\n"
+            "    \"dt\": 0.5\n"
+            "  },\n"
+            "  \"empty\": {}\n"
+            "}");
+}
+
+}  // namespace
+}  // namespace bendcap

@@ -1,0 +1,105 @@
+#include "common/ring_kernels.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "common/stokes_green.hpp"
+
+namespace bendcap {
+namespace {
+
+using Eigen::Matrix2d;
+using Eigen::Vector2d;
+using Eigen::Vector3d;
+
+// The acceptance tolerance of the ring kernels against direct azimuthal quadrature; the
+// trapezoidal rule on the periodic integrand is spectrally accurate for separated points, so the
+// reference is exact to rounding and 1e-10 measures the elliptic-integral path.
+constexpr double kRingTol = 1e-10;
+
+// Direct azimuthal quadrature of the 3D kernels (trapezoid, n points), projected on the
+// meridional plane phi0 = 0: rows (x, y) = target components, columns = (x, radial) source.
+struct DirectRing {
+  Matrix2d M = Matrix2d::Zero();
+  Matrix2d D = Matrix2d::Zero();
+};
+DirectRing direct_ring(const Vector2d& x0, const Vector2d& x, const Vector2d& n, int points) {
+  DirectRing out;
+  const Vector3d target(x0(0), x0(1), 0.0);
+  const double h = 2.0 * std::numbers::pi / points;
+  for (int i = 0; i < points; ++i) {
+    const double phi = h * i;
+    const Vector3d e_r(0.0, std::cos(phi), std::sin(phi));
+    const Vector3d source(x(0), x(1) * e_r(1), x(1) * e_r(2));
+    const Vector3d normal(n(0), n(1) * e_r(1), n(1) * e_r(2));
+    const Vector3d d = source - target;
+    const Eigen::Matrix3d G = stokeslet(d);
+    const Eigen::Matrix3d K = stresslet_dot_normal(d, normal);
+    for (int a = 0; a < 2; ++a) {
+      out.M(a, 0) += h * x(1) * G(a, 0);
+      out.M(a, 1) += h * x(1) * G.row(a).dot(e_r);
+      out.D(a, 0) += h * x(1) * K(a, 0);
+      out.D(a, 1) += h * x(1) * K.row(a).dot(e_r);
+    }
+  }
+  return out;
+}
+
+struct Pair {
+  Vector2d x0, x, n;
+};
+
+class RingKernelAgainstQuadrature : public ::testing::TestWithParam<Pair> {};
+
+TEST_P(RingKernelAgainstQuadrature, EqualsDirectAzimuthalIntegral) {
+  const Pair& p = GetParam();
+  const DirectRing direct = direct_ring(p.x0, p.x, p.n.normalized(), 4000);
+  const Matrix2d M = ring_single_layer(p.x0, p.x);
+  const Matrix2d D = ring_double_layer(p.x0, p.x, p.n.normalized());
+  const double m_scale = direct.M.cwiseAbs().maxCoeff();
+  const double d_scale = direct.D.cwiseAbs().maxCoeff();
+  EXPECT_LT((M - direct.M).cwiseAbs().maxCoeff(), kRingTol * m_scale) << "M =\n" << M << "\ndirect =\n" << direct.M;
+  EXPECT_LT((D - direct.D).cwiseAbs().maxCoeff(), kRingTol * d_scale) << "D =\n" << D << "\ndirect =\n" << direct.D;
+}
+
+// Pairs span both branches of the moments (k^2 below and above the series threshold 0.2),
+// targets near and on the axis, and sources near the axis.
+INSTANTIATE_TEST_SUITE_P(
+    SeparatedPoints, RingKernelAgainstQuadrature,
+    ::testing::Values(Pair{{0.0, 1.0}, {0.5, 0.8}, {0.3, 1.0}},     // k^2 ~ 0.94
+                      Pair{{0.0, 1.0}, {2.0, 1.5}, {1.0, 0.2}},     // k^2 ~ 0.55
+                      Pair{{0.1, 0.3}, {1.2, 1.0}, {-0.5, 1.0}},    // k^2 ~ 0.4
+                      Pair{{0.0, 0.05}, {0.7, 0.9}, {0.6, 0.8}},    // k^2 ~ 0.25
+                      Pair{{-0.4, 1e-3}, {0.3, 0.7}, {0.2, 1.0}},   // target near the axis
+                      Pair{{0.9, 0.0}, {0.2, 0.6}, {1.0, 0.4}},     // target on the axis, k = 0
+                      Pair{{0.0, 1.2}, {0.8, 1e-3}, {1.0, 0.0}},    // source near the axis
+                      Pair{{0.0, 0.5}, {0.0, 2.5}, {0.0, 1.0}}));   // same axial station
+
+// Near the ring, M_xx and M_ss - kRingLogCoefficient * ln(r) tend to finite limits along any
+// fixed direction of approach; the off-diagonal terms stay bounded.
+TEST(RingSingleLayer, DiagonalHasTheStatedLogSingularity) {
+  const Vector2d x0(0.2, 0.9);
+  const Vector2d direction = Vector2d(0.6, 0.8);
+  auto remainder = [&](double r) {
+    const Matrix2d M = ring_single_layer(x0, x0 + r * direction);
+    Matrix2d R = M;
+    R(0, 0) -= kRingLogCoefficient * std::log(r);
+    R(1, 1) -= kRingLogCoefficient * std::log(r);
+    return R;
+  };
+  const Matrix2d r4 = remainder(1e-4), r6 = remainder(1e-6), r8 = remainder(1e-8);
+  // The remainder converges like r ln r: changes of O(1e-4) then O(1e-6) between the three radii.
+  EXPECT_LT((r6 - r8).cwiseAbs().maxCoeff(), 1e-4);
+  EXPECT_LT((r6 - r8).cwiseAbs().maxCoeff(), 0.05 * (r4 - r6).cwiseAbs().maxCoeff() + 1e-9);
+  // Without the subtraction the diagonal grows with slope kRingLogCoefficient in ln r.
+  const Matrix2d near = ring_single_layer(x0, x0 + 1e-8 * direction);
+  const Matrix2d far = ring_single_layer(x0, x0 + 1e-6 * direction);
+  const double slope_log = std::log(1e-8) - std::log(1e-6);
+  EXPECT_NEAR((near(0, 0) - far(0, 0)) / slope_log, kRingLogCoefficient, 1e-5);
+  EXPECT_NEAR((near(1, 1) - far(1, 1)) / slope_log, kRingLogCoefficient, 1e-5);
+}
+
+}  // namespace
+}  // namespace bendcap

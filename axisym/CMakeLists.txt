@@ -17,3 +17,8 @@ if(BENDCAP_BUILD_TESTS)
   target_compile_definitions(bendcap_axisym_tests PRIVATE BENDCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(bendcap_axisym_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endif()
+
+if(BENDCAP_BUILD_BENCHMARKS)
+  add_executable(bendcap-bench-axisym bench/axisym_bench.cpp)
+  target_link_libraries(bendcap-bench-axisym PRIVATE bendcap::axisym bendcap::warnings)
+endif()

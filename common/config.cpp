@@ -47,7 +47,7 @@ constexpr Spelling<FlowKind> flow_kinds[] = {
     BENDCAP_SPELL(FlowKind, uniaxial_extension), BENDCAP_SPELL(FlowKind, planar_extension)};
 constexpr Spelling<IntegratorKind> integrators[] = {
     BENDCAP_SPELL(IntegratorKind, euler), BENDCAP_SPELL(IntegratorKind, rk2),
-    BENDCAP_SPELL(IntegratorKind, rk4)};
+    BENDCAP_SPELL(IntegratorKind, rk4), BENDCAP_SPELL(IntegratorKind, rkc)};
 constexpr Spelling<SolverKind> solvers[] = {BENDCAP_SPELL(SolverKind, axisym),
                                             BENDCAP_SPELL(SolverKind, threed)};
 #undef BENDCAP_SPELL

@@ -62,7 +62,7 @@ struct DiscretizationParams {
   double filter = 36.0;       ///< axisym: exponential filter strength alpha (0 disables)
 };
 
-enum class IntegratorKind { euler, rk2, rk4 };
+enum class IntegratorKind { euler, rk2, rk4, rkc };
 
 struct TimeParams {
   IntegratorKind integrator = IntegratorKind::euler;

@@ -1,8 +1,5 @@
 #include "common/ring_kernels.hpp"
 
-#include <gsl/gsl_mode.h>
-#include <gsl/gsl_sf_ellint.h>
-
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -10,10 +7,11 @@
 namespace bendcap {
 namespace {
 
-// Below this k^2 the moments come from their power series in k^2; above it from K and E.
-// The elliptic form divides by k^(2j) (j <= 3), the series needs ~30 terms at the threshold:
-// both are then accurate to ~1e-13 relative.
-constexpr double kSeriesThreshold = 0.2;
+// Below this k^2 the moments come from their power series in k^2 (kSeriesTerms terms reach
+// 0.1^22 ~ 1e-22 relative); above it from K and E, whose combination divides by k^(2j), j <= 3,
+// amplifying rounding by at most 1e3. Both paths are accurate to ~1e-13 relative.
+constexpr double kSeriesThreshold = 0.1;
+constexpr int kSeriesTerms = 22;
 
 // T[m][j] = int_0^{pi/2} cos^{2j}(t) (1 - k^2 sin^2 t)^{-m/2} dt for m = 1, 3, 5 (index mi = 0, 1, 2)
 // and j < kMomentCount[mi], the powers the kernels need.
@@ -21,44 +19,75 @@ using HalfAngleMoments = std::array<std::array<double, 4>, 3>;
 constexpr int kMomentCount[3] = {2, 3, 4};
 
 // Power series: (1 - k^2 s)^{-m/2} = sum_n c_n k^{2n} s^n with c_n = (m/2)_n / n!, and
-// int_0^{pi/2} sin^{2n} cos^{2j} = (pi/2) (2n-1)!! (2j-1)!! / (2n+2j)!!.
-HalfAngleMoments half_angle_moments_series(double k2) {
-  HalfAngleMoments T{};
-  for (int mi = 0; mi < 3; ++mi) {
-    const double half_m = 0.5 * (2 * mi + 1);
-    double beta_0j = 0.5 * std::numbers::pi;  // int cos^{2j}, j = 0
-    for (int j = 0; j < kMomentCount[mi]; ++j) {
-      if (j > 0) beta_0j *= (2.0 * j - 1.0) / (2.0 * j);
-      double beta = beta_0j;  // int sin^{2n} cos^{2j} at n = 0
-      double c_k2n = 1.0;     // c_n k^{2n}
-      double sum = beta;
-      for (int n = 0; n < 200; ++n) {
-        c_k2n *= (half_m + n) / (n + 1.0) * k2;
-        beta *= (2.0 * n + 1.0) / (2.0 * n + 2.0 * j + 2.0);
-        const double term = c_k2n * beta;
-        sum += term;
-        if (term < 1e-17 * sum) break;
+// int_0^{pi/2} sin^{2n} cos^{2j} = (pi/2) (2n-1)!! (2j-1)!! / (2n+2j)!!. The coefficients of
+// T[m][j] as a polynomial in k^2 are tabulated once.
+struct SeriesTable {
+  double coefficient[3][4][kSeriesTerms];
+  SeriesTable() {
+    for (int mi = 0; mi < 3; ++mi) {
+      const double half_m = 0.5 * (2 * mi + 1);
+      double beta_0j = 0.5 * std::numbers::pi;  // int cos^{2j}
+      for (int j = 0; j < 4; ++j) {
+        if (j > 0) beta_0j *= (2.0 * j - 1.0) / (2.0 * j);
+        double beta = beta_0j, c = 1.0;
+        for (int n = 0; n < kSeriesTerms; ++n) {
+          coefficient[mi][j][n] = c * beta;
+          c *= (half_m + n) / (n + 1.0);
+          beta *= (2.0 * n + 1.0) / (2.0 * n + 2.0 * j + 2.0);
+        }
       }
+    }
+  }
+};
+
+HalfAngleMoments half_angle_moments_series(double k2, int orders) {
+  static const SeriesTable table;
+  HalfAngleMoments T{};
+  for (int mi = 0; mi < orders; ++mi) {
+    for (int j = 0; j < kMomentCount[mi]; ++j) {
+      const double* a = table.coefficient[mi][j];
+      double sum = a[kSeriesTerms - 1];
+      for (int n = kSeriesTerms - 2; n >= 0; --n) sum = sum * k2 + a[n];  // Horner
       T[mi][j] = sum;
     }
   }
   return T;
 }
 
+}  // namespace
+
+CompleteEllipticIntegrals complete_elliptic_integrals(double k2, double kp2) {
+  // Arithmetic-geometric mean: a_0 = 1, b_0 = k', c_0 = k; K = pi / (2 a_inf),
+  // E = K (1 - sum_n 2^(n-1) c_n^2). Quadratic convergence: <= 7 iterations for k' >= 1e-12.
+  double a = 1.0, b = std::sqrt(kp2);
+  double sum = 0.5 * k2, power = 0.5;
+  for (int it = 0; it < 12 && std::abs(a - b) > 1e-16 * a; ++it) {
+    const double c = 0.5 * (a - b);
+    const double next_b = std::sqrt(a * b);
+    a = 0.5 * (a + b);
+    b = next_b;
+    power *= 2.0;
+    sum += power * c * c;
+  }
+  const double K = 0.5 * std::numbers::pi / a;
+  return {K, K * (1.0 - sum)};
+}
+
+namespace {
+
 // Elliptic form: with w = 1 - k^2 sin^2 t, cos^2 t = (w - k'^2) / k^2, so T[m][j] is a sum of
 // L_p = int_0^{pi/2} w^p dt for p = -5/2 .. 1/2:
 //   L_{1/2} = E, L_{-1/2} = K, L_{-3/2} = E / k'^2, L_{-5/2} = [2 (2 - k^2) E - k'^2 K] / (3 k'^4).
-// K and E come from Carlson's forms, K = R_F(0, k'^2, 1), E = K - (k^2/3) R_D(0, k'^2, 1), which
-// take k'^2 directly: near the ring (k -> 1) the complementary modulus is known to full relative
-// precision from the separation, whereas 1 - k^2 would lose it to cancellation.
-HalfAngleMoments half_angle_moments_elliptic(double k2, double kp2) {
-  const double K = gsl_sf_ellint_RF(0.0, kp2, 1.0, GSL_PREC_DOUBLE);
-  const double E = K - k2 / 3.0 * gsl_sf_ellint_RD(0.0, kp2, 1.0, GSL_PREC_DOUBLE);
+// k'^2 is passed in, computed from the separation: near the ring (k -> 1) it keeps full relative
+// precision, which 1 - k^2 would lose to cancellation.
+HalfAngleMoments half_angle_moments_elliptic(double k2, double kp2, int orders) {
+  const CompleteEllipticIntegrals ke = complete_elliptic_integrals(k2, kp2);
+  const double K = ke.K, E = ke.E;
   // L[idx] = L_{idx - 5/2}.
   const std::array<double, 4> L = {(2.0 * (2.0 - k2) * E - kp2 * K) / (3.0 * kp2 * kp2), E / kp2, K, E};
   static constexpr double binom[4][4] = {{1, 0, 0, 0}, {1, 1, 0, 0}, {1, 2, 1, 0}, {1, 3, 3, 1}};
   HalfAngleMoments T{};
-  for (int mi = 0; mi < 3; ++mi) {
+  for (int mi = 0; mi < orders; ++mi) {
     const int offset = 2 - mi;  // L index of p = -m/2
     double inv_k2j = 1.0;
     for (int j = 0; j < kMomentCount[mi]; ++j) {
@@ -84,12 +113,13 @@ Cubic product(double a0, double a1, double b0, double b1, double c0, double c1) 
 
 }  // namespace
 
-RingMoments ring_moments(double xhat, double sigma, double sigma0) {
+RingMoments ring_moments(double xhat, double sigma, double sigma0, RingMomentSet set) {
+  const int orders = set == RingMomentSet::single_layer ? 2 : 3;
   const double rho2 = xhat * xhat + (sigma + sigma0) * (sigma + sigma0);
   const double k2 = 4.0 * sigma * sigma0 / rho2;
   const double kp2 = (xhat * xhat + (sigma - sigma0) * (sigma - sigma0)) / rho2;  // 1 - k^2, exactly
   const HalfAngleMoments T =
-      k2 < kSeriesThreshold ? half_angle_moments_series(k2) : half_angle_moments_elliptic(k2, kp2);
+      k2 < kSeriesThreshold ? half_angle_moments_series(k2, orders) : half_angle_moments_elliptic(k2, kp2, orders);
   // J[m][j] = 4 * 2^j * T[m][j] / rho^m  (phi = pi - 2t maps [0, 2 pi] onto four copies of [0, pi/2]).
   const double inv_rho = 1.0 / std::sqrt(rho2);
   const double inv_rho3 = inv_rho / rho2;
@@ -97,7 +127,8 @@ RingMoments ring_moments(double xhat, double sigma, double sigma0) {
   RingMoments J{};
   for (int j = 0; j < 2; ++j) J.J1[j] = 4.0 * std::ldexp(T[0][j], j) * inv_rho;
   for (int j = 0; j < 3; ++j) J.J3[j] = 4.0 * std::ldexp(T[1][j], j) * inv_rho3;
-  for (int j = 0; j < 4; ++j) J.J5[j] = 4.0 * std::ldexp(T[2][j], j) * inv_rho5;
+  if (orders == 3)
+    for (int j = 0; j < 4; ++j) J.J5[j] = 4.0 * std::ldexp(T[2][j], j) * inv_rho5;
   return J;
 }
 
@@ -142,17 +173,17 @@ Eigen::Matrix2d double_layer_from(const RingMoments& J, double xhat, double sigm
 
 Eigen::Matrix2d ring_single_layer(const Eigen::Vector2d& x0, const Eigen::Vector2d& x) {
   const double xhat = x(0) - x0(0);
-  return single_layer_from(ring_moments(xhat, x(1), x0(1)), xhat, x(1), x0(1));
+  return single_layer_from(ring_moments(xhat, x(1), x0(1), RingMomentSet::single_layer), xhat, x(1), x0(1));
 }
 
 Eigen::Matrix2d ring_double_layer(const Eigen::Vector2d& x0, const Eigen::Vector2d& x, const Eigen::Vector2d& n) {
   const double xhat = x(0) - x0(0);
-  return double_layer_from(ring_moments(xhat, x(1), x0(1)), xhat, x(1), x0(1), n);
+  return double_layer_from(ring_moments(xhat, x(1), x0(1), RingMomentSet::all), xhat, x(1), x0(1), n);
 }
 
 RingKernelPair ring_kernel_pair(const Eigen::Vector2d& x0, const Eigen::Vector2d& x, const Eigen::Vector2d& n) {
   const double xhat = x(0) - x0(0);
-  const RingMoments J = ring_moments(xhat, x(1), x0(1));
+  const RingMoments J = ring_moments(xhat, x(1), x0(1), RingMomentSet::all);
   return {single_layer_from(J, xhat, x(1), x0(1)), double_layer_from(J, xhat, x(1), x0(1), n)};
 }
 

@@ -18,9 +18,11 @@
 //
 // The azimuthal integrals reduce to complete elliptic integrals K(k), E(k), with
 //   k^2 = 4 sigma sigma0 / (xhat^2 + (sigma + sigma0)^2),  xhat = x - x0.
-// K and E are evaluated through Carlson's R_F, R_D (GSL) from k'^2 = 1 - k^2 computed directly,
-// so that they keep full precision as k -> 1. (GSL's gsl_sf_ellint_Kcomp(k) takes the modulus k,
-// not m = k^2, and loses k' to cancellation near the ring: it is not used here.)
+// K and E are evaluated by the arithmetic-geometric mean from k'^2 = 1 - k^2 computed directly from
+// the separation, so that they keep full precision as k -> 1; the tests check them against GSL's
+// Carlson forms. (GSL's gsl_sf_ellint_Kcomp(k) takes the modulus k, not m = k^2, and loses k' to
+// cancellation near the ring; its Carlson forms R_F, R_D take k'^2 but cost ~10x the AGM in the
+// innermost loop of the solver.)
 
 #include <Eigen/Core>
 
@@ -28,6 +30,14 @@ namespace bendcap {
 
 /// Coefficient of ln|x - x0| in the diagonal of the ring single layer M (see above).
 inline constexpr double kRingLogCoefficient = -2.0;
+
+/// Complete elliptic integrals of the first and second kind, K(k) and E(k), for the parameter
+/// k^2 and its complement k'^2 = 1 - k^2 (both given, so that k'^2 keeps its relative precision).
+struct CompleteEllipticIntegrals {
+  double K;
+  double E;
+};
+CompleteEllipticIntegrals complete_elliptic_integrals(double k2, double kp2);
 
 /// Azimuthal moments J[m][j] = int_0^{2 pi} (1 - cos phi)^j / r^m dphi for m = 1, 3, 5 and
 /// j = 0..3, r^2 = xhat^2 + sigma^2 + sigma0^2 - 2 sigma sigma0 cos phi. Powers of (1 - cos phi)
@@ -38,8 +48,12 @@ struct RingMoments {
   double J5[4];  ///< m = 5, j = 0..3
 };
 
-/// Moments for the separation xhat = x - x0 and the two distances from the axis.
-RingMoments ring_moments(double xhat, double sigma, double sigma0);
+/// Which moments to compute: the single layer needs m = 1, 3; the double layer also m = 5.
+enum class RingMomentSet { single_layer, all };
+
+/// Moments for the separation xhat = x - x0 and the two distances from the axis (J5 is left
+/// zero for RingMomentSet::single_layer).
+RingMoments ring_moments(double xhat, double sigma, double sigma0, RingMomentSet set);
 
 /// Ring single-layer kernel M [2 x 2], rows = target component (x, sigma), columns = source.
 Eigen::Matrix2d ring_single_layer(const Eigen::Vector2d& x0, const Eigen::Vector2d& x);

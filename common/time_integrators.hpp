@@ -1,45 +1,154 @@
 #pragma once
 // Explicit one-step time integrators for dy/dt = f(t, y) on an Eigen vector state:
-// explicit Euler (the paper's, section 5), Heun's second-order method, classical RK4.
+//  * euler: explicit Euler, the paper's (section 5);
+//  * rk2:   Heun's second-order method;
+//  * rk4:   the classical fourth-order Runge-Kutta method;
+//  * rkc:   the second-order Runge-Kutta-Chebyshev method (Sommeijer, Shampine & Verwer 1998,
+//           J. Comput. Appl. Math. 88, 315), a stabilised explicit method for stiff problems
+//           whose Jacobian has a real negative spectrum (bending: rate ~ kappa_B k^3 / mu). Its
+//           s stages are stable for dt rho <= 0.65 s^2, rho the spectral radius, so the cost per
+//           unit time grows like sqrt(rho) instead of rho. rho is estimated by a nonlinear power
+//           method on finite differences of f, refreshed every kRadiusRefresh steps.
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
 
 #include "common/parameters.hpp"
 
 namespace bendcap {
 
-/// Number of velocity (right-hand side) evaluations per step.
-constexpr int evaluations_per_step(IntegratorKind kind) {
-  switch (kind) {
-    case IntegratorKind::euler: return 1;
-    case IntegratorKind::rk2: return 2;
-    case IntegratorKind::rk4: return 4;
-  }
-  return 0;
-}
+class TimeStepper {
+ public:
+  explicit TimeStepper(IntegratorKind kind) : kind_(kind) {}
 
-/// Advances y from t to t + dt in place. rhs(t, y) returns dy/dt as an Eigen::VectorXd.
+  /// Advances y from t to t + dt in place; rhs(t, y) returns dy/dt as an Eigen::VectorXd.
+  template <class Rhs>
+  void advance(Eigen::VectorXd& y, double t, double dt, Rhs&& rhs);
+
+  long evaluations() const { return evaluations_; }  ///< rhs calls so far (power iterations included)
+  int last_stages() const { return stages_; }        ///< stages of the last step
+  double spectral_radius() const { return rho_; }    ///< rkc: the current estimate of rho
+
+ private:
+  template <class Rhs>
+  Eigen::VectorXd eval(Rhs& rhs, double t, const Eigen::VectorXd& y) {
+    ++evaluations_;
+    return rhs(t, y);
+  }
+  template <class Rhs>
+  void estimate_spectral_radius(const Eigen::VectorXd& y, const Eigen::VectorXd& f_y, double t, Rhs& rhs);
+  template <class Rhs>
+  void advance_rkc(Eigen::VectorXd& y, double t, double dt, Rhs& rhs);
+
+  static constexpr int kRadiusRefresh = 25;  // steps between spectral-radius estimates
+  IntegratorKind kind_;
+  long evaluations_ = 0;
+  int stages_ = 1;
+  double rho_ = 0.0;
+  long steps_since_estimate_ = kRadiusRefresh;
+  Eigen::VectorXd direction_;  // power-method vector, kept between estimates
+};
+
 template <class Rhs>
-void advance(IntegratorKind kind, Eigen::VectorXd& y, double t, double dt, Rhs&& rhs) {
-  switch (kind) {
+void TimeStepper::advance(Eigen::VectorXd& y, double t, double dt, Rhs&& rhs) {
+  switch (kind_) {
     case IntegratorKind::euler:
-      y += dt * rhs(t, y);
+      stages_ = 1;
+      y += dt * eval(rhs, t, y);
       return;
     case IntegratorKind::rk2: {
-      const Eigen::VectorXd k1 = rhs(t, y);
-      const Eigen::VectorXd k2 = rhs(t + dt, Eigen::VectorXd(y + dt * k1));
+      stages_ = 2;
+      const Eigen::VectorXd k1 = eval(rhs, t, y);
+      const Eigen::VectorXd k2 = eval(rhs, t + dt, Eigen::VectorXd(y + dt * k1));
       y += 0.5 * dt * (k1 + k2);
       return;
     }
     case IntegratorKind::rk4: {
-      const Eigen::VectorXd k1 = rhs(t, y);
-      const Eigen::VectorXd k2 = rhs(t + 0.5 * dt, Eigen::VectorXd(y + 0.5 * dt * k1));
-      const Eigen::VectorXd k3 = rhs(t + 0.5 * dt, Eigen::VectorXd(y + 0.5 * dt * k2));
-      const Eigen::VectorXd k4 = rhs(t + dt, Eigen::VectorXd(y + dt * k3));
+      stages_ = 4;
+      const Eigen::VectorXd k1 = eval(rhs, t, y);
+      const Eigen::VectorXd k2 = eval(rhs, t + 0.5 * dt, Eigen::VectorXd(y + 0.5 * dt * k1));
+      const Eigen::VectorXd k3 = eval(rhs, t + 0.5 * dt, Eigen::VectorXd(y + 0.5 * dt * k2));
+      const Eigen::VectorXd k4 = eval(rhs, t + dt, Eigen::VectorXd(y + dt * k3));
       y += dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
       return;
     }
+    case IntegratorKind::rkc:
+      advance_rkc(y, t, dt, rhs);
+      return;
   }
+}
+
+template <class Rhs>
+void TimeStepper::estimate_spectral_radius(const Eigen::VectorXd& y, const Eigen::VectorXd& f_y, double t, Rhs& rhs) {
+  // Nonlinear power method: J v ~ (f(y + delta v) - f(y)) / delta, |v| = delta = sqrt(eps) |y|.
+  const double delta = 1e-7 * std::max(1.0, y.norm());
+  if (direction_.size() != y.size()) {
+    direction_ = Eigen::VectorXd::LinSpaced(y.size(), 1.0, 2.0).array().sin();  // deterministic start
+    direction_.normalize();
+  }
+  // The first estimate iterates from scratch, later ones are warm-started from the last vector.
+  // The Rayleigh-quotient-like norm approaches rho from below, so iterate until it settles to
+  // 0.1 % and keep the largest value seen.
+  const bool first = rho_ == 0.0;
+  const int min_iterations = first ? 10 : 3, max_iterations = first ? 60 : 12;
+  double estimate = 0.0, previous = 0.0;
+  for (int it = 0; it < max_iterations; ++it) {
+    const Eigen::VectorXd Jv = (eval(rhs, t, Eigen::VectorXd(y + delta * direction_)) - f_y) / delta;
+    const double norm = Jv.norm();
+    if (!(norm > 0.0)) break;
+    estimate = std::max(estimate, norm);
+    direction_ = Jv / norm;
+    if (it + 1 >= min_iterations && std::abs(norm - previous) < 1e-3 * norm) break;
+    previous = norm;
+  }
+  rho_ = 1.2 * estimate;  // safety factor (SSV98)
+  steps_since_estimate_ = 0;
+}
+
+template <class Rhs>
+void TimeStepper::advance_rkc(Eigen::VectorXd& y, double t, double dt, Rhs& rhs) {
+  const Eigen::VectorXd f0 = eval(rhs, t, y);
+  if (steps_since_estimate_++ >= kRadiusRefresh) estimate_spectral_radius(y, f0, t, rhs);
+  // Stages: dt rho <= beta(s) ~ 0.653 s^2 for the damping eps = 2/13 (SSV98, eq. 2.8).
+  const int s = std::max(2, 1 + static_cast<int>(std::ceil(std::sqrt(1.0 + 1.54 * dt * rho_))));
+  stages_ = s;
+  const double eps = 2.0 / 13.0;
+  const double w0 = 1.0 + eps / (s * s);
+  // Chebyshev polynomials T_j(w0) and their first two derivatives, j = 0..s.
+  Eigen::VectorXd T(s + 1), dT(s + 1), ddT(s + 1);
+  T(0) = 1.0, T(1) = w0, dT(0) = 0.0, dT(1) = 1.0, ddT(0) = 0.0, ddT(1) = 0.0;
+  for (int j = 2; j <= s; ++j) {
+    T(j) = 2.0 * w0 * T(j - 1) - T(j - 2);
+    dT(j) = 2.0 * T(j - 1) + 2.0 * w0 * dT(j - 1) - dT(j - 2);
+    ddT(j) = 4.0 * dT(j - 1) + 2.0 * w0 * ddT(j - 1) - ddT(j - 2);
+  }
+  const double w1 = dT(s) / ddT(s);
+  // b_j = T_j'' / T_j'^2 (j >= 2), b_0 = b_1 = b_2; a_j = 1 - b_j T_j.
+  Eigen::VectorXd b(s + 1);
+  for (int j = 2; j <= s; ++j) b(j) = ddT(j) / (dT(j) * dT(j));
+  b(0) = b(1) = b(2);
+  auto a = [&](int j) { return 1.0 - b(j) * T(j); };
+  // Y_1 = Y_0 + mu~_1 dt f(Y_0); Y_j = (1 - mu_j - nu_j) Y_0 + mu_j Y_{j-1} + nu_j Y_{j-2}
+  //                                + mu~_j dt f(Y_{j-1}) + gamma~_j dt f(Y_0).
+  // Stage j sits at t + c_j dt with c_j = T_j'(w0) T_s''(w0) / (T_j''(w0) T_s'(w0)) ~ (j^2 - 1)/(s^2 - 1).
+  Eigen::VectorXd y_prev2 = y;
+  Eigen::VectorXd y_prev = y + (b(1) * w1 * dt) * f0;
+  double c_prev2 = 0.0, c_prev = b(1) * w1;
+  for (int j = 2; j <= s; ++j) {
+    const double mu = 2.0 * b(j) * w0 / b(j - 1);
+    const double nu = -b(j) / b(j - 2);
+    const double mu_t = 2.0 * b(j) * w1 / b(j - 1);
+    const double gamma_t = -a(j - 1) * mu_t;
+    const Eigen::VectorXd f = eval(rhs, t + c_prev * dt, y_prev);
+    Eigen::VectorXd y_j = (1.0 - mu - nu) * y + mu * y_prev + nu * y_prev2 + (mu_t * dt) * f + (gamma_t * dt) * f0;
+    const double c_j = mu * c_prev + nu * c_prev2 + mu_t + gamma_t;
+    y_prev2 = std::move(y_prev);
+    y_prev = std::move(y_j);
+    c_prev2 = c_prev;
+    c_prev = c_j;
+  }
+  y = std::move(y_prev);
 }
 
 }  // namespace bendcap

@@ -79,11 +79,11 @@ TimeLoopReport run_time_loop(const Model& model, const TimeParams& time, const O
     if (is_snapshot_step(step)) model.write_snapshot(snapshot_dir, t, state);
   };
   record(0);
+  TimeStepper stepper(time.integrator);
   auto last_progress = start;
   for (long step = 1; step <= steps; ++step) {
     const double t = (step - 1) * report.dt;
-    advance(time.integrator, state, t, report.dt, [&](double, const Eigen::VectorXd& y) { return model.velocity(y); });
-    report.evaluations += evaluations_per_step(time.integrator);
+    stepper.advance(state, t, report.dt, [&](double, const Eigen::VectorXd& y) { return model.velocity(y); });
     if (!state.allFinite())
       throw NumericalTrouble("non-finite marker positions after step " + std::to_string(step) + " (t = " +
                              std::to_string(step * report.dt) + "); the last good state is in " +
@@ -97,6 +97,7 @@ TimeLoopReport run_time_loop(const Model& model, const TimeParams& time, const O
     }
   }
   if (progress) std::fprintf(stderr, "\r%80s\r", "");
+  report.evaluations = stepper.evaluations();
   report.final = model.diagnostics(state);
   report.final_state = std::move(state);
   report.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();

@@ -5,6 +5,9 @@
 #include <cmath>
 #include <numbers>
 
+#include <gsl/gsl_mode.h>
+#include <gsl/gsl_sf_ellint.h>
+
 #include "common/stokes_green.hpp"
 
 namespace bendcap {
@@ -99,6 +102,29 @@ TEST(RingSingleLayer, DiagonalHasTheStatedLogSingularity) {
   const double slope_log = std::log(1e-8) - std::log(1e-6);
   EXPECT_NEAR((near(0, 0) - far(0, 0)) / slope_log, kRingLogCoefficient, 1e-5);
   EXPECT_NEAR((near(1, 1) - far(1, 1)) / slope_log, kRingLogCoefficient, 1e-5);
+}
+
+}  // namespace
+}  // namespace bendcap
+
+namespace bendcap {
+namespace {
+
+// The AGM evaluation of K and E against GSL's Carlson forms, over the whole range of k used by
+// the kernels, including k' -> 0 next to the ring. 1e-14 relative: both are exact to a few ulps.
+TEST(CompleteEllipticIntegrals, AgreeWithGslCarlsonForms) {
+  for (double kp2 : {1e-14, 1e-10, 1e-6, 1e-3, 0.05, 0.3, 0.5, 0.8, 0.9, 0.99}) {
+    const double k2 = 1.0 - kp2;
+    const CompleteEllipticIntegrals ke = complete_elliptic_integrals(k2, kp2);
+    const double K = gsl_sf_ellint_RF(0.0, kp2, 1.0, GSL_PREC_DOUBLE);
+    const double E = K - k2 / 3.0 * gsl_sf_ellint_RD(0.0, kp2, 1.0, GSL_PREC_DOUBLE);
+    EXPECT_NEAR(ke.K / K, 1.0, 1e-14) << "k'^2 = " << kp2;
+    EXPECT_NEAR(ke.E / E, 1.0, 1e-14) << "k'^2 = " << kp2;
+  }
+  // GSL's own complete integrals take the modulus k (not m = k^2).
+  const CompleteEllipticIntegrals half = complete_elliptic_integrals(0.25, 0.75);
+  EXPECT_NEAR(half.K, gsl_sf_ellint_Kcomp(0.5, GSL_PREC_DOUBLE), 1e-14);
+  EXPECT_NEAR(half.E, gsl_sf_ellint_Ecomp(0.5, GSL_PREC_DOUBLE), 1e-14);
 }
 
 }  // namespace

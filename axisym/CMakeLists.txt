@@ -16,8 +16,8 @@ if(BENDCAP_BUILD_TESTS)
   target_link_libraries(bendcap_axisym_tests PRIVATE bendcap::axisym bendcap::warnings GTest::gtest_main)
   target_compile_definitions(bendcap_axisym_tests PRIVATE BENDCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # Test suites whose name ends in "Slow" carry the ctest label "slow" (excluded by scripts/test.sh).
-  gtest_discover_tests(bendcap_axisym_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-*Slow.*" PROPERTIES LABELS unit)
-  gtest_discover_tests(bendcap_axisym_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "*Slow.*" TEST_SUFFIX "" PROPERTIES LABELS slow)
+  gtest_discover_tests(bendcap_axisym_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-*Slow.*" PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1)
+  gtest_discover_tests(bendcap_axisym_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "*Slow.*" PROPERTIES LABELS slow ENVIRONMENT OMP_NUM_THREADS=1)
 endif()
 
 if(BENDCAP_BUILD_BENCHMARKS)

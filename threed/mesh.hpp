@@ -1,0 +1,50 @@
+#pragma once
+// The 3D surface mesh: six-node curved triangles from a regular octahedron subdivided `level`
+// times (section 5 of [Pozrikidis2001]; level 3: 512 elements, 1026 nodes), mapped onto a
+// reference shape of common/reference_shapes.hpp, optionally rotated.
+//
+// Element node order (local index): vertices 0, 1, 2, then mid-edge nodes 3 (edge 0-1),
+// 4 (edge 1-2), 5 (edge 2-0). Local coordinates (xi, eta) in the unit triangle: vertex 0 at
+// (0, 0), vertex 1 at (1, 0), vertex 2 at (0, 1); elements are oriented so that
+// dx/dxi x dx/deta points out of the capsule. Positions vary quadratically over an element
+// (the standard six-node shape functions).
+
+#include <Eigen/Core>
+#include <array>
+#include <vector>
+
+#include "common/parameters.hpp"
+
+namespace bendcap::threed {
+
+struct TriangleMesh {
+  Eigen::Matrix3Xd nodes;                    ///< [3 x n_nodes] node positions
+  std::vector<std::array<int, 6>> elements;  ///< six node indices per element (order above)
+  /// For each node: the (element, local index 0..5) pairs that hold it.
+  std::vector<std::vector<std::pair<int, int>>> node_elements;
+
+  int node_count() const { return static_cast<int>(nodes.cols()); }
+  int element_count() const { return static_cast<int>(elements.size()); }
+};
+
+/// The subdivided octahedron on the unit sphere (every node projected radially onto it):
+/// 8 * 4^level elements, 16 * 4^level + 2 nodes. level in 0..5.
+TriangleMesh unit_sphere_mesh(int level);
+
+/// The mesh of the [shape] section: each node p of unit_sphere_mesh mapped to
+/// ReferenceShape::surface(theta, phi) with theta = acos(-p_x), phi = atan2(p_z, p_y), then rotated
+/// by shape.rotation (degrees about x, then y, then z). Connectivity is unchanged.
+TriangleMesh capsule_mesh(const ShapeParams& shape, int level);
+
+/// Quadratic shape functions of the six-node triangle at (xi, eta) and their derivatives:
+/// rows 0, 1, 2 = value, d/dxi, d/deta; columns = local nodes 0..5.
+Eigen::Matrix<double, 3, 6> shape_functions(double xi, double eta);
+
+/// Local coordinates (xi, eta) of the six local nodes.
+constexpr std::array<std::array<double, 2>, 6> kLocalNodeCoordinates = {
+    {{0.0, 0.0}, {1.0, 0.0}, {0.0, 1.0}, {0.5, 0.0}, {0.5, 0.5}, {0.0, 0.5}}};
+
+/// The [3 x 6] node positions of element e.
+Eigen::Matrix<double, 3, 6> element_nodes(const TriangleMesh& mesh, int e);
+
+}  // namespace bendcap::threed

@@ -24,3 +24,9 @@ if(BENDCAP_BUILD_BENCHMARKS)
   add_executable(bendcap-bench-axisym bench/axisym_bench.cpp)
   target_link_libraries(bendcap-bench-axisym PRIVATE bendcap::axisym bendcap::warnings)
 endif()
+
+if(BENDCAP_BUILD_TESTS)
+  add_test(NAME AxisymCli.SmokeRun COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_smoke_test.sh
+           $<TARGET_FILE:bendcap-axisym> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(AxisymCli.SmokeRun PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1)
+endif()

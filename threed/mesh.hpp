@@ -47,4 +47,8 @@ constexpr std::array<std::array<double, 2>, 6> kLocalNodeCoordinates = {
 /// The [3 x 6] node positions of element e.
 Eigen::Matrix<double, 3, 6> element_nodes(const TriangleMesh& mesh, int e);
 
+/// The [3 x 6] positions of the nodes of element e in the state `nodes` [3 x n_nodes] (same
+/// connectivity, other positions: a deformed capsule).
+Eigen::Matrix<double, 3, 6> element_nodes(const TriangleMesh& mesh, const Eigen::Matrix3Xd& nodes, int e);
+
 }  // namespace bendcap::threed

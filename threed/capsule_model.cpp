@@ -1,0 +1,102 @@
+#include "threed/capsule_model.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "common/imposed_flow.hpp"
+#include "threed/plane_trace.hpp"
+#include "threed/surface_geometry.hpp"
+#include "threed/vtk_output.hpp"
+
+namespace bendcap::threed {
+
+CapsuleModel::CapsuleModel(const RunParams& params)
+    : params_(params),
+      mesh_(capsule_mesh(params.shape, params.discretization.level)),
+      integral_(mesh_),
+      membrane_(MembraneLaw::from_params(params.membrane)),
+      bending_(BendingLaw::from_params(params.bending)),
+      reference_(membrane_reference(mesh_, mesh_.nodes,
+                                    uniform_reference_curvature(params.bending.reference, params.shape.equivalent_radius))) {}
+
+Eigen::VectorXd CapsuleModel::initial_state() const {
+  return Eigen::Map<const Eigen::VectorXd>(mesh_.nodes.data(), mesh_.nodes.size());
+}
+
+CapsuleEvaluation CapsuleModel::evaluate(const Eigen::VectorXd& state) const {
+  const Eigen::Matrix3Xd nodes = as_nodes(state);
+  const int n = mesh_.node_count();
+  CapsuleEvaluation out;
+  out.loads = membrane_loads(mesh_, nodes, reference_, membrane_, bending_);
+  const double mu = params_.fluid.viscosity, lambda = params_.fluid.viscosity_ratio;
+  Eigen::Matrix3Xd u_inf(3, n);
+  for (int i = 0; i < n; ++i) u_inf.col(i) = imposed_velocity(params_.flow, nodes.col(i));
+  const Eigen::Matrix3Xd S = integral_.single_layer(nodes, out.loads.df);
+  if (lambda == 1.0) {
+    // Eq. (2.2) with lambda = 1: u = u_inf - 1/(8 pi mu) int G . Delta f dS.
+    out.velocity = u_inf - S / (8.0 * std::numbers::pi * mu);
+    return out;
+  }
+  // Eq. (2.2): (I - (1-lambda)/(1+lambda) A / (4 pi)) u = 2/(1+lambda) u_inf - S / (4 pi mu (1+lambda)),
+  // solved by GMRES on the dense double-layer matrix, from the last velocity as initial guess.
+  const double c = (1.0 - lambda) / (1.0 + lambda);
+  const Eigen::MatrixXd system =
+      Eigen::MatrixXd::Identity(3 * n, 3 * n) - c / (4.0 * std::numbers::pi) * integral_.double_layer_matrix(nodes);
+  const Eigen::Matrix3Xd rhs = 2.0 / (1.0 + lambda) * u_inf - S / (4.0 * std::numbers::pi * mu * (1.0 + lambda));
+  Eigen::VectorXd u = last_velocity_.size() == 3 * n ? last_velocity_ : Eigen::VectorXd::Zero(3 * n);
+  out.solve = gmres(system, Eigen::Map<const Eigen::VectorXd>(rhs.data(), rhs.size()), u);
+  last_velocity_ = u;
+  out.velocity = Eigen::Map<const Eigen::Matrix3Xd>(u.data(), 3, n);
+  return out;
+}
+
+Eigen::VectorXd CapsuleModel::velocity(const Eigen::VectorXd& state) const {
+  const Eigen::Matrix3Xd u = evaluate(state).velocity;
+  return Eigen::Map<const Eigen::VectorXd>(u.data(), u.size());
+}
+
+ShapeDiagnostics CapsuleModel::diagnostics(const Eigen::VectorXd& state) const {
+  const Eigen::Matrix3Xd nodes = as_nodes(state);
+  ShapeDiagnostics d;
+  d.volume = enclosed_volume(mesh_, nodes);
+  d.area = surface_area(mesh_, nodes);
+  d.a = 0.5 * (nodes.row(0).maxCoeff() - nodes.row(0).minCoeff());
+  d.b = nodes.bottomRows(2).colwise().norm().maxCoeff();
+  d.D = taylor_deformation(d.a, d.b);
+  return d;
+}
+
+std::vector<std::string> CapsuleModel::timeseries_columns() const {
+  return {"t", "volume", "area", "a", "b", "D", "D_xy", "theta_xy"};
+}
+
+std::vector<double> CapsuleModel::timeseries_row(double t, const Eigen::VectorXd& state) const {
+  const ShapeDiagnostics d = diagnostics(state);
+  const TraceMeasures m = trace_measures(z0_trace(mesh_, as_nodes(state)));
+  return {t, d.volume, d.area, d.a, d.b, d.D, m.D_xy, m.theta_xy};
+}
+
+void CapsuleModel::write_snapshot(const std::filesystem::path& dir, double t, const Eigen::VectorXd& state) const {
+  const Eigen::Matrix3Xd nodes = as_nodes(state);
+  char stamp[32];
+  std::snprintf(stamp, sizeof stamp, "t%.4f", t);
+  write_trace_csv(dir / ("trace_z0_" + std::string(stamp) + ".csv"), z0_trace(mesh_, nodes));
+  if (!params_.output.vtk) return;
+  const CapsuleEvaluation ev = evaluate(state);
+  const int n = mesh_.node_count();
+  auto vector_field = [&](std::string name, const Eigen::Matrix3Xd& v) {
+    return NodeField{std::move(name), 3, std::vector<double>(v.data(), v.data() + v.size())};
+  };
+  NodeField kappa{"mean_curvature", 1, std::vector<double>(ev.loads.kappa_m.data(), ev.loads.kappa_m.data() + n)};
+  NodeField tensions{"principal_tensions", 3, std::vector<double>(3 * n, 0.0)};
+  for (int i = 0; i < n; ++i) {
+    tensions.values[3 * i] = ev.loads.principal_tensions(0, i);
+    tensions.values[3 * i + 1] = ev.loads.principal_tensions(1, i);
+  }
+  write_vtu(dir / ("capsule_" + std::string(stamp) + ".vtu"), mesh_, nodes,
+            {vector_field("velocity", ev.velocity), vector_field("traction_jump", ev.loads.df),
+             vector_field("transverse_shear", ev.loads.q), vector_field("normal", ev.loads.normals), kappa, tensions});
+}
+
+}  // namespace bendcap::threed

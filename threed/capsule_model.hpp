@@ -1,0 +1,59 @@
+#pragma once
+// The 3D capsule: nodes of the six-node mesh moving with the fluid, their reference state, the
+// membrane laws, and the node velocity from the boundary-integral equation (2.2) of
+// [Pozrikidis2001]. The state vector holds the node positions node-major [x0 y0 z0 x1 ...].
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "common/diagnostics.hpp"
+#include "common/parameters.hpp"
+#include "threed/boundary_integral.hpp"
+#include "threed/gmres.hpp"
+#include "threed/membrane_mechanics.hpp"
+#include "threed/mesh.hpp"
+
+namespace bendcap::threed {
+
+struct CapsuleEvaluation {
+  MembraneLoads loads;
+  Eigen::Matrix3Xd velocity;  ///< [3 x n] node velocities
+  SolveReport solve{0, 0.0, true};  ///< GMRES for lambda != 1 (0 iterations for lambda = 1)
+};
+
+class CapsuleModel {
+ public:
+  explicit CapsuleModel(const RunParams& params);
+
+  const TriangleMesh& mesh() const { return mesh_; }
+  Eigen::VectorXd initial_state() const;
+  CapsuleEvaluation evaluate(const Eigen::VectorXd& state) const;
+  Eigen::VectorXd velocity(const Eigen::VectorXd& state) const;
+
+  /// volume and area by quadrature on the curved elements; a = half the x extent, b = largest
+  /// distance from the x-axis (over the nodes), D = |a - b| / (a + b).
+  ShapeDiagnostics diagnostics(const Eigen::VectorXd& state) const;
+
+  /// timeseries.csv: t,volume,area,a,b,D,D_xy,theta_xy (section 6: the z = 0 trace).
+  std::vector<std::string> timeseries_columns() const;
+  std::vector<double> timeseries_row(double t, const Eigen::VectorXd& state) const;
+  /// snapshots/trace_z0_t<T>.csv and, with output.vtk, snapshots/capsule_t<T>.vtu.
+  void write_snapshot(const std::filesystem::path& dir, double t, const Eigen::VectorXd& state) const;
+
+  static Eigen::Map<const Eigen::Matrix3Xd> as_nodes(const Eigen::VectorXd& state) {
+    return {state.data(), 3, state.size() / 3};
+  }
+
+ private:
+  RunParams params_;
+  TriangleMesh mesh_;
+  BoundaryIntegral integral_;
+  MembraneLaw membrane_;
+  BendingLaw bending_;
+  MembraneReference reference_;
+  mutable Eigen::VectorXd last_velocity_;  // GMRES initial guess for the next solve
+};
+
+}  // namespace bendcap::threed

@@ -1,0 +1,234 @@
+#include "threed/membrane_mechanics.hpp"
+
+#include <Eigen/Dense>
+
+#include "common/quadrature.hpp"
+
+namespace bendcap::threed {
+namespace {
+
+using Matrix36 = Eigen::Matrix<double, 3, 6>;
+
+// Shape functions and their derivatives at the six local nodes (a constant table).
+const std::array<Matrix36, 6>& shape_at_nodes() {
+  static const std::array<Matrix36, 6> table = [] {
+    std::array<Matrix36, 6> t;
+    for (int l = 0; l < 6; ++l) t[l] = shape_functions(kLocalNodeCoordinates[l][0], kLocalNodeCoordinates[l][1]);
+    return t;
+  }();
+  return table;
+}
+
+// Tangents (x_xi, x_eta) at local node l of an element with node positions X [3 x 6].
+std::pair<Eigen::Vector3d, Eigen::Vector3d> tangents(const Matrix36& X, int l) {
+  const Matrix36& N = shape_at_nodes()[l];
+  return {X * N.row(1).transpose(), X * N.row(2).transpose()};
+}
+
+Eigen::Matrix3d projector(const Eigen::Vector3d& n) { return Eigen::Matrix3d::Identity() - n * n.transpose(); }
+
+// Divergence over the first index of a tensor field given through its surface gradient G [3 x 9]
+// of the flattened field T (row 3 j + k holds T_jk): (div T)_k = sum_i d_i T_ik.
+Eigen::Vector3d divergence(const Eigen::MatrixXd& G) {
+  Eigen::Vector3d div = Eigen::Vector3d::Zero();
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k) div(k) += G(i, 3 * i + k);
+  return div;
+}
+
+Eigen::MatrixXd flatten(const std::vector<Eigen::Matrix3d>& tensors) {
+  Eigen::MatrixXd f(9, static_cast<Eigen::Index>(tensors.size()));
+  for (size_t i = 0; i < tensors.size(); ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 3; ++k) f(3 * j + k, static_cast<Eigen::Index>(i)) = tensors[i](j, k);
+  return f;
+}
+
+}  // namespace
+
+NodalFrames nodal_frames(const TriangleMesh& mesh, const Eigen::Matrix3Xd& nodes) {
+  NodalFrames frames;
+  frames.normals = Eigen::Matrix3Xd::Zero(3, nodes.cols());
+  std::vector<std::array<std::pair<Eigen::Vector3d, Eigen::Vector3d>, 6>> t(mesh.element_count());
+  for (int e = 0; e < mesh.element_count(); ++e) {
+    Matrix36 X;
+    for (int l = 0; l < 6; ++l) X.col(l) = nodes.col(mesh.elements[e][l]);
+    for (int l = 0; l < 6; ++l) {
+      t[e][l] = tangents(X, l);
+      frames.normals.col(mesh.elements[e][l]) += t[e][l].first.cross(t[e][l].second).normalized();
+    }
+  }
+  frames.normals.colwise().normalize();
+  frames.inverse.resize(mesh.element_count());
+  for (int e = 0; e < mesh.element_count(); ++e) {
+    for (int l = 0; l < 6; ++l) {
+      Eigen::Matrix3d M;
+      M.row(0) = t[e][l].first.transpose();
+      M.row(1) = t[e][l].second.transpose();
+      M.row(2) = frames.normals.col(mesh.elements[e][l]).transpose();
+      frames.inverse[e][l] = M.inverse();
+    }
+  }
+  return frames;
+}
+
+std::vector<Eigen::MatrixXd> nodal_surface_gradient(const TriangleMesh& mesh, const NodalFrames& frames,
+                                                    const Eigen::MatrixXd& field) {
+  const Eigen::Index m = field.rows();
+  std::vector<Eigen::MatrixXd> grad(mesh.node_count(), Eigen::MatrixXd::Zero(3, m));
+  std::vector<int> count(mesh.node_count(), 0);
+  for (int e = 0; e < mesh.element_count(); ++e) {
+    Eigen::MatrixXd F(m, 6);
+    for (int l = 0; l < 6; ++l) F.col(l) = field.col(mesh.elements[e][l]);
+    for (int l = 0; l < 6; ++l) {
+      const Matrix36& N = shape_at_nodes()[l];
+      const Eigen::VectorXd f_xi = F * N.row(1).transpose(), f_eta = F * N.row(2).transpose();
+      // (3.7) / (5.1): x_xi . G = f_xi, x_eta . G = f_eta, n . G = 0.
+      const Eigen::Matrix3d& Minv = frames.inverse[e][l];
+      const int node = mesh.elements[e][l];
+      grad[node] += Minv.col(0) * f_xi.transpose() + Minv.col(1) * f_eta.transpose();
+      ++count[node];
+    }
+  }
+  for (int i = 0; i < mesh.node_count(); ++i) grad[i] /= count[i];
+  return grad;
+}
+
+MembraneReference membrane_reference(const TriangleMesh& mesh, const Eigen::Matrix3Xd& reference_nodes,
+                                     double kappa_m_reference) {
+  MembraneReference ref;
+  ref.kappa_m = kappa_m_reference;
+  ref.inverse_frame.resize(mesh.element_count());
+  for (int e = 0; e < mesh.element_count(); ++e) {
+    Matrix36 X;
+    for (int l = 0; l < 6; ++l) X.col(l) = reference_nodes.col(mesh.elements[e][l]);
+    for (int l = 0; l < 6; ++l) {
+      const auto [X_xi, X_eta] = tangents(X, l);
+      Eigen::Matrix3d frame;
+      // n^R of the element itself, so that F^S n^R = 0 (4.1) projects orthogonally onto its plane.
+      frame << X_xi, X_eta, X_xi.cross(X_eta).normalized();
+      ref.inverse_frame[e][l] = frame.inverse();
+    }
+  }
+  return ref;
+}
+
+MembraneLoads membrane_loads(const TriangleMesh& mesh, const Eigen::Matrix3Xd& nodes, const MembraneReference& ref,
+                             const MembraneLaw& membrane, const BendingLaw& bending) {
+  const int n = mesh.node_count();
+  const NodalFrames frames = nodal_frames(mesh, nodes);
+  MembraneLoads L;
+  L.normals = frames.normals;
+
+  // Curvature tensor B = grad n (3.7), averaged, then its symmetric tangential part (section 5).
+  const std::vector<Eigen::MatrixXd> grad_n = nodal_surface_gradient(mesh, frames, frames.normals);
+  L.B.resize(n), L.m.resize(n), L.kappa_m.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Matrix3d P = projector(L.normals.col(i));
+    const Eigen::Matrix3d B = P * grad_n[i] * P;
+    L.B[i] = 0.5 * (B + B.transpose());
+    L.kappa_m(i) = 0.5 * L.B[i].trace();  // (3.6)
+    L.m[i] = bending.moment_tensor(L.B[i], P, ref.kappa_m);  // (4.6)
+  }
+
+  // Transverse shear q = [(P . grad) . m] . P (3.10), from J = (P . grad) m (5.1).
+  const std::vector<Eigen::MatrixXd> J = nodal_surface_gradient(mesh, frames, flatten(L.m));
+  L.q.resize(3, n);
+  for (int i = 0; i < n; ++i) L.q.col(i) = projector(L.normals.col(i)) * divergence(J[i]);
+
+  // In-plane tensions (4.3) at each node of each element from F^S = [x_xi x_eta 0] [X_xi X_eta n^R]^{-1},
+  // averaged over the elements sharing the node.
+  L.tau.assign(n, Eigen::Matrix3d::Zero());
+  std::vector<int> count(n, 0);
+  for (int e = 0; e < mesh.element_count(); ++e) {
+    Matrix36 X;
+    for (int l = 0; l < 6; ++l) X.col(l) = nodes.col(mesh.elements[e][l]);
+    for (int l = 0; l < 6; ++l) {
+      const auto [x_xi, x_eta] = tangents(X, l);
+      Eigen::Matrix3d deformed;
+      deformed << x_xi, x_eta, Eigen::Vector3d::Zero();
+      const Eigen::Matrix3d F = deformed * ref.inverse_frame[e][l];
+      const Eigen::Matrix3d V2 = F * F.transpose();  // (4.2)
+      const double I1 = V2.trace();
+      // lambda_1^2 lambda_2^2 = second invariant of V^2 (its third eigenvalue is zero).
+      const double J2 = 0.5 * (I1 * I1 - (V2 * V2).trace());
+      const TensionCoefficients c = membrane.coefficients(std::sqrt(J2), I1);
+      const int node = mesh.elements[e][l];
+      // P of the element's own tangent plane, the plane of V^2.
+      L.tau[node] += c.a * projector(x_xi.cross(x_eta).normalized()) + c.b * V2;
+      ++count[node];
+    }
+  }
+  for (int i = 0; i < n; ++i) L.tau[i] /= count[i];
+
+  // Delta f = -(P . grad) . (tau + q n) (3.9).
+  std::vector<Eigen::Matrix3d> T(n);
+  for (int i = 0; i < n; ++i) T[i] = L.tau[i] + L.q.col(i) * L.normals.col(i).transpose();
+  const std::vector<Eigen::MatrixXd> grad_T = nodal_surface_gradient(mesh, frames, flatten(T));
+  L.df.resize(3, n);
+  for (int i = 0; i < n; ++i) L.df.col(i) = -divergence(grad_T[i]);
+
+  // Principal tensions: the eigenvalues of sym(tau) whose eigenvectors lie in the tangent plane.
+  L.principal_tensions.resize(2, n);
+  for (int i = 0; i < n; ++i) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(0.5 * (L.tau[i] + L.tau[i].transpose()));
+    Eigen::Index normal_like = 0;
+    (eig.eigenvectors().transpose() * L.normals.col(i)).cwiseAbs().maxCoeff(&normal_like);
+    std::vector<double> tangential;
+    for (int k = 0; k < 3; ++k)
+      if (k != normal_like) tangential.push_back(eig.eigenvalues()(k));
+    L.principal_tensions(0, i) = std::max(tangential[0], tangential[1]);
+    L.principal_tensions(1, i) = std::min(tangential[0], tangential[1]);
+  }
+  return L;
+}
+
+Eigen::Matrix3Xd element_mean_traction(const TriangleMesh& mesh, const Eigen::Matrix3Xd& nodes, const MembraneLoads& loads) {
+  // Edges as (xi, eta)(s) = start + s (end - start), s in [0, 1], counterclockwise seen from outside.
+  static constexpr double corners[3][2] = {{0.0, 0.0}, {1.0, 0.0}, {0.0, 1.0}};
+  static const QuadratureRule rule = gauss_legendre_unit(4);
+  static const QuadratureRule radial = gauss_legendre_unit(6);  // collapsed rule for the element area
+  Eigen::Matrix3Xd mean(3, mesh.element_count());
+  for (int e = 0; e < mesh.element_count(); ++e) {
+    Matrix36 X, Q, Nn;
+    std::array<Eigen::Matrix3d, 6> tau;
+    for (int l = 0; l < 6; ++l) {
+      const int node = mesh.elements[e][l];
+      X.col(l) = nodes.col(node);
+      Q.col(l) = loads.q.col(node);
+      Nn.col(l) = loads.normals.col(node);
+      tau[l] = loads.tau[node];
+    }
+    Eigen::Vector3d contour = Eigen::Vector3d::Zero();
+    for (int edge = 0; edge < 3; ++edge) {
+      const double* a = corners[edge];
+      const double* b = corners[(edge + 1) % 3];
+      for (int g = 0; g < rule.size(); ++g) {
+        const double s = rule.nodes[g];
+        const Matrix36 N = shape_functions(a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1]));
+        // dx/ds = x_xi dxi/ds + x_eta deta/ds; b dl = dx x n.
+        const Eigen::Vector3d dx = X * (N.row(1).transpose() * (b[0] - a[0]) + N.row(2).transpose() * (b[1] - a[1]));
+        const Eigen::Vector3d n = (Nn * N.row(0).transpose()).normalized();
+        const Eigen::Vector3d q = Q * N.row(0).transpose();
+        Eigen::Matrix3d t = Eigen::Matrix3d::Zero();
+        for (int l = 0; l < 6; ++l) t += N(0, l) * tau[l];
+        const Eigen::Vector3d b_dl = dx.cross(n);
+        contour += rule.weights[g] * (t.transpose() * b_dl + b_dl.dot(q) * n);
+      }
+    }
+    // Element area by a collapsed Gauss rule: xi = u (1 - v), eta = u v, Jacobian u.
+    double area = 0.0;
+    for (int i = 0; i < radial.size(); ++i) {
+      for (int j = 0; j < radial.size(); ++j) {
+        const double u = radial.nodes[i], v = radial.nodes[j];
+        const Matrix36 N = shape_functions(u * (1.0 - v), u * v);
+        const Eigen::Vector3d x_xi = X * N.row(1).transpose(), x_eta = X * N.row(2).transpose();
+        area += radial.weights[i] * radial.weights[j] * u * x_xi.cross(x_eta).norm();
+      }
+    }
+    mean.col(e) = -contour / area;
+  }
+  return mean;
+}
+
+}  // namespace bendcap::threed

@@ -1,0 +1,203 @@
+#include "threed/boundary_integral.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <Eigen/QR>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <numbers>
+#include <vector>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace bendcap::threed {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kRadius = 1.5;  // sphere radius: the identities scale with it (S ~ a, A ~ a^0)
+
+// Level-3 tolerances, relative to the size of the exact value, each about twice the error
+// measured on the sphere (errors fall like h^3.7 to h^4 for the single layer and the radial
+// field, h^3 for the direct principal value; BoundaryIntegralSlow fits the orders):
+// int G dS = (16 pi a / 3) I: max error 4.5e-5 of 16 pi a / 3.
+constexpr double kStokesletAreaTol = 1e-4;
+// int G . n dS = 0: max error 7.4e-6 of 16 pi a / 3.
+constexpr double kUniformTensionTol = 2e-5;
+// A x = +4 pi x on a sphere: max error 1.0e-4 of 4 pi a.
+constexpr double kRadialFieldTol = 2.5e-4;
+// PV int K dS = -4 pi I computed directly: the discrete surface is only C0 at the nodes, and the
+// kinks change the solid angle seen from a node. Max error 2.4e-3 of 4 pi on the sphere,
+// 3.6e-3 on the 1:2:3 ellipsoid.
+constexpr double kPrincipalValueTol = 6e-3;
+// Identities that hold to rounding: A u for rigid motions (see the test), matrix vs matrix-free.
+constexpr double kRoundingTol = 1e-12;
+
+TriangleMesh sphere_mesh(int level, double radius) {
+  TriangleMesh mesh = unit_sphere_mesh(level);
+  mesh.nodes *= radius;
+  return mesh;
+}
+
+TriangleMesh ellipsoid_mesh(int level) {
+  ShapeParams shape;
+  shape.kind = ShapeKind::spheroid;
+  shape.axes = {1.0, 2.0, 3.0};
+  return capsule_mesh(shape, level);
+}
+
+/// max over nodes and components of |int G_ij dS - (16 pi a / 3) delta_ij|, relative to 16 pi a / 3.
+double stokeslet_area_error(int level) {
+  const TriangleMesh mesh = sphere_mesh(level, kRadius);
+  const BoundaryIntegral integral(mesh);
+  const double exact = 16.0 * kPi * kRadius / 3.0;
+  double error = 0.0;
+  for (int j = 0; j < 3; ++j) {
+    Eigen::Matrix3Xd f = Eigen::Matrix3Xd::Zero(3, mesh.node_count());
+    f.row(j).setOnes();
+    Eigen::Matrix3Xd S = integral.single_layer(mesh.nodes, f);
+    S.row(j).array() -= exact;
+    error = std::max(error, S.cwiseAbs().maxCoeff() / exact);
+  }
+  return error;
+}
+
+/// max |int G . n dS| for f = n (the radial unit vector at the nodes), relative to 16 pi a / 3.
+double uniform_tension_error(int level) {
+  const TriangleMesh mesh = sphere_mesh(level, kRadius);
+  const Eigen::Matrix3Xd normals = mesh.nodes.colwise().normalized();
+  const Eigen::Matrix3Xd S = BoundaryIntegral(mesh).single_layer(mesh.nodes, normals);
+  return S.cwiseAbs().maxCoeff() / (16.0 * kPi * kRadius / 3.0);
+}
+
+/// max over nodes of |PV int K dS + 4 pi I| (entrywise), relative to 4 pi.
+double principal_value_error(const TriangleMesh& mesh) {
+  const Eigen::Matrix3Xd pv = BoundaryIntegral(mesh).stresslet_principal_value(mesh.nodes);
+  double error = 0.0;
+  for (int i = 0; i < mesh.node_count(); ++i)
+    error = std::max(error, (pv.block<3, 3>(0, 3 * i) + 4.0 * kPi * Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff());
+  return error / (4.0 * kPi);
+}
+
+/// max |(A x)_i - 4 pi x_i| on the sphere, relative to 4 pi a. On a sphere centred at 0 with x_i
+/// on it, d . n = r^2 / (2a), so K d = -3 d / (a r) and int K d dS = 8 pi x_i; the identity gives
+/// A x = 8 pi x - 4 pi x = +4 pi x (the radial expansion mode, eigenvalue +4 pi; rigid motions -4 pi).
+double radial_field_error(int level) {
+  const TriangleMesh mesh = sphere_mesh(level, kRadius);
+  const Eigen::Matrix3Xd Ax = BoundaryIntegral(mesh).double_layer(mesh.nodes, mesh.nodes);
+  return (Ax - 4.0 * kPi * mesh.nodes).cwiseAbs().maxCoeff() / (4.0 * kPi * kRadius);
+}
+
+/// Least-squares slope of log(error) against log(h), h = 2^-level: the observed order.
+double observed_order(const std::vector<int>& levels, const std::vector<double>& errors) {
+  Eigen::MatrixXd design(levels.size(), 2);
+  Eigen::VectorXd log_error(levels.size());
+  for (std::size_t k = 0; k < levels.size(); ++k) {
+    design(k, 0) = 1.0;
+    design(k, 1) = -levels[k] * std::log(2.0);
+    log_error(k) = std::log(errors[k]);
+  }
+  return design.colPivHouseholderQr().solve(log_error)(1);
+}
+
+TEST(SingleLayer, StokesletIntegratesToSixteenPiAOverThreeOnASphere) {
+  EXPECT_LT(stokeslet_area_error(3), kStokesletAreaTol);
+}
+
+TEST(SingleLayer, UniformTensionOnASphereGivesNoVelocity) {
+  // Delta f = n: int G . n dS = 0 (the Stokeslet is divergence-free), so a uniformly tense sphere does not move.
+  EXPECT_LT(uniform_tension_error(3), kUniformTensionTol);
+}
+
+TEST(DoubleLayer, StressletPrincipalValueIsMinusFourPiOnASphereAndAnEllipsoid) {
+  // The sign check of T = -6 d d d / r^5 with d = x - x0 and the outward normal.
+  EXPECT_LT(principal_value_error(sphere_mesh(3, kRadius)), kPrincipalValueTol);
+  EXPECT_LT(principal_value_error(ellipsoid_mesh(3)), kPrincipalValueTol);
+}
+
+TEST(DoubleLayer, MapsTheRadialFieldToPlusFourPiTimesItselfOnASphere) {
+  EXPECT_LT(radial_field_error(3), kRadialFieldTol);
+}
+
+TEST(DoubleLayer, MapsRigidBodyMotionsToMinusFourPiTimesThemselves) {
+  // Translations: exact by the subtraction of u(x_i). Rotations u = Omega x x: also exact, for a
+  // reason worth a test: u - u(x_i) = Omega x d and K (Omega x d) = -6 d (d . Omega x d)(d . n) / r^5
+  // = 0 pointwise, provided u is interpolated with the position's shape functions (then
+  // sum_k N_k Omega x x_k = Omega x x(xi, eta) exactly). This checks the kernel's structure, the
+  // interpolation and the node-major assembly, not the quadrature (the radial-field test does that).
+  const TriangleMesh mesh = ellipsoid_mesh(2);
+  const int n = mesh.node_count();
+  const Eigen::MatrixXd A = BoundaryIntegral(mesh).double_layer_matrix(mesh.nodes);
+  ASSERT_EQ(A.rows(), 3 * n);
+  ASSERT_EQ(A.cols(), 3 * n);
+  const Eigen::Vector3d centre(0.3, -0.2, 0.1);
+  for (int axis = 0; axis < 3; ++axis) {
+    const Eigen::Matrix3Xd translation = Eigen::Vector3d::Unit(axis).replicate(1, n);
+    Eigen::Matrix3Xd rotation(3, n);
+    for (int i = 0; i < n; ++i) rotation.col(i) = Eigen::Vector3d::Unit(axis).cross(mesh.nodes.col(i) - centre);
+    for (const Eigen::Matrix3Xd& u : {translation, rotation}) {
+      const Eigen::VectorXd residual = A * u.reshaped() + 4.0 * kPi * u.reshaped();
+      EXPECT_LT(residual.cwiseAbs().maxCoeff(), kRoundingTol * 4.0 * kPi * u.cwiseAbs().maxCoeff()) << "axis " << axis;
+    }
+  }
+}
+
+TEST(DoubleLayer, MatrixFreeApplicationEqualsTheMatrix) {
+  const TriangleMesh mesh = ellipsoid_mesh(2);
+  const BoundaryIntegral integral(mesh);
+  const Eigen::Matrix3Xd u = Eigen::Matrix3Xd::Random(3, mesh.node_count());
+  const Eigen::VectorXd from_matrix = integral.double_layer_matrix(mesh.nodes) * u.reshaped();
+  const Eigen::Matrix3Xd matrix_free = integral.double_layer(mesh.nodes, u);
+  EXPECT_LT((matrix_free.reshaped() - from_matrix).cwiseAbs().maxCoeff(), kRoundingTol * from_matrix.cwiseAbs().maxCoeff());
+}
+
+TEST(BoundaryIntegralCost, ReportsLevelThreeWallTimes) {
+  const TriangleMesh mesh = unit_sphere_mesh(3);
+  const BoundaryIntegral integral(mesh);
+  const auto seconds_since = [](std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  auto start = std::chrono::steady_clock::now();
+  const Eigen::Matrix3Xd S = integral.single_layer(mesh.nodes, mesh.nodes);
+  const double single_layer_s = seconds_since(start);
+  start = std::chrono::steady_clock::now();
+  const Eigen::MatrixXd A = integral.double_layer_matrix(mesh.nodes);
+  const double matrix_s = seconds_since(start);
+  start = std::chrono::steady_clock::now();
+  const Eigen::Matrix3Xd Au = integral.double_layer(mesh.nodes, mesh.nodes);
+  const double matrix_free_s = seconds_since(start);
+  int threads = 1;
+#ifdef _OPENMP
+  threads = omp_get_max_threads();
+#endif
+  std::cout << "[ cost     ] level 3 (1026 nodes), " << threads << " thread(s): single_layer " << single_layer_s
+            << " s, double_layer_matrix " << matrix_s << " s, double_layer (matrix-free) " << matrix_free_s << " s\n";
+  RecordProperty("single_layer_s", std::to_string(single_layer_s));
+  RecordProperty("double_layer_matrix_s", std::to_string(matrix_s));
+  EXPECT_TRUE(S.allFinite() && A.allFinite() && Au.allFinite());
+}
+
+TEST(BoundaryIntegralSlow, IdentityErrorsConvergeAtTheExpectedOrders) {
+  // Measured orders (levels 2..4): int G dS 3.8, G . n 3.7, radial field 3.8, direct PV 2.9.
+  constexpr double kMinSingleLayerOrder = 3.3, kMinRadialOrder = 3.3, kMinPrincipalValueOrder = 2.5;
+  const std::vector<int> levels = {2, 3, 4};
+  std::vector<double> area, tension, radial, pv;
+  for (int level : levels) {
+    area.push_back(stokeslet_area_error(level));
+    tension.push_back(uniform_tension_error(level));
+    radial.push_back(radial_field_error(level));
+    pv.push_back(principal_value_error(sphere_mesh(level, kRadius)));
+    std::cout << "[ errors   ] level " << level << ": int G " << area.back() << ", G.n " << tension.back()
+              << ", radial " << radial.back() << ", PV " << pv.back() << " (relative)\n";
+  }
+  EXPECT_GT(observed_order(levels, area), kMinSingleLayerOrder);
+  EXPECT_GT(observed_order(levels, tension), kMinSingleLayerOrder);
+  EXPECT_GT(observed_order(levels, radial), kMinRadialOrder);
+  EXPECT_GT(observed_order(levels, pv), kMinPrincipalValueOrder);
+}
+
+}  // namespace
+}  // namespace bendcap::threed

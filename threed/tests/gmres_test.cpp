@@ -1,0 +1,116 @@
+#include "threed/gmres.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <numbers>
+
+#include "threed/boundary_integral.hpp"
+
+namespace bendcap::threed {
+namespace {
+
+// The solver's own stopping test: relative residual 1e-10 (the default), checked on the error too.
+constexpr double kSolveTol = 1e-10;
+// Error bound |x - x_exact| <= cond(A) * residual; the test matrices have cond(A) < 10.
+constexpr double kErrorTol = 1e-9;
+
+/// I + 0.5 R / sqrt(n) with R uniform in [-1, 1]: singular values within about [0.4, 1.6].
+Eigen::MatrixXd well_conditioned_matrix(int n) {
+  std::srand(7);
+  return Eigen::MatrixXd::Identity(n, n) + 0.5 / std::sqrt(n) * Eigen::MatrixXd::Random(n, n);
+}
+
+TEST(Gmres, SolvesARandomWellConditionedSystem) {
+  constexpr int kSize = 200;
+  const Eigen::MatrixXd A = well_conditioned_matrix(kSize);
+  const Eigen::VectorXd x_exact = Eigen::VectorXd::Random(kSize);
+  const Eigen::VectorXd b = A * x_exact;
+  Eigen::VectorXd x;
+  const SolveReport report = gmres(A, b, x);
+  RecordProperty("iterations", report.iterations);
+  EXPECT_TRUE(report.converged);
+  EXPECT_LE(report.residual, kSolveTol);
+  EXPECT_NEAR((b - A * x).norm() / b.norm(), report.residual, 1e-14);  // the reported residual is the true one
+  EXPECT_LT((x - x_exact).cwiseAbs().maxCoeff(), kErrorTol);
+  EXPECT_GT(report.iterations, 0);
+  EXPECT_LT(report.iterations, kSize);  // clustered spectrum: far fewer steps than the size
+}
+
+TEST(Gmres, RestartsAndStillConverges) {
+  constexpr int kSize = 100;
+  const Eigen::MatrixXd A = well_conditioned_matrix(kSize);
+  const Eigen::VectorXd b = Eigen::VectorXd::Ones(kSize);
+  Eigen::VectorXd x;
+  GmresOptions options;
+  options.restart = 5;
+  const SolveReport report = gmres(A, b, x, options);
+  EXPECT_TRUE(report.converged);
+  EXPECT_GT(report.iterations, options.restart);
+  EXPECT_LE((b - A * x).norm() / b.norm(), kSolveTol);
+}
+
+TEST(Gmres, ReportsNonConvergenceWhenTheIterationCapIsHit) {
+  constexpr int kSize = 100;
+  const Eigen::MatrixXd A = well_conditioned_matrix(kSize);
+  const Eigen::VectorXd b = Eigen::VectorXd::Ones(kSize);
+  Eigen::VectorXd x;
+  GmresOptions options;
+  options.max_iterations = 3;
+  SolveReport report{};
+  EXPECT_NO_THROW(report = gmres(A, b, x, options));
+  EXPECT_FALSE(report.converged);
+  EXPECT_EQ(report.iterations, 3);
+  EXPECT_GT(report.residual, options.tolerance);
+  EXPECT_LT(report.residual, 1.0);  // three steps still reduce the residual
+}
+
+TEST(Gmres, AcceptsAMatrixFreeOperatorAndAnInitialGuess) {
+  // A diagonal operator given as a function; starting at the solution takes no steps.
+  const Eigen::VectorXd diagonal = Eigen::VectorXd::LinSpaced(50, 1.0, 2.0);
+  const LinearOperator A = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd { return diagonal.cwiseProduct(v); };
+  const Eigen::VectorXd b = Eigen::VectorXd::Ones(50);
+  Eigen::VectorXd x = b.cwiseQuotient(diagonal);
+  const SolveReport report = gmres(A, b, x);
+  EXPECT_TRUE(report.converged);
+  EXPECT_EQ(report.iterations, 0);
+  x.resize(0);
+  EXPECT_TRUE(gmres(A, b, x).converged);
+  EXPECT_LT((x - b.cwiseQuotient(diagonal)).cwiseAbs().maxCoeff(), kErrorTol);
+}
+
+TEST(Gmres, RejectsBadOptions) {
+  const Eigen::MatrixXd A = Eigen::MatrixXd::Identity(3, 3);
+  Eigen::VectorXd x;
+  GmresOptions options;
+  options.restart = 0;
+  EXPECT_THROW(gmres(A, Eigen::VectorXd::Ones(3), x, options), std::invalid_argument);
+  EXPECT_THROW(gmres(A, Eigen::VectorXd::Ones(4), x), std::invalid_argument);
+}
+
+TEST(Gmres, SolvesTheSecondKindEquationOfACapsuleWithViscosityRatioFive) {
+  // u - (1 - lambda)/(1 + lambda) (1/4 pi) A u = rhs, eq. (2.2): the spectrum of A/(4 pi) lies in
+  // [-1, 1], so the operator's eigenvalues lie in [1 - |c|, 1 + |c|] and GMRES converges quickly.
+  constexpr double kLambda = 5.0;
+  constexpr int kMaxExpectedIterations = 30;
+  ShapeParams shape;
+  shape.axes = {1.0, 2.0, 3.0};
+  const TriangleMesh mesh = capsule_mesh(shape, 2);
+  const Eigen::MatrixXd A = BoundaryIntegral(mesh).double_layer_matrix(mesh.nodes);
+  const double c = (1.0 - kLambda) / (1.0 + kLambda) / (4.0 * std::numbers::pi);
+  const Eigen::MatrixXd L = Eigen::MatrixXd::Identity(A.rows(), A.cols()) - c * A;
+  Eigen::Matrix3Xd u_exact(3, mesh.node_count());  // a shear-like field
+  u_exact.row(0) = mesh.nodes.row(1);
+  u_exact.row(1).setZero();
+  u_exact.row(2) = 0.5 * mesh.nodes.row(0);
+  const Eigen::VectorXd rhs = L * u_exact.reshaped();
+  Eigen::VectorXd u;
+  const SolveReport report = gmres(L, rhs, u);
+  RecordProperty("iterations", report.iterations);
+  EXPECT_TRUE(report.converged);
+  EXPECT_LT(report.iterations, kMaxExpectedIterations);
+  EXPECT_LT((u - u_exact.reshaped()).cwiseAbs().maxCoeff(), kErrorTol);
+}
+
+}  // namespace
+}  // namespace bendcap::threed

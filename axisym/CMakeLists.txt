@@ -26,7 +26,10 @@ if(BENDCAP_BUILD_BENCHMARKS)
 endif()
 
 if(BENDCAP_BUILD_TESTS)
-  add_test(NAME AxisymCli.SmokeRun COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_smoke_test.sh
-           $<TARGET_FILE:bendcap-axisym> ${PROJECT_SOURCE_DIR})
+  add_test(NAME AxisymCli.SmokeRun
+           COMMAND ${PROJECT_SOURCE_DIR}/common/tests/solver_cli_smoke_test.sh $<TARGET_FILE:bendcap-axisym> axisym
+                   ${PROJECT_SOURCE_DIR}/data/cases/axisym/fig2_spheroid.toml "t,volume,area,a,b,D"
+                   snapshots/meridian_t0.0000.csv snapshots/meridian_t0.0200.csv
+                   -- --set discretization.elements=16 --set time.t_end=0.02 --set "output.snapshots=[0.0, 0.02]")
   set_tests_properties(AxisymCli.SmokeRun PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1)
 endif()

@@ -20,12 +20,20 @@ if(BENDCAP_BUILD_TESTS)
   file(GLOB BENDCAP_THREED_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*_test.cpp)
   if(BENDCAP_THREED_TESTS)
     add_executable(bendcap_threed_tests ${BENDCAP_THREED_TESTS})
-    target_link_libraries(bendcap_threed_tests PRIVATE bendcap::threed bendcap::warnings GTest::gtest_main)
+    # bendcap::axisym: the cross-solver tests compare the two solvers.
+    target_link_libraries(bendcap_threed_tests PRIVATE bendcap::threed bendcap::axisym bendcap::warnings GTest::gtest_main)
     target_compile_definitions(bendcap_threed_tests PRIVATE BENDCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     # Test suites whose name ends in "Slow" carry the ctest label "slow" (excluded by scripts/test.sh).
     gtest_discover_tests(bendcap_threed_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-*Slow.*"
                          PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1)
     gtest_discover_tests(bendcap_threed_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "*Slow.*"
                          PROPERTIES LABELS slow ENVIRONMENT OMP_NUM_THREADS=1)
+    add_test(NAME ThreedCli.SmokeRun
+             COMMAND ${PROJECT_SOURCE_DIR}/common/tests/solver_cli_smoke_test.sh $<TARGET_FILE:bendcap-3d> threed
+                     ${PROJECT_SOURCE_DIR}/data/cases/threed/fig2_spheroid.toml
+                     "t,volume,area,a,b,D,D_xy,theta_xy,tt_angle,gmres_iterations,gmres_residual"
+                     snapshots/trace_z0_t0.0000.csv snapshots/capsule_t0.0000.vtu snapshots/capsule_t0.0020.vtu
+                     -- --set discretization.level=1 --set time.t_end=0.002 --set "output.snapshots=[0.0, 0.002]")
+    set_tests_properties(ThreedCli.SmokeRun PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1)
   endif()
 endif()

@@ -18,7 +18,14 @@ CapsuleModel::CapsuleModel(const RunParams& params)
       membrane_(MembraneLaw::from_params(params.membrane)),
       bending_(BendingLaw::from_params(params.bending)),
       reference_(membrane_reference(mesh_, mesh_.nodes,
-                                    uniform_reference_curvature(params.bending.reference, params.shape.equivalent_radius))) {}
+                                    uniform_reference_curvature(params.bending.reference, params.shape.equivalent_radius))) {
+  // The node of largest x among those at z = 0 (the octahedron's +x vertex, before rotation).
+  tracked_node_ = 0;
+  for (int i = 0; i < mesh_.node_count(); ++i) {
+    const Eigen::Vector3d p = mesh_.nodes.col(i);
+    if (std::abs(p(2)) < 1e-12 && p(0) > mesh_.nodes(0, tracked_node_)) tracked_node_ = i;
+  }
+}
 
 Eigen::VectorXd CapsuleModel::initial_state() const {
   return Eigen::Map<const Eigen::VectorXd>(mesh_.nodes.data(), mesh_.nodes.size());
@@ -47,6 +54,7 @@ CapsuleEvaluation CapsuleModel::evaluate(const Eigen::VectorXd& state) const {
   Eigen::VectorXd u = last_velocity_.size() == 3 * n ? last_velocity_ : Eigen::VectorXd::Zero(3 * n);
   out.solve = gmres(system, Eigen::Map<const Eigen::VectorXd>(rhs.data(), rhs.size()), u);
   last_velocity_ = u;
+  last_solve_ = out.solve;
   out.velocity = Eigen::Map<const Eigen::Matrix3Xd>(u.data(), 3, n);
   return out;
 }
@@ -68,13 +76,20 @@ ShapeDiagnostics CapsuleModel::diagnostics(const Eigen::VectorXd& state) const {
 }
 
 std::vector<std::string> CapsuleModel::timeseries_columns() const {
-  return {"t", "volume", "area", "a", "b", "D", "D_xy", "theta_xy"};
+  return {"t", "volume", "area", "a", "b", "D", "D_xy", "theta_xy", "tt_angle", "gmres_iterations", "gmres_residual"};
 }
 
 std::vector<double> CapsuleModel::timeseries_row(double t, const Eigen::VectorXd& state) const {
   const ShapeDiagnostics d = diagnostics(state);
-  const TraceMeasures m = trace_measures(z0_trace(mesh_, as_nodes(state)));
-  return {t, d.volume, d.area, d.a, d.b, d.D, m.D_xy, m.theta_xy};
+  const Eigen::Matrix3Xd nodes = as_nodes(state);
+  const std::vector<Eigen::Vector2d> trace = z0_trace(mesh_, nodes);
+  const TraceMeasures m = trace_measures(trace);
+  // Unwrap the tracked point's polar angle about the centroid by continuity with the last row.
+  const Eigen::Vector2d r = nodes.col(tracked_node_).head<2>() - trace_centroid(trace);
+  const double angle = std::atan2(r(1), r(0));
+  tracked_angle_ += std::remainder(angle - tracked_angle_, 2.0 * std::numbers::pi);
+  return {t, d.volume, d.area, d.a, d.b, d.D, m.D_xy, m.theta_xy, tracked_angle_, double(last_solve_.iterations),
+          last_solve_.residual};
 }
 
 void CapsuleModel::write_snapshot(const std::filesystem::path& dir, double t, const Eigen::VectorXd& state) const {

@@ -36,7 +36,11 @@ class CapsuleModel {
   /// distance from the x-axis (over the nodes), D = |a - b| / (a + b).
   ShapeDiagnostics diagnostics(const Eigen::VectorXd& state) const;
 
-  /// timeseries.csv: t,volume,area,a,b,D,D_xy,theta_xy (section 6: the z = 0 trace).
+  /// timeseries.csv: t,volume,area,a,b,D,D_xy,theta_xy (section 6: the z = 0 trace), then
+  /// tt_angle: the unwrapped polar angle [rad] about the trace centroid of the material point that
+  /// starts on the x-axis at z = 0 (tank treading: the reduced frequency 4 pi / (k T) follows from
+  /// the time T of one revolution), and gmres_iterations, gmres_residual of the last solve
+  /// (lambda != 1; 0 otherwise). Rows must be requested in time order.
   std::vector<std::string> timeseries_columns() const;
   std::vector<double> timeseries_row(double t, const Eigen::VectorXd& state) const;
   /// snapshots/trace_z0_t<T>.csv and, with output.vtk, snapshots/capsule_t<T>.vtu.
@@ -53,7 +57,10 @@ class CapsuleModel {
   MembraneLaw membrane_;
   BendingLaw bending_;
   MembraneReference reference_;
-  mutable Eigen::VectorXd last_velocity_;  // GMRES initial guess for the next solve
+  int tracked_node_;                        // material point for tt_angle
+  mutable double tracked_angle_ = 0.0;      // its last unwrapped angle
+  mutable Eigen::VectorXd last_velocity_;   // GMRES initial guess for the next solve
+  mutable SolveReport last_solve_{0, 0.0, true};
 };
 
 }  // namespace bendcap::threed

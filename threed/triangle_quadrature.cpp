@@ -1,6 +1,9 @@
 #include "threed/triangle_quadrature.hpp"
 
+#include <Eigen/LU>
+#include <array>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -10,6 +13,15 @@ namespace bendcap::threed {
 namespace {
 
 constexpr int kRadonDegree = 5;
+
+// Largest angular panel of the polar rule: with 8 points per direction and panels of 45 degrees,
+// PV int K dS over the elements of the 1:2:3 ellipsoid holding a node agrees with 40 points to
+// 1e-7 relative (1e-5 with 90-degree panels, 7e-5 with whole sub-triangles).
+constexpr double kMaxPanelAngle = std::numbers::pi / 4.0;
+// A sub-triangle (centre, A, B) is empty when the centre lies on the edge AB (twice its area).
+constexpr double kEmptySubTriangle = 1e-12;
+
+double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a(0) * b(1) - a(1) * b(0); }
 
 void add_point(TriangleRule& rule, double xi, double eta, double weight) {
   rule.xi.push_back(xi);
@@ -72,6 +84,44 @@ TriangleRule triangle_rule(int order) {
   if (order == 2) return three_point_rule();
   if (order <= kRadonDegree) return radon_rule();
   return collapsed_gauss_rule((order + 3) / 2);
+}
+
+TriangleRule polar_triangle_rule(const Eigen::Vector2d& centre, const Eigen::Matrix2d& metric_factor, int n) {
+  if (n < 1) throw std::invalid_argument("polar_triangle_rule: n must be >= 1 (got " + std::to_string(n) + ")");
+  const Eigen::Matrix2d& L = metric_factor;
+  const Eigen::Matrix2d L_inverse = L.inverse();
+  const double det_L = L.determinant();
+  const std::array<Eigen::Vector2d, 3> vertices = {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(1.0, 0.0),
+                                                   Eigen::Vector2d(0.0, 1.0)};
+  const QuadratureRule gauss = gauss_legendre_unit(n);
+  TriangleRule rule;
+  for (int edge = 0; edge < 3; ++edge) {
+    const Eigen::Vector2d& A = vertices[edge];
+    const Eigen::Vector2d& B = vertices[(edge + 1) % 3];
+    if (cross2(A - centre, B - centre) < kEmptySubTriangle) continue;
+    // The sub-triangle in the mapped plane y = L (xi - centre): apex 0, rays to a and b.
+    const Eigen::Vector2d a = L * (A - centre), b = L * (B - centre), ab = b - a;
+    const double alpha = std::atan2(cross2(a, b), a.dot(b));  // angle at the apex, in (0, pi)
+    const int panels = static_cast<int>(std::ceil(alpha / kMaxPanelAngle));
+    const double panel_angle = alpha / panels;
+    const Eigen::Vector2d e0 = a.normalized();
+    const Eigen::Vector2d e1(-e0(1), e0(0));
+    for (int panel = 0; panel < panels; ++panel)
+      for (int j = 0; j < n; ++j) {
+        const double psi = panel_angle * (panel + gauss.nodes[j]);
+        const Eigen::Vector2d direction = std::cos(psi) * e0 + std::sin(psi) * e1;
+        // rho_edge direction = a + s ab  =>  rho_edge = (a x ab) / (direction x ab).
+        const double rho_edge = cross2(a, ab) / cross2(direction, ab);
+        for (int m = 0; m < n; ++m) {
+          const double rho = rho_edge * gauss.nodes[m];
+          const Eigen::Vector2d point = centre + L_inverse * (rho * direction);
+          // d xi d eta = rho d rho d psi / det L, with d rho = rho_edge dt and d psi = panel_angle dv.
+          add_point(rule, point(0), point(1),
+                    panel_angle * gauss.weights[j] * rho_edge * gauss.weights[m] * rho / det_L);
+        }
+      }
+  }
+  return rule;
 }
 
 }  // namespace bendcap::threed

@@ -2,17 +2,19 @@
 // Quadrature rules on the unit triangle {xi, eta >= 0, xi + eta <= 1} (area 1/2), the parameter
 // domain of the six-node elements of threed/mesh.hpp.
 
+#include <Eigen/Core>
 #include <vector>
 
 namespace bendcap::threed {
 
 /// Points and weights: integral over the unit triangle of g ~ sum_q weights[q] g(xi[q], eta[q]).
-/// The weights sum to 1/2; the rule is exact for polynomials in (xi, eta) of total degree <= degree.
+/// The polynomial rules' weights sum to 1/2 and they are exact for polynomials in (xi, eta) of total
+/// degree <= degree; the polar rule (degree -1) is built for a 1/r singularity instead.
 struct TriangleRule {
   std::vector<double> xi;
   std::vector<double> eta;
   std::vector<double> weights;
-  int degree = 0;
+  int degree = -1;
   int size() const { return static_cast<int>(weights.size()); }
 };
 
@@ -25,5 +27,16 @@ TriangleRule triangle_rule(int order);
 /// The collapsed Gauss-Legendre product rule with n points per direction (degree 2n - 2):
 /// xi = u, eta = (1 - u) v with u, v Gauss points on [0, 1] and Jacobian (1 - u).
 TriangleRule collapsed_gauss_rule(int n);
+
+/// A rule for integrands with a 1/r singularity at `centre` (a point of the closed unit triangle,
+/// typically an element node), r = |L (xi - centre)| the distance in the metric G = L^T L (for an
+/// element map x(xi, eta) with Jacobian J at the centre, G = J^T J and r ~ |x - x(centre)|).
+/// The triangle is split into the sub-triangles (centre, A, B) over its edges AB not through the
+/// centre; each is mapped by L, where polar coordinates (rho, psi) about the centre measure true
+/// distance and angle, and integrated with n Gauss points in psi per angular panel of at most
+/// 45 degrees and n in rho / rho_edge(psi). The polar Jacobian rho cancels the 1/r, so g r is
+/// integrated as a smooth function. @param metric_factor L [2 x 2], upper triangular with det > 0
+/// (the Cholesky factor of G); the identity gives plain polar coordinates in (xi, eta).
+TriangleRule polar_triangle_rule(const Eigen::Vector2d& centre, const Eigen::Matrix2d& metric_factor, int n);
 
 }  // namespace bendcap::threed

@@ -1,0 +1,157 @@
+// The 3D capsule model against identities, linear theory, published curves and the
+// axisymmetric solver (validation ladder, rungs 1-5). Runs at level 3 are labelled slow.
+
+#include "threed/capsule_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "axisym/capsule_model.hpp"
+#include "common/time_integrators.hpp"
+#include "threed/plane_trace.hpp"
+
+namespace bendcap::threed {
+namespace {
+
+RunParams drop_params(double lambda, int level) {
+  RunParams p;
+  p.shape.kind = ShapeKind::spheroid;
+  p.shape.axes = {1.02, 1.0, 1.0};  // eps = 0.02: well above the level-3 discretisation noise
+  p.membrane.law = MembraneLawKind::none;
+  p.membrane.surface_tension = 1.0;
+  p.fluid.viscosity_ratio = lambda;
+  p.discretization.level = level;
+  return p;
+}
+
+// Decay rate of D between t = 0 and t_end.
+template <class Model>
+double decay_rate(const Model& model, IntegratorKind integrator, double t_end, int steps) {
+  Eigen::VectorXd y = model.initial_state();
+  const double D0 = model.diagnostics(y).D;
+  TimeStepper stepper(integrator);
+  const double dt = t_end / steps;
+  for (int s = 0; s < steps; ++s) stepper.advance(y, s * dt, dt, [&](double, const Eigen::VectorXd& v) { return model.velocity(v); });
+  return -std::log(model.diagnostics(y).D / D0) / t_end;
+}
+
+// Uniform tension on a sphere: the single layer of n vanishes, so the capsule stays still up to
+// discretisation error, which falls with level (measured max |u|: 9.5e-3, 1.6e-3, 2.7e-4 at
+// levels 1-3, order ~2.6).
+TEST(ThreedIdentities, SphereUnderUniformTensionStaysStillToDiscretisationAccuracy) {
+  double previous = 0.0;
+  for (int level = 1; level <= 3; ++level) {
+    RunParams p;
+    p.shape.kind = ShapeKind::sphere;
+    p.membrane.law = MembraneLawKind::none;
+    p.membrane.surface_tension = 1.0;
+    p.discretization.level = level;
+    const CapsuleModel model(p);
+    const double u = model.evaluate(model.initial_state()).velocity.colwise().norm().maxCoeff();
+    std::printf("    level %d: max |u| = %.3e\n", level, u);
+    if (level > 1) {
+      EXPECT_GT(std::log2(previous / u), 2.0) << "level " << level;
+    }
+    previous = u;
+  }
+  EXPECT_LT(previous, 5e-4);
+}
+
+// Drop l = 2 rate at level 3 within 2 % of 40 (lambda + 1) / ((2 lambda + 3)(19 lambda + 16))
+// (issue acceptance; measured +1.1 % at lambda = 1, +0.5 % at lambda = 5 with eps = 0.02, whose
+// own nonlinear shift is -0.8 %, measured with the axisymmetric solver).
+TEST(ThreedRelaxationSlow, DropL2RateWithinTwoPercentAtLevel3) {
+  for (double lambda : {1.0, 5.0}) {
+    const double theory = 40.0 * (lambda + 1.0) / ((2.0 * lambda + 3.0) * (19.0 * lambda + 16.0));
+    const double rate = decay_rate(CapsuleModel(drop_params(lambda, 3)), IntegratorKind::rk4, 1.0, 10);
+    std::printf("    drop lambda = %g: rate %.6f, theory %.6f (%+.2f %%)\n", lambda, rate, theory, 100 * (rate / theory - 1));
+    EXPECT_NEAR(rate / theory, 1.0, 0.02);
+  }
+}
+
+// Bending alone, flat reference: the l = 2 rate 72/35 kappa_B / (mu a^3) of
+// docs/bending_mode_theory.md within 2 % (measured -0.8 %).
+TEST(ThreedRelaxationSlow, BendingL2RateWithinTwoPercentAtLevel3) {
+  RunParams p = drop_params(1.0, 3);
+  p.membrane.surface_tension = 0.0;
+  p.bending.modulus = 1.0;
+  const double rate = decay_rate(CapsuleModel(p), IntegratorKind::rkc, 0.1, 25);
+  std::printf("    bending: rate %.6f, theory %.6f (%+.2f %%)\n", rate, 72.0 / 35.0, 100 * (rate / (72.0 / 35.0) - 1));
+  EXPECT_NEAR(rate / (72.0 / 35.0), 1.0, 0.02);
+}
+
+// D_xy(kt) of a spherical capsule in simple shear (law 4.5, no bending, lambda = 1).
+std::vector<std::pair<double, double>> shear_history(double G, int level, double t_end, double dt) {
+  RunParams p;
+  p.shape.kind = ShapeKind::sphere;
+  p.membrane.law = MembraneLawKind::pozrikidis2001;
+  p.membrane.elastic_modulus = 1.0 / G;
+  p.flow.kind = FlowKind::simple_shear;
+  p.discretization.level = level;
+  const CapsuleModel model(p);
+  Eigen::VectorXd y = model.initial_state();
+  TimeStepper stepper(IntegratorKind::rkc);
+  std::vector<std::pair<double, double>> history{{0.0, 0.0}};
+  const int steps = static_cast<int>(std::lround(t_end / dt));
+  for (int s = 0; s < steps; ++s) {
+    stepper.advance(y, s * dt, dt, [&](double, const Eigen::VectorXd& v) { return model.velocity(v); });
+    history.emplace_back((s + 1) * dt, trace_measures(z0_trace(model.mesh(), CapsuleModel::as_nodes(y))).D_xy);
+  }
+  return history;
+}
+
+double interpolate(const std::vector<std::pair<double, double>>& h, double t) {
+  auto it = std::lower_bound(h.begin(), h.end(), std::make_pair(t, -1e300));
+  if (it == h.begin()) return it->second;
+  if (it == h.end()) return h.back().second;
+  const auto& [t1, d1] = *it;
+  const auto& [t0, d0] = *(it - 1);
+  return d0 + (d1 - d0) * (t - t0) / (t1 - t0);
+}
+
+std::vector<std::pair<double, double>> read_reference(const std::string& name) {
+  std::ifstream in(std::string(BENDCAP_SOURCE_DIR) + "/data/reference/" + name);
+  std::vector<std::pair<double, double>> points;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream row(line);
+    double kt, D;
+    if (row >> kt >> D) points.emplace_back(kt, D);
+  }
+  std::sort(points.begin(), points.end());
+  return points;
+}
+
+// Published curves: D_xy(kt) within 0.015 of Ramanujan & Pozrikidis (1998) at G = 0.05 and 0.1
+// (digitisation accuracy about 0.005), at every digitised point up to kt = 3.
+TEST(ThreedShearSlow, DeformationFollowsRamanujanPozrikidis1998) {
+  for (auto [G, file] : {std::pair{0.05, "rp1998_sphere_G0.05.csv"}, std::pair{0.1, "rp1998_sphere_G0.1.csv"}}) {
+    const auto history = shear_history(G, 3, 3.0, 0.01);
+    const auto reference = read_reference(file);
+    ASSERT_GT(reference.size(), 10u);
+    double worst = 0.0;
+    for (const auto& [kt, D] : reference)
+      if (kt <= 3.0) worst = std::max(worst, std::abs(interpolate(history, kt) - D));
+    std::printf("    G = %g: max |D_xy - RP1998| = %.4f over kt <= 3\n", G, worst);
+    EXPECT_LT(worst, 0.015);
+  }
+}
+
+// Small deformation: D = (25/4) G for law (4.5) (Barthes-Biesel & Rallison 1981) within 3 %.
+TEST(ThreedShearSlow, SmallDeformationMatchesBarthesBiesel) {
+  const double G = 0.005;
+  const auto history = shear_history(G, 3, 2.0, 0.005);
+  const double D = history.back().second;
+  std::printf("    G = %g: steady D_xy = %.5f, theory %.5f (%+.2f %%)\n", G, D, 6.25 * G, 100 * (D / (6.25 * G) - 1));
+  EXPECT_NEAR(D / (6.25 * G), 1.0, 0.03);
+}
+
+}  // namespace
+}  // namespace bendcap::threed

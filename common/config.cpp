@@ -48,6 +48,8 @@ constexpr Spelling<FlowKind> flow_kinds[] = {
 constexpr Spelling<IntegratorKind> integrators[] = {
     BENDCAP_SPELL(IntegratorKind, euler), BENDCAP_SPELL(IntegratorKind, rk2),
     BENDCAP_SPELL(IntegratorKind, rk4), BENDCAP_SPELL(IntegratorKind, rkc)};
+constexpr Spelling<LinearSolverKind> linear_solvers[] = {
+    BENDCAP_SPELL(LinearSolverKind, gmres), BENDCAP_SPELL(LinearSolverKind, successive_substitution)};
 constexpr Spelling<SolverKind> solvers[] = {BENDCAP_SPELL(SolverKind, axisym),
                                             BENDCAP_SPELL(SolverKind, threed)};
 #undef BENDCAP_SPELL
@@ -59,6 +61,7 @@ std::span<const Spelling<BendingLawKind>> spellings(BendingLawKind) { return ben
 std::span<const Spelling<BendingReference>> spellings(BendingReference) { return bending_references; }
 std::span<const Spelling<FlowKind>> spellings(FlowKind) { return flow_kinds; }
 std::span<const Spelling<IntegratorKind>> spellings(IntegratorKind) { return integrators; }
+std::span<const Spelling<LinearSolverKind>> spellings(LinearSolverKind) { return linear_solvers; }
 std::span<const Spelling<SolverKind>> spellings(SolverKind) { return solvers; }
 
 template <class E>
@@ -274,6 +277,7 @@ const Field fields[] = {
     BENDCAP_FIELD(discretization, elements),
     BENDCAP_FIELD(discretization, quadrature_points),
     BENDCAP_FIELD(discretization, filter),
+    BENDCAP_FIELD(discretization, linear_solver),
     BENDCAP_FIELD(time, integrator),
     BENDCAP_FIELD(time, dt),
     BENDCAP_FIELD(time, t_end),
@@ -643,6 +647,7 @@ std::string_view name_of(BendingLawKind v) { return spelling_of(v); }
 std::string_view name_of(BendingReference v) { return spelling_of(v); }
 std::string_view name_of(FlowKind v) { return spelling_of(v); }
 std::string_view name_of(IntegratorKind v) { return spelling_of(v); }
+std::string_view name_of(LinearSolverKind v) { return spelling_of(v); }
 std::string_view name_of(SolverKind v) { return spelling_of(v); }
 
 }  // namespace bendcap

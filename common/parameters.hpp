@@ -55,11 +55,16 @@ struct FlowParams {
   double rate = 1.0;  ///< k, shear or extension rate [1/time]
 };
 
+enum class LinearSolverKind { gmres, successive_substitution };
+
 struct DiscretizationParams {
   int level = 3;              ///< 3D: octahedron subdivisions, 8 * 4^level six-node elements
   int elements = 64;          ///< axisym: meridian elements (marker intervals) from pole to pole
   int quadrature_points = 6;  ///< axisym: Gauss points per element; 3D: triangle-rule order
   double filter = 36.0;       ///< axisym: exponential filter strength alpha (0 disables)
+  /// 3D, lambda != 1: how eq. (2.2) is solved each step: restarted GMRES, or the paper's
+  /// successive substitution (section 5). Axisym always solves its small dense system by LU.
+  LinearSolverKind linear_solver = LinearSolverKind::gmres;
 };
 
 enum class IntegratorKind { euler, rk2, rk4, rkc };

@@ -1,97 +1,66 @@
 #include "threed/boundary_integral.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 #include <string>
 
-#include "common/quadrature.hpp"
 #include "common/stokes_green.hpp"
 
 namespace bendcap::threed {
 namespace {
 
-// An element is near-singular for a target closer to one of its nodes than kNearFactor times its
-// longest edge: the first ring around the elements holding the target. Measured on the sphere at
-// level 3, factors 0.6 to 2 give the same errors to 5 %; without the treatment they are 6-10x larger.
-constexpr double kNearFactor = 1.0;
-
-// Largest angular panel of the polar rule. The angular integrand varies fastest on elements
-// stretched by the mapping (the 1:2:3 ellipsoid) and in the sub-triangles of a mid-edge node,
-// which span up to 117 degrees; with panels of 45 degrees, 8 points per direction agree with 32
-// to 3 digits in PV int K dS there (with whole sub-triangles the 8-point error was 4x larger at level 4).
-constexpr double kMaxPanelAngle = std::numbers::pi / 4.0;
-
-// A sub-triangle (P, A, B) of the unit triangle is degenerate when P lies on the edge AB.
-constexpr double kDegenerateArea = 1e-12;
-
 using RowShape = Eigen::Matrix<double, 1, 6>;  // shape-function values at a point
 
-double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a(0) * b(1) - a(1) * b(0); }
+// The regular rule integrates an element, or a piece of one, whose distance from the target is at
+// least kFarRatio times its size; nearer pieces are split in four, at most kMaxSplits times. On the
+// 1:2:3 ellipsoid (levels 2 and 4) the worst absolute error of int K dS over a near element is
+// 2e-6 with ratio 2 (~130 points per element), 2e-4 with ratio 1 (~40 points); a polar rule
+// centred on the element's node nearest to the target gave 2.5e-3 with ~150 points.
+constexpr double kFarRatio = 2.0;
+constexpr int kMaxSplits = 8;
 
-Eigen::Vector2d local_coordinates(int k) { return {kLocalNodeCoordinates[k][0], kLocalNodeCoordinates[k][1]}; }
+/// A triangle in the (xi, eta) plane: a piece of an element's parameter domain.
+using Corners = std::array<Eigen::Vector2d, 3>;
 
-/// The local node of element e (node positions X) on which to centre the polar rule for the target
-/// x0 whose holding elements are `holding`: the target's own local index when e holds it, the node
-/// nearest to x0 when e is near-singular, -1 for the regular rule.
-int polar_centre(const std::vector<std::pair<int, int>>& holding, int e, const Eigen::Matrix<double, 3, 6>& X,
-                 const Eigen::Vector3d& x0) {
-  for (const auto& [element, local] : holding)
-    if (element == e) return local;
-  int nearest = 0;
-  const double distance = (X.colwise() - x0).colwise().norm().minCoeff(&nearest);
-  const double size = std::max({(X.col(1) - X.col(0)).norm(), (X.col(2) - X.col(1)).norm(), (X.col(0) - X.col(2)).norm()});
-  return distance < kNearFactor * size ? nearest : -1;
+/// Whether the target x0 is far from the piece of element X with these corners: at least
+/// kFarRatio times the piece's longest chord away from its corners and centroid.
+bool is_far(const Eigen::Matrix<double, 3, 6>& X, const Corners& piece, const Eigen::Vector3d& x0) {
+  const auto position = [&](const Eigen::Vector2d& xi) -> Eigen::Vector3d {
+    return X * shape_functions(xi(0), xi(1)).row(0).transpose();
+  };
+  const Eigen::Vector3d a = position(piece[0]), b = position(piece[1]), c = position(piece[2]);
+  const Eigen::Vector3d centroid = position((piece[0] + piece[1] + piece[2]) / 3.0);
+  const double size = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+  const double distance = std::min({(a - x0).norm(), (b - x0).norm(), (c - x0).norm(), (centroid - x0).norm()});
+  return distance >= kFarRatio * size;
+}
+
+/// The polar rule of element X centred on its local node k, in the metric J^T J = L^T L of the
+/// element map there (L: the upper Cholesky factor).
+TriangleRule element_polar_rule(const Eigen::Matrix<double, 3, 6>& X, int k, int points) {
+  const Eigen::Vector2d centre(kLocalNodeCoordinates[k][0], kLocalNodeCoordinates[k][1]);
+  const Eigen::Matrix<double, 3, 6> N = shape_functions(centre(0), centre(1));
+  Eigen::Matrix<double, 3, 2> J;
+  J.col(0) = X * N.row(1).transpose();
+  J.col(1) = X * N.row(2).transpose();
+  const Eigen::Matrix2d metric = J.transpose() * J;
+  return polar_triangle_rule(centre, metric.llt().matrixU(), points);
 }
 
 }  // namespace
 
-BoundaryIntegral::PolarRule BoundaryIntegral::polar_rule(int local_node, int points) {
-  const QuadratureRule gauss = gauss_legendre_unit(points);
-  const Eigen::Vector2d P = local_coordinates(local_node);
-  PolarRule rule;
-  // Sub-triangles (P, A, B) over the edges AB of the unit triangle (counter-clockwise) not through P:
-  // one for a vertex node, two for a mid-edge node.
-  for (int edge = 0; edge < 3; ++edge) {
-    const Eigen::Vector2d A = local_coordinates(edge), B = local_coordinates((edge + 1) % 3);
-    const Eigen::Vector2d PA = A - P, AB = B - A;
-    const double twice_area = cross2(PA, B - P);
-    if (twice_area < kDegenerateArea) continue;
-    // theta from the ray PA (angle 0) to the ray PB (angle alpha), in equal panels of at most
-    // kMaxPanelAngle; the edge AB at rho_edge(theta).
-    const double alpha = std::atan2(twice_area, PA.dot(B - P));
-    const int panels = static_cast<int>(std::ceil(alpha / kMaxPanelAngle - kDegenerateArea));
-    const double panel_angle = alpha / panels;
-    const Eigen::Vector2d e0 = PA.normalized();
-    const Eigen::Vector2d e1(-e0(1), e0(0));
-    for (int panel = 0; panel < panels; ++panel)
-      for (int j = 0; j < points; ++j) {
-        const double theta = panel_angle * (panel + gauss.nodes[j]);
-        const Eigen::Vector2d direction = std::cos(theta) * e0 + std::sin(theta) * e1;
-        // P + rho_edge direction = A + s AB  =>  rho_edge = (PA x AB) / (direction x AB).
-        const double rho_edge = cross2(PA, AB) / cross2(direction, AB);
-        for (int m = 0; m < points; ++m) {
-          const double rho = rho_edge * gauss.nodes[m];
-          const Eigen::Vector2d point = P + rho * direction;
-          // d xi d eta = rho d rho d theta, with d rho = rho_edge dt and d theta = panel_angle dv.
-          rule.weight.push_back(panel_angle * gauss.weights[j] * rho_edge * gauss.weights[m] * rho);
-          rule.shape.push_back(shape_functions(point(0), point(1)));
-        }
-      }
-  }
-  return rule;
-}
-
 BoundaryIntegral::BoundaryIntegral(const TriangleMesh& mesh, int regular_order, int singular_points)
-    : mesh_(mesh), regular_rule_(triangle_rule(regular_order)) {
+    : mesh_(mesh), regular_rule_(triangle_rule(regular_order)), singular_points_(singular_points) {
   if (singular_points < 1)
     throw std::invalid_argument("BoundaryIntegral: singular_points must be >= 1 (got " +
                                 std::to_string(singular_points) + ")");
   for (int q = 0; q < regular_rule_.size(); ++q)
     regular_values_.push_back(shape_functions(regular_rule_.xi[q], regular_rule_.eta[q]).row(0));
-  for (int k = 0; k < 6; ++k) polar_[k] = polar_rule(k, singular_points);
 }
 
 template <class Visit>
@@ -99,23 +68,44 @@ void BoundaryIntegral::for_each_source_point(int i, const Eigen::Matrix3Xd& node
                                              Visit&& visit) const {
   const Eigen::Vector3d x0 = nodes.col(i);
   const int Q = regular_rule_.size();
+  const auto visit_at = [&](int e, const Eigen::Matrix<double, 3, 6>& X, double xi, double eta, double weight) {
+    const SurfacePoint p = surface_point(X, xi, eta);
+    visit(e, shape_functions(xi, eta).row(0), p.x, p.normal, weight * p.h);
+  };
+  const Corners whole = {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(1.0, 0.0), Eigen::Vector2d(0.0, 1.0)};
   for (int e = 0; e < mesh_.element_count(); ++e) {
     const Eigen::Matrix<double, 3, 6> X = element_nodes(mesh_, nodes, e);
-    const int centre = polar_centre(mesh_.node_elements[i], e, X, x0);
-    if (centre < 0) {
+    const auto held = std::find_if(mesh_.node_elements[i].begin(), mesh_.node_elements[i].end(),
+                                   [e](const std::pair<int, int>& p) { return p.first == e; });
+    if (held != mesh_.node_elements[i].end()) {  // singular: the polar rule centred on the target
+      const TriangleRule rule = element_polar_rule(X, held->second, singular_points_);
+      for (int q = 0; q < rule.size(); ++q) visit_at(e, X, rule.xi[q], rule.eta[q], rule.weights[q]);
+    } else if (is_far(X, whole, x0)) {  // regular: the precomputed points
       for (int q = 0; q < Q; ++q) {
         const Eigen::Index c = static_cast<Eigen::Index>(e) * Q + q;
         visit(e, regular_values_[q], regular.x.col(c), regular.normal.col(c), regular.weight(c));
       }
-      continue;
-    }
-    const PolarRule& rule = polar_[centre];
-    for (std::size_t q = 0; q < rule.weight.size(); ++q) {
-      const Eigen::Matrix<double, 3, 6>& N = rule.shape[q];
-      const Eigen::Vector3d x = X * N.row(0).transpose();
-      const Eigen::Vector3d area_normal = (X * N.row(1).transpose()).cross(X * N.row(2).transpose());
-      const double h = area_normal.norm();
-      visit(e, N.row(0), x, Eigen::Vector3d(area_normal / h), rule.weight[q] * h);
+    } else {  // near-singular: split until every piece is far, the regular rule on each piece
+      std::vector<std::pair<Corners, int>> pieces = {{whole, 0}};
+      while (!pieces.empty()) {
+        const auto [piece, splits] = pieces.back();
+        pieces.pop_back();
+        if (splits < kMaxSplits && !is_far(X, piece, x0)) {
+          const Eigen::Vector2d m01 = 0.5 * (piece[0] + piece[1]), m12 = 0.5 * (piece[1] + piece[2]),
+                                m20 = 0.5 * (piece[2] + piece[0]);
+          for (const Corners& child : {Corners{piece[0], m01, m20}, Corners{m01, piece[1], m12},
+                                       Corners{m20, m12, piece[2]}, Corners{m01, m12, m20}})
+            pieces.emplace_back(child, splits + 1);
+          continue;
+        }
+        // xi = p0 + (p1 - p0) u + (p2 - p0) v: d xi d eta = |det| du dv.
+        const Eigen::Vector2d e1 = piece[1] - piece[0], e2 = piece[2] - piece[0];
+        const double jacobian = std::abs(e1(0) * e2(1) - e1(1) * e2(0));
+        for (int q = 0; q < Q; ++q) {
+          const Eigen::Vector2d xi = piece[0] + regular_rule_.xi[q] * e1 + regular_rule_.eta[q] * e2;
+          visit_at(e, X, xi(0), xi(1), regular_rule_.weights[q] * jacobian);
+        }
+      }
     }
   }
 }
@@ -147,11 +137,12 @@ Eigen::MatrixXd BoundaryIntegral::double_layer_matrix(const Eigen::Matrix3Xd& no
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector3d x0 = nodes.col(i);
     Eigen::Matrix3d total = Eigen::Matrix3d::Zero();  // int K dS, for the subtraction of u(x_i)
-    for_each_source_point(i, nodes, regular, [&](int e, const RowShape& N, const Eigen::Vector3d& x, const Eigen::Vector3d& normal, double w) {
-      const Eigen::Matrix3d K = w * stresslet_dot_normal(x - x0, normal);
-      total += K;
-      for (int k = 0; k < 6; ++k) A.block<3, 3>(3 * i, 3 * mesh_.elements[e][k]) += N(k) * K;
-    });
+    for_each_source_point(i, nodes, regular,
+                          [&](int e, const RowShape& N, const Eigen::Vector3d& x, const Eigen::Vector3d& normal, double w) {
+                            const Eigen::Matrix3d K = w * stresslet_dot_normal(x - x0, normal);
+                            total += K;
+                            for (int k = 0; k < 6; ++k) A.block<3, 3>(3 * i, 3 * mesh_.elements[e][k]) += N(k) * K;
+                          });
     // int (u - u(x_i)) . K dS - 4 pi u(x_i): the rigid-motion identity, eq. (2.2).
     A.block<3, 3>(3 * i, 3 * i) -= total + 4.0 * std::numbers::pi * Eigen::Matrix3d::Identity();
   }
@@ -159,7 +150,6 @@ Eigen::MatrixXd BoundaryIntegral::double_layer_matrix(const Eigen::Matrix3Xd& no
 }
 
 Eigen::Matrix3Xd BoundaryIntegral::double_layer(const Eigen::Matrix3Xd& nodes, const Eigen::Matrix3Xd& u) const {
-  // The rows of double_layer_matrix applied to u without storing them (same points, same sums).
   const int n = mesh_.node_count();
   const SurfaceSamples regular = sample_surface(mesh_, nodes, regular_rule_);
   Eigen::Matrix3Xd Au(3, n);
@@ -187,9 +177,10 @@ Eigen::Matrix3Xd BoundaryIntegral::stresslet_principal_value(const Eigen::Matrix
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector3d x0 = nodes.col(i);
     Eigen::Matrix3d total = Eigen::Matrix3d::Zero();
-    for_each_source_point(i, nodes, regular, [&](int, const RowShape&, const Eigen::Vector3d& x, const Eigen::Vector3d& normal, double w) {
-      total += w * stresslet_dot_normal(x - x0, normal);
-    });
+    for_each_source_point(i, nodes, regular,
+                          [&](int, const RowShape&, const Eigen::Vector3d& x, const Eigen::Vector3d& normal, double w) {
+                            total += w * stresslet_dot_normal(x - x0, normal);
+                          });
     pv.block<3, 3>(0, 3 * i) = total;
   }
   return pv;

@@ -10,19 +10,18 @@
 // quadratically over each element, with the shape functions of the position.
 //
 // Quadrature, per target node i and element e, always on the curved element:
-//  * e holds node i (singular): polar coordinates (rho, theta) in the (xi, eta) plane centred on
-//    the node, over the one sub-triangle opposite a vertex node or the two sub-triangles that meet
-//    at a mid-edge node; Gauss points in theta per sub-triangle and in rho / rho_edge(theta). The
+//  * e holds node i (singular): polar_triangle_rule centred on the node's local coordinates, in
+//    the element's metric there (so that the polar radius is the distance to first order), over
+//    the one sub-triangle opposite a vertex node or the two that meet at a mid-edge node. The
 //    polar Jacobian rho cancels the 1/r of G; on the smooth element K = O(1/r) as well
 //    (d . n = O(r^2)), so the same points integrate the double layer directly;
-//  * e has a node closer to x_i than the element's longest edge (near-singular): the same polar
-//    rule centred on that nearest node, which clusters points where the kernel peaks. Without it
-//    the errors of the identities fall only like h (the near elements' share of the integral is
-//    O(h), integrated to a fixed relative error) instead of about h^4;
-//  * otherwise: the triangle rule of the constructor.
+//  * x_i is within twice the element's size (near-singular): the element is split into four,
+//    recursively, until x_i is at least twice each piece's size away; the triangle rule of the
+//    constructor on each piece. A fixed rule on near elements would leave errors falling only like
+//    h (their share of the integral is O(h), integrated to a fixed relative error);
+//  * otherwise (regular): the triangle rule of the constructor on the whole element.
 
 #include <Eigen/Core>
-#include <array>
 #include <vector>
 
 #include "threed/mesh.hpp"
@@ -34,8 +33,8 @@ namespace bendcap::threed {
 class BoundaryIntegral {
  public:
   /// @param mesh            connectivity (node positions of any state are ignored)
-  /// @param regular_order   polynomial degree of the triangle rule on elements not holding the target
-  /// @param singular_points Gauss points per polar direction and sub-triangle on elements holding it
+  /// @param regular_order   polynomial degree of the triangle rule on regular elements and pieces
+  /// @param singular_points Gauss points per polar direction and angular panel on singular elements
   explicit BoundaryIntegral(const TriangleMesh& mesh, int regular_order = 5, int singular_points = 8);
 
   /// S_i = int G(x_i, x) f(x) dS(x) at every node [3 x n].
@@ -47,7 +46,8 @@ class BoundaryIntegral {
   /// @param nodes [3 x n] node positions
   Eigen::MatrixXd double_layer_matrix(const Eigen::Matrix3Xd& nodes) const;
 
-  /// (A u)_i at every node [3 x n], for u [3 x n] given at the nodes.
+  /// (A u)_i at every node [3 x n] for u [3 x n] given at the nodes: the matrix's rows applied
+  /// without storing them (same points, same sums; O(n) memory instead of 9 n^2 doubles).
   Eigen::Matrix3Xd double_layer(const Eigen::Matrix3Xd& nodes, const Eigen::Matrix3Xd& u) const;
 
   /// PV int K(x_i, x) dS(x) computed directly by the quadrature above, [3 x 3n], block i in
@@ -55,17 +55,9 @@ class BoundaryIntegral {
   Eigen::Matrix3Xd stresslet_principal_value(const Eigen::Matrix3Xd& nodes) const;
 
  private:
-  /// The polar rule centred on one local node: weights (polar Jacobian included) and the shape
-  /// functions at the points (rows: N, dN/dxi, dN/deta).
-  struct PolarRule {
-    std::vector<double> weight;
-    std::vector<Eigen::Matrix<double, 3, 6>> shape;
-  };
-  static PolarRule polar_rule(int local_node, int points);
-
   /// Calls visit(e, N, x, n, w) for every quadrature point of every element for target node i
-  /// (the treatments above); `regular` holds the geometry at the regular rule's points:
-  /// N [1 x 6] the shape-function values, x the point, n the unit normal, w weight times area element.
+  /// (the treatments above): N [1 x 6] the shape-function values, x the point, n the unit normal,
+  /// w the weight times the area element. `regular` holds the geometry at the regular rule's points.
   template <class Visit>
   void for_each_source_point(int i, const Eigen::Matrix3Xd& nodes, const SurfaceSamples& regular,
                              Visit&& visit) const;
@@ -73,7 +65,7 @@ class BoundaryIntegral {
   TriangleMesh mesh_;
   TriangleRule regular_rule_;
   std::vector<Eigen::Matrix<double, 1, 6>> regular_values_;  // shape functions at the regular rule's points
-  std::array<PolarRule, 6> polar_;                           // centred on local node k = 0..5
+  int singular_points_;
 };
 
 }  // namespace bendcap::threed

@@ -6,6 +6,7 @@
 
 #include "common/imposed_flow.hpp"
 #include "threed/plane_trace.hpp"
+#include "threed/successive_substitution.hpp"
 #include "threed/surface_geometry.hpp"
 #include "threed/vtk_output.hpp"
 
@@ -45,14 +46,18 @@ CapsuleEvaluation CapsuleModel::evaluate(const Eigen::VectorXd& state) const {
     out.velocity = u_inf - S / (8.0 * std::numbers::pi * mu);
     return out;
   }
-  // Eq. (2.2): (I - (1-lambda)/(1+lambda) A / (4 pi)) u = 2/(1+lambda) u_inf - S / (4 pi mu (1+lambda)),
-  // solved by GMRES on the dense double-layer matrix, from the last velocity as initial guess.
+  // Eq. (2.2): (I - K) u = 2/(1+lambda) u_inf - S / (4 pi mu (1+lambda)), K = (1-lambda)/(1+lambda) A / (4 pi),
+  // with the dense double-layer matrix A, from the last velocity as initial guess.
   const double c = (1.0 - lambda) / (1.0 + lambda);
-  const Eigen::MatrixXd system =
-      Eigen::MatrixXd::Identity(3 * n, 3 * n) - c / (4.0 * std::numbers::pi) * integral_.double_layer_matrix(nodes);
+  const Eigen::MatrixXd K = c / (4.0 * std::numbers::pi) * integral_.double_layer_matrix(nodes);
   const Eigen::Matrix3Xd rhs = 2.0 / (1.0 + lambda) * u_inf - S / (4.0 * std::numbers::pi * mu * (1.0 + lambda));
+  const Eigen::Map<const Eigen::VectorXd> b(rhs.data(), rhs.size());
   Eigen::VectorXd u = last_velocity_.size() == 3 * n ? last_velocity_ : Eigen::VectorXd::Zero(3 * n);
-  out.solve = gmres(system, Eigen::Map<const Eigen::VectorXd>(rhs.data(), rhs.size()), u);
+  if (params_.discretization.linear_solver == LinearSolverKind::successive_substitution) {
+    out.solve = successive_substitution(K, b, u);
+  } else {
+    out.solve = gmres(Eigen::MatrixXd(Eigen::MatrixXd::Identity(3 * n, 3 * n) - K), b, u);
+  }
   last_velocity_ = u;
   last_solve_ = out.solve;
   out.velocity = Eigen::Map<const Eigen::Matrix3Xd>(u.data(), 3, n);

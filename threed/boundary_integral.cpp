@@ -27,17 +27,18 @@ constexpr int kMaxSplits = 8;
 /// A triangle in the (xi, eta) plane: a piece of an element's parameter domain.
 using Corners = std::array<Eigen::Vector2d, 3>;
 
-/// Whether the target x0 is far from the piece of element X with these corners: at least
-/// kFarRatio times the piece's longest chord away from its corners and centroid.
-bool is_far(const Eigen::Matrix<double, 3, 6>& X, const Corners& piece, const Eigen::Vector3d& x0) {
-  const auto position = [&](const Eigen::Vector2d& xi) -> Eigen::Vector3d {
-    return X * shape_functions(xi(0), xi(1)).row(0).transpose();
-  };
-  const Eigen::Vector3d a = position(piece[0]), b = position(piece[1]), c = position(piece[2]);
-  const Eigen::Vector3d centroid = position((piece[0] + piece[1] + piece[2]) / 3.0);
+/// Whether the target x0 is far from a (piece of an) element with corners a, b, c and centroid m:
+/// at least kFarRatio times its longest chord away from all four.
+bool is_far(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c, const Eigen::Vector3d& m,
+            const Eigen::Vector3d& x0) {
   const double size = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
-  const double distance = std::min({(a - x0).norm(), (b - x0).norm(), (c - x0).norm(), (centroid - x0).norm()});
+  const double distance = std::min({(a - x0).norm(), (b - x0).norm(), (c - x0).norm(), (m - x0).norm()});
   return distance >= kFarRatio * size;
+}
+
+/// The position of the element X at the local point xi.
+Eigen::Vector3d position(const Eigen::Matrix<double, 3, 6>& X, const Eigen::Vector2d& xi) {
+  return X * shape_functions(xi(0), xi(1)).row(0).transpose();
 }
 
 /// The polar rule of element X centred on its local node k, in the metric J^T J = L^T L of the
@@ -69,10 +70,12 @@ void BoundaryIntegral::for_each_source_point(int i, const Eigen::Matrix3Xd& node
   const Eigen::Vector3d x0 = nodes.col(i);
   const int Q = regular_rule_.size();
   const auto visit_at = [&](int e, const Eigen::Matrix<double, 3, 6>& X, double xi, double eta, double weight) {
-    const SurfacePoint p = surface_point(X, xi, eta);
-    visit(e, shape_functions(xi, eta).row(0), p.x, p.normal, weight * p.h);
+    const Eigen::Matrix<double, 3, 6> N = shape_functions(xi, eta);
+    const SurfacePoint p = surface_point(X, N);
+    visit(e, N.row(0), p.x, p.normal, weight * p.h);
   };
   const Corners whole = {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(1.0, 0.0), Eigen::Vector2d(0.0, 1.0)};
+  const Eigen::Matrix<double, 6, 1> centroid_values = shape_functions(1.0 / 3.0, 1.0 / 3.0).row(0).transpose();
   for (int e = 0; e < mesh_.element_count(); ++e) {
     const Eigen::Matrix<double, 3, 6> X = element_nodes(mesh_, nodes, e);
     const auto held = std::find_if(mesh_.node_elements[i].begin(), mesh_.node_elements[i].end(),
@@ -80,7 +83,7 @@ void BoundaryIntegral::for_each_source_point(int i, const Eigen::Matrix3Xd& node
     if (held != mesh_.node_elements[i].end()) {  // singular: the polar rule centred on the target
       const TriangleRule rule = element_polar_rule(X, held->second, singular_points_);
       for (int q = 0; q < rule.size(); ++q) visit_at(e, X, rule.xi[q], rule.eta[q], rule.weights[q]);
-    } else if (is_far(X, whole, x0)) {  // regular: the precomputed points
+    } else if (is_far(X.col(0), X.col(1), X.col(2), X * centroid_values, x0)) {  // regular: the precomputed points
       for (int q = 0; q < Q; ++q) {
         const Eigen::Index c = static_cast<Eigen::Index>(e) * Q + q;
         visit(e, regular_values_[q], regular.x.col(c), regular.normal.col(c), regular.weight(c));
@@ -90,7 +93,9 @@ void BoundaryIntegral::for_each_source_point(int i, const Eigen::Matrix3Xd& node
       while (!pieces.empty()) {
         const auto [piece, splits] = pieces.back();
         pieces.pop_back();
-        if (splits < kMaxSplits && !is_far(X, piece, x0)) {
+        const Eigen::Vector3d centroid = position(X, (piece[0] + piece[1] + piece[2]) / 3.0);
+        if (splits < kMaxSplits &&
+            !is_far(position(X, piece[0]), position(X, piece[1]), position(X, piece[2]), centroid, x0)) {
           const Eigen::Vector2d m01 = 0.5 * (piece[0] + piece[1]), m12 = 0.5 * (piece[1] + piece[2]),
                                 m20 = 0.5 * (piece[2] + piece[0]);
           for (const Corners& child : {Corners{piece[0], m01, m20}, Corners{m01, piece[1], m12},

@@ -18,15 +18,10 @@ using Eigen::Vector2d;
 using Eigen::Vector3d;
 using ElementNodes = Eigen::Matrix<double, 3, 6>;
 
-/// Position on a six-node element at local coordinates (xi, eta): the standard quadratic shape
-/// functions of mesh.hpp (node order: vertices 0, 1, 2, mid-edge nodes 3 (0-1), 4 (1-2),
-/// 5 (2-0)), with zeta = 1 - xi - eta. Kept here so that the trace needs only the mesh data.
+/// Position on a six-node element (node positions x) at local coordinates (xi, eta): the shape
+/// functions of mesh.hpp.
 Vector3d element_point(const ElementNodes& x, double xi, double eta) {
-  const double zeta = 1.0 - xi - eta;
-  Eigen::Matrix<double, 6, 1> n;
-  n << zeta * (2.0 * zeta - 1.0), xi * (2.0 * xi - 1.0), eta * (2.0 * eta - 1.0),
-      4.0 * xi * zeta, 4.0 * xi * eta, 4.0 * eta * zeta;
-  return x * n;
+  return x * shape_functions(xi, eta).row(0).transpose();
 }
 
 /// Identifies a sub-grid node across elements, so that the elements sharing an edge agree on
@@ -57,8 +52,7 @@ class SectionBuilder {
       : mesh_(mesh), nodes_(nodes), n_(n) {}
 
   void add_element(int e) {
-    const std::array<int, 6>& element = mesh_.elements[static_cast<std::size_t>(e)];
-    for (int k = 0; k < 6; ++k) x_.col(k) = nodes_.col(element[static_cast<std::size_t>(k)]);
+    x_ = element_nodes(mesh_, nodes_, e);
     if (!may_cross(x_.row(2))) return;
     e_ = e;
     const int n = n_;

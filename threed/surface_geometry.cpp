@@ -5,7 +5,10 @@
 namespace bendcap::threed {
 
 SurfacePoint surface_point(const Eigen::Matrix<double, 3, 6>& X, double xi, double eta) {
-  const Eigen::Matrix<double, 3, 6> N = shape_functions(xi, eta);
+  return surface_point(X, shape_functions(xi, eta));
+}
+
+SurfacePoint surface_point(const Eigen::Matrix<double, 3, 6>& X, const Eigen::Matrix<double, 3, 6>& N) {
   SurfacePoint p;
   p.x = X * N.row(0).transpose();
   p.x_xi = X * N.row(1).transpose();

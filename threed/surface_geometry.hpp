@@ -21,6 +21,8 @@ struct SurfacePoint {
 
 /// The point (xi, eta) of the element with node positions X [3 x 6] (local node order of mesh.hpp).
 SurfacePoint surface_point(const Eigen::Matrix<double, 3, 6>& X, double xi, double eta);
+/// The same from the shape functions N = shape_functions(xi, eta) already at hand.
+SurfacePoint surface_point(const Eigen::Matrix<double, 3, 6>& X, const Eigen::Matrix<double, 3, 6>& N);
 
 /// Geometry at the points of a triangle rule on every element, stored element-major:
 /// column / entry e * rule.size() + q holds point q of element e.

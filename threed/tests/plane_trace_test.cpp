@@ -1,19 +1,21 @@
 // Tests of threed/plane_trace: the z = 0 trace of a curved six-node mesh and its deformation
-// measures A, B, D_xy, theta_xy (section 6 of [Pozrikidis2001]), on ellipsoid meshes built here
-// (independent of threed/mesh.cpp), whose z = 0 section is a known ellipse.
+// measures A, B, D_xy, theta_xy (section 6 of [Pozrikidis2001]), on ellipsoid meshes mapped from
+// unit_sphere_mesh (threed/mesh.hpp), whose z = 0 section is a known ellipse.
 
 #include "threed/plane_trace.hpp"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <numbers>
 #include <sstream>
 #include <string>
+
+#include "threed/mesh.hpp"
 
 namespace bendcap::threed {
 namespace {
@@ -23,50 +25,6 @@ using Eigen::Matrix3d;
 using Eigen::Vector2d;
 using Eigen::Vector3d;
 constexpr double kPi = std::numbers::pi;
-
-/// The regular octahedron subdivided `level` times, every node (mid-edge nodes included)
-/// projected onto the unit sphere; elements oriented outward, node order of mesh.hpp.
-TriangleMesh octahedron_sphere_mesh(int level) {
-  std::vector<Vector3d> points = {Vector3d::UnitX(), -Vector3d::UnitX(), Vector3d::UnitY(),
-                                  -Vector3d::UnitY(), Vector3d::UnitZ(), -Vector3d::UnitZ()};
-  std::vector<std::array<int, 3>> faces = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4},
-                                           {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
-  // The node at the (normalised) midpoint of edge (a, b), created once per edge.
-  std::map<std::pair<int, int>, int> midpoint;
-  auto mid = [&](int a, int b) {
-    const std::pair<int, int> key = std::minmax(a, b);
-    const auto [it, inserted] = midpoint.try_emplace(key, static_cast<int>(points.size()));
-    if (inserted) {
-      const std::size_t ia = static_cast<std::size_t>(a);
-      const std::size_t ib = static_cast<std::size_t>(b);
-      points.push_back((points[ia] + points[ib]).normalized());
-    }
-    return it->second;
-  };
-  for (int l = 0; l < level; ++l) {
-    std::vector<std::array<int, 3>> finer;
-    for (const auto& [a, b, c] : faces) {
-      const int ab = mid(a, b);
-      const int bc = mid(b, c);
-      const int ca = mid(c, a);
-      finer.insert(finer.end(), {{a, ab, ca}, {ab, b, bc}, {ca, bc, c}, {ab, bc, ca}});
-    }
-    faces = std::move(finer);
-    midpoint.clear();
-  }
-  TriangleMesh mesh;
-  for (const auto& [a, b, c] : faces) mesh.elements.push_back({a, b, c, mid(a, b), mid(b, c), mid(c, a)});
-  mesh.nodes.resize(3, static_cast<Eigen::Index>(points.size()));
-  for (std::size_t i = 0; i < points.size(); ++i) mesh.nodes.col(static_cast<Eigen::Index>(i)) = points[i];
-  mesh.node_elements.resize(points.size());
-  for (int e = 0; e < mesh.element_count(); ++e) {
-    for (int k = 0; k < 6; ++k) {
-      const int node = mesh.elements[static_cast<std::size_t>(e)][static_cast<std::size_t>(k)];
-      mesh.node_elements[static_cast<std::size_t>(node)].push_back({e, k});
-    }
-  }
-  return mesh;
-}
 
 /// Rotation by `degrees` about the unit axis `axis`.
 Matrix3d rotation(double degrees, const Vector3d& axis) {
@@ -78,7 +36,7 @@ Matrix3d rotation(double degrees, const Vector3d& axis) {
 /// rotated by `theta_deg` about z and shifted by dz along z. Every node lies on the ellipsoid.
 TriangleMesh ellipsoid_mesh(int level, double a, double b, double c, double theta_deg,
                             const Matrix3d& pre = Matrix3d::Identity(), double dz = 0.0) {
-  TriangleMesh mesh = octahedron_sphere_mesh(level);
+  TriangleMesh mesh = unit_sphere_mesh(level);
   const Matrix3d map = rotation(theta_deg, Vector3d::UnitZ()) * Vector3d(a, b, c).asDiagonal() * pre;
   mesh.nodes = map * mesh.nodes;
   mesh.nodes.row(2).array() += dz;
@@ -95,13 +53,14 @@ double ellipse_distance(const Vector2d& p, double a, double b, double theta_deg)
   return f / std::hypot(2.0 * u / (a * a), 2.0 * v / (b * b));
 }
 
-/// Twice the signed area of a closed polygon.
+/// Twice the signed area of a closed polygon, summed over the fan of triangles from its first
+/// point (not the edge-by-edge shoelace sum that plane_trace.cpp uses, so the check is independent).
 double twice_signed_area(const std::vector<Vector2d>& poly) {
   double s = 0.0;
-  for (std::size_t i = 0; i < poly.size(); ++i) {
-    const Vector2d& p = poly[i];
-    const Vector2d& q = poly[(i + 1) % poly.size()];
-    s += p.x() * q.y() - q.x() * p.y();
+  for (std::size_t i = 1; i + 1 < poly.size(); ++i) {
+    const Vector2d u = poly[i] - poly.front();
+    const Vector2d v = poly[i + 1] - poly.front();
+    s += u.x() * v.y() - u.y() * v.x();
   }
   return s;
 }
@@ -272,7 +231,7 @@ TEST(Z0Trace, ShiftedEllipsoidGivesTheScaledSection) {
 // the tilt about the long (x) axis keeps it symmetric about that axis, so theta_xy = 30.
 TEST(Z0Trace, FlattenedTiltedEllipsoidGivesTheSectionEllipse) {
   const Matrix3d tilt = rotation(50.0, Vector3d::UnitX()) * Vector3d(kA, kB, 0.3).asDiagonal();
-  TriangleMesh mesh = octahedron_sphere_mesh(3);
+  TriangleMesh mesh = unit_sphere_mesh(3);
   mesh.nodes = rotation(kTheta, Vector3d::UnitZ()) * tilt * generic_turn() * mesh.nodes;
   const Eigen::Matrix2d q = (tilt * tilt.transpose()).inverse().topLeftCorner<2, 2>();
   // The section in the ellipse's own axes: q is diagonal (symmetric about the x-axis).
@@ -329,7 +288,7 @@ TEST(Z0Trace, SubdivisionBarelyMattersForAB) {
 // (x, y, z) -> (1.5 x, 0.4 y + 0.8 x^2, z) of the unit sphere has Jacobian 0.6 in the plane, so
 // the section's area is 0.6 pi.
 TEST(Z0Trace, CrescentSectionIsChainedByConnectivity) {
-  TriangleMesh mesh = octahedron_sphere_mesh(3);
+  TriangleMesh mesh = unit_sphere_mesh(3);
   mesh.nodes = generic_turn() * mesh.nodes;
   for (Eigen::Index i = 0; i < mesh.nodes.cols(); ++i) {
     const Vector3d p = mesh.nodes.col(i);
@@ -364,7 +323,7 @@ TEST(Z0Trace, InwardOrientedMeshStillGivesCounterclockwise) {
 
 // The overload with separate node positions is the mesh with its nodes replaced.
 TEST(Z0Trace, DeformedNodesOverloadMatchesReplacedNodes) {
-  const TriangleMesh mesh = octahedron_sphere_mesh(2);
+  const TriangleMesh mesh = unit_sphere_mesh(2);
   const TriangleMesh ellipsoid = ellipsoid_mesh(2, kA, kB, 1.1, kTheta, generic_turn());
   const std::vector<Vector2d> a = z0_trace(mesh, ellipsoid.nodes);
   const std::vector<Vector2d> b = z0_trace(ellipsoid);
@@ -374,7 +333,7 @@ TEST(Z0Trace, DeformedNodesOverloadMatchesReplacedNodes) {
 }
 
 TEST(Z0Trace, MeshAwayFromThePlaneGivesAnEmptyTrace) {
-  TriangleMesh mesh = octahedron_sphere_mesh(2);
+  TriangleMesh mesh = unit_sphere_mesh(2);
   mesh.nodes.row(2).array() += 1.5;
   EXPECT_TRUE(z0_trace(mesh).empty());
 }
@@ -388,7 +347,7 @@ TEST(Z0Trace, OpenSurfaceOrBadSubdivisionThrows) {
       -0.5, 0.5, 0.5, 0.0, 0.5, 0.0;
   element.elements = {{0, 1, 2, 3, 4, 5}};
   EXPECT_THROW(z0_trace(element), std::invalid_argument);
-  EXPECT_THROW(z0_trace(octahedron_sphere_mesh(1), 0), std::invalid_argument);
+  EXPECT_THROW(z0_trace(unit_sphere_mesh(1), 0), std::invalid_argument);
 }
 
 // Sampled analytic ellipses: the discrete extremum is O(h^2) off, the parabola through the

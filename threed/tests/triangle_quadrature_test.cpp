@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
+
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -71,6 +74,65 @@ TEST(TriangleRule, PointsLieInsideAndWeightsArePositiveAndSumToOneHalf) {
 }
 
 TEST(TriangleRule, RejectsNegativeOrder) { EXPECT_THROW(triangle_rule(-1), std::invalid_argument); }
+
+// The polar rule is not polynomial-exact: on these integrands (smooth after the polar Jacobian) it
+// converges spectrally; with the skew metric below (aspect 3) the worst error is 2e-9 with 12
+// points per direction and 2e-12 with 16.
+constexpr double kPolarTol = 1e-11;
+constexpr int kPolarPoints = 16;
+
+const std::array<Eigen::Vector2d, 6> kNodes = {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(1.0, 0.0),
+                                               Eigen::Vector2d(0.0, 1.0), Eigen::Vector2d(0.5, 0.0),
+                                               Eigen::Vector2d(0.5, 0.5), Eigen::Vector2d(0.0, 0.5)};
+
+/// Exact int over the triangle (0, a, b) of 1 / |y| dy (apex at the origin): h (asinh(s_b / h) -
+/// asinh(s_a / h)), h the distance from the apex to the line ab, s the signed position along it.
+double inverse_distance_integral(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d t = (b - a).normalized();
+  const double h = std::abs(a(0) * t(1) - a(1) * t(0));
+  return h * (std::asinh(b.dot(t) / h) - std::asinh(a.dot(t) / h));
+}
+
+TEST(PolarTriangleRule, WeightsSumToOneHalfForAnyCentreAndMetric) {
+  Eigen::Matrix2d sheared;
+  sheared << 1.0, 0.7, 0.0, 3.0;
+  for (const Eigen::Matrix2d& L : {Eigen::Matrix2d(Eigen::Matrix2d::Identity()), sheared})
+    for (const Eigen::Vector2d& centre : kNodes) {
+      const TriangleRule rule = polar_triangle_rule(centre, L, kPolarPoints);
+      double sum = 0.0;
+      for (double w : rule.weights) sum += w;
+      EXPECT_NEAR(sum, 0.5, kPolarTol);
+    }
+}
+
+TEST(PolarTriangleRule, IntegratesTheInverseDistanceFromEveryNodeInASkewMetric) {
+  // int 1 / |L (xi - c)| dxi = (1 / det L) int over L (T - c) of 1 / |y| dy, summed over the
+  // sub-triangles (c, A, B) of the edges AB not through c.
+  Eigen::Matrix2d L;
+  L << 1.0, 0.7, 0.0, 3.0;
+  const std::array<Eigen::Vector2d, 3> vertices = {kNodes[0], kNodes[1], kNodes[2]};
+  for (const Eigen::Vector2d& centre : kNodes) {
+    double exact = 0.0;
+    for (int edge = 0; edge < 3; ++edge) {
+      const Eigen::Vector2d a = L * (vertices[edge] - centre), b = L * (vertices[(edge + 1) % 3] - centre);
+      if (std::abs(a(0) * b(1) - a(1) * b(0)) > 1e-12) exact += inverse_distance_integral(a, b) / L.determinant();
+    }
+    const TriangleRule rule = polar_triangle_rule(centre, L, kPolarPoints);
+    double sum = 0.0;
+    for (int q = 0; q < rule.size(); ++q) sum += rule.weights[q] / (L * (Eigen::Vector2d(rule.xi[q], rule.eta[q]) - centre)).norm();
+    EXPECT_NEAR(sum, exact, kPolarTol * exact) << "centre " << centre.transpose();
+  }
+}
+
+TEST(PolarTriangleRule, PlacesEveryPointInsideTheTriangle) {
+  const TriangleRule rule = polar_triangle_rule(kNodes[3], Eigen::Matrix2d::Identity(), 8);
+  for (int q = 0; q < rule.size(); ++q) {
+    EXPECT_GE(rule.xi[q], 0.0);
+    EXPECT_GE(rule.eta[q], 0.0);
+    EXPECT_LE(rule.xi[q] + rule.eta[q], 1.0 + 1e-15);
+    EXPECT_GT(rule.weights[q], 0.0);
+  }
+}
 
 }  // namespace
 }  // namespace bendcap::threed

@@ -1,6 +1,7 @@
-// Tests of threed/vtk_output: the .vtu of small hand-built meshes (one six-node element; the
-// octahedron with mid-edge nodes) read back with string searches: counts, cell type 22,
-// connectivity, offsets, points, field arrays, well-formed tags; bad fields throw.
+// Tests of threed/vtk_output: the .vtu of small meshes (one hand-built six-node element; the
+// octahedron unit_sphere_mesh(0): 8 elements, 18 nodes, node 0 at (1, 0, 0)) read back with string
+// searches: counts, cell type 22, connectivity, offsets, points, field arrays, well-formed tags;
+// bad fields throw.
 
 #include "threed/vtk_output.hpp"
 
@@ -10,15 +11,15 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <map>
 #include <sstream>
 #include <string>
+
+#include "threed/mesh.hpp"
 
 namespace bendcap::threed {
 namespace {
 
 namespace fs = std::filesystem;
-using Eigen::Vector3d;
 
 /// A fresh, empty directory for this test.
 fs::path scratch_dir() {
@@ -35,35 +36,6 @@ std::string read_all(const fs::path& file) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
-}
-
-/// The regular octahedron as 8 six-node elements: vertices 0..5 = +x, -x, +y, -y, +z, -z, then
-/// the 12 (unnormalised) edge midpoints; elements oriented outward, node order of mesh.hpp.
-TriangleMesh octahedron_mesh() {
-  std::vector<Vector3d> points = {Vector3d::UnitX(), -Vector3d::UnitX(), Vector3d::UnitY(),
-                                  -Vector3d::UnitY(), Vector3d::UnitZ(), -Vector3d::UnitZ()};
-  const std::vector<std::array<int, 3>> faces = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4},
-                                                 {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
-  std::map<std::pair<int, int>, int> midpoint;
-  auto mid = [&](int a, int b) {
-    const auto [it, inserted] = midpoint.try_emplace(std::minmax(a, b), static_cast<int>(points.size()));
-    if (inserted) {
-      points.push_back(0.5 * (points[static_cast<std::size_t>(a)] + points[static_cast<std::size_t>(b)]));
-    }
-    return it->second;
-  };
-  TriangleMesh mesh;
-  for (const auto& [a, b, c] : faces) mesh.elements.push_back({a, b, c, mid(a, b), mid(b, c), mid(c, a)});
-  mesh.nodes.resize(3, static_cast<Eigen::Index>(points.size()));
-  for (std::size_t i = 0; i < points.size(); ++i) mesh.nodes.col(static_cast<Eigen::Index>(i)) = points[i];
-  mesh.node_elements.resize(points.size());
-  for (int e = 0; e < mesh.element_count(); ++e) {
-    for (int k = 0; k < 6; ++k) {
-      const int node = mesh.elements[static_cast<std::size_t>(e)][static_cast<std::size_t>(k)];
-      mesh.node_elements[static_cast<std::size_t>(node)].push_back({e, k});
-    }
-  }
-  return mesh;
 }
 
 /// One curved six-node element, its nodes listed out of order (so connectivity is not 0..5).
@@ -177,7 +149,7 @@ std::vector<NodeField> sample_fields(int n) {
 }
 
 TEST(WriteVtu, CountsCellTypesConnectivityAndOffsetsReadBack) {
-  const TriangleMesh mesh = octahedron_mesh();
+  const TriangleMesh mesh = unit_sphere_mesh(0);
   ASSERT_EQ(mesh.node_count(), 18);
   const fs::path file = scratch_dir() / "shape_0001.vtu";
   write_vtu(file, mesh, sample_fields(mesh.node_count()));
@@ -205,7 +177,7 @@ TEST(WriteVtu, CountsCellTypesConnectivityAndOffsetsReadBack) {
 }
 
 TEST(WriteVtu, PointsAndFieldsReadBackExactly) {
-  const TriangleMesh mesh = octahedron_mesh();
+  const TriangleMesh mesh = unit_sphere_mesh(0);
   const std::vector<NodeField> fields = sample_fields(mesh.node_count());
   const std::string doc = vtu_document(mesh, fields);
 
@@ -265,7 +237,7 @@ TEST(WriteVtu, FieldNamesAreEscaped) {
 
 // Deformed positions with the mesh's connectivity: the Points array holds them.
 TEST(WriteVtu, DeformedNodesOverloadWritesThosePositions) {
-  const TriangleMesh mesh = octahedron_mesh();
+  const TriangleMesh mesh = unit_sphere_mesh(0);
   const Eigen::Matrix3Xd moved = 2.0 * mesh.nodes;
   const std::string doc = vtu_document(mesh, moved, {});
   const std::vector<double> points = array_values<double>(doc, doc.find("<DataArray", doc.find("<Points>")));
@@ -286,7 +258,7 @@ std::string invalid_argument_message(F f) {
 }
 
 TEST(WriteVtu, BadFieldsThrowNamingTheField) {
-  const TriangleMesh mesh = octahedron_mesh();
+  const TriangleMesh mesh = unit_sphere_mesh(0);
   const fs::path file = scratch_dir() / "bad.vtu";
   // One value short of 3 per node.
   const std::string short_msg = invalid_argument_message(

@@ -50,6 +50,7 @@ constexpr Spelling<IntegratorKind> integrators[] = {
     BENDCAP_SPELL(IntegratorKind, rk4), BENDCAP_SPELL(IntegratorKind, rkc)};
 constexpr Spelling<LinearSolverKind> linear_solvers[] = {
     BENDCAP_SPELL(LinearSolverKind, gmres), BENDCAP_SPELL(LinearSolverKind, successive_substitution)};
+constexpr Spelling<SymmetryKind> symmetries[] = {BENDCAP_SPELL(SymmetryKind, none), BENDCAP_SPELL(SymmetryKind, z0)};
 constexpr Spelling<SolverKind> solvers[] = {BENDCAP_SPELL(SolverKind, axisym),
                                             BENDCAP_SPELL(SolverKind, threed)};
 #undef BENDCAP_SPELL
@@ -62,6 +63,7 @@ std::span<const Spelling<BendingReference>> spellings(BendingReference) { return
 std::span<const Spelling<FlowKind>> spellings(FlowKind) { return flow_kinds; }
 std::span<const Spelling<IntegratorKind>> spellings(IntegratorKind) { return integrators; }
 std::span<const Spelling<LinearSolverKind>> spellings(LinearSolverKind) { return linear_solvers; }
+std::span<const Spelling<SymmetryKind>> spellings(SymmetryKind) { return symmetries; }
 std::span<const Spelling<SolverKind>> spellings(SolverKind) { return solvers; }
 
 template <class E>
@@ -278,6 +280,7 @@ const Field fields[] = {
     BENDCAP_FIELD(discretization, quadrature_points),
     BENDCAP_FIELD(discretization, filter),
     BENDCAP_FIELD(discretization, linear_solver),
+    BENDCAP_FIELD(discretization, symmetry),
     BENDCAP_FIELD(time, integrator),
     BENDCAP_FIELD(time, dt),
     BENDCAP_FIELD(time, t_end),
@@ -540,7 +543,14 @@ std::optional<Problem> first_problem(const RunParams& p, SolverKind solver) {
     c.require(all(p.shape.rotation, [](double a) { return a == 0; }), "shape.rotation",
               toml_text(p.shape.rotation), "axisym takes no rotation",
               "[0.0, 0.0, 0.0]: the axis of symmetry is x");
+    c.require(p.discretization.symmetry == SymmetryKind::none, "discretization.symmetry",
+              toml_text(p.discretization.symmetry), "symmetry is a 3D option", "none with axisym");
   } else {
+    // Every shape and flow here is symmetric about z = 0 unless the shape is turned about x or y.
+    c.require(p.discretization.symmetry == SymmetryKind::none ||
+                  (p.shape.rotation[0] == 0 && p.shape.rotation[1] == 0),
+              "shape.rotation", toml_text(p.shape.rotation),
+              "symmetry z0 needs a shape symmetric about z = 0", "rotation about z only: [0.0, 0.0, angle]");
     c.require(p.bending.law == BendingLawKind::cartesian, "bending.law", toml_text(p.bending.law),
               std::string(name_of(p.bending.law)) + " is an axisym law", "cartesian with threed");
     c.require(p.bending.reference != BendingReference::initial, "bending.reference",
@@ -648,6 +658,7 @@ std::string_view name_of(BendingReference v) { return spelling_of(v); }
 std::string_view name_of(FlowKind v) { return spelling_of(v); }
 std::string_view name_of(IntegratorKind v) { return spelling_of(v); }
 std::string_view name_of(LinearSolverKind v) { return spelling_of(v); }
+std::string_view name_of(SymmetryKind v) { return spelling_of(v); }
 std::string_view name_of(SolverKind v) { return spelling_of(v); }
 
 }  // namespace bendcap

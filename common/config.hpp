@@ -51,6 +51,7 @@ std::string_view name_of(BendingReference v);
 std::string_view name_of(FlowKind v);
 std::string_view name_of(IntegratorKind v);
 std::string_view name_of(LinearSolverKind v);
+std::string_view name_of(SymmetryKind v);
 std::string_view name_of(SolverKind v);
 
 }  // namespace bendcap

@@ -56,6 +56,7 @@ struct FlowParams {
 };
 
 enum class LinearSolverKind { gmres, successive_substitution };
+enum class SymmetryKind { none, z0 };
 
 struct DiscretizationParams {
   int level = 3;              ///< 3D: octahedron subdivisions, 8 * 4^level six-node elements
@@ -65,6 +66,9 @@ struct DiscretizationParams {
   /// 3D, lambda != 1: how eq. (2.2) is solved each step: restarted GMRES, or the paper's
   /// successive substitution (section 5). Axisym always solves its small dense system by LU.
   LinearSolverKind linear_solver = LinearSolverKind::gmres;
+  /// 3D: reflection symmetry about the plane z = 0 (as the paper used): the velocity is computed
+  /// at the nodes with z >= 0 only and mirrored; needs a shape and flow symmetric about z = 0.
+  SymmetryKind symmetry = SymmetryKind::none;
 };
 
 enum class IntegratorKind { euler, rk2, rk4, rkc };

@@ -43,6 +43,10 @@ struct TimeLoopReport {
   Eigen::VectorXd final_state;
 };
 
+/// A volume change beyond this fraction at an output time stops the run as numerically unstable
+/// (the paper's runs kept volume to 1e-4; a runaway instability passes 5 % within a few steps).
+inline constexpr double kVolumeChangeLimit = 0.05;
+
 /// Steps needed to reach t_end with steps no longer than dt (at least one).
 inline long step_count(double t_end, double dt) { return std::max(1L, static_cast<long>(std::ceil(t_end / dt - 1e-9))); }
 
@@ -75,6 +79,10 @@ TimeLoopReport run_time_loop(const Model& model, const TimeParams& time, const O
       series.row(model.timeseries_row(t, state));
       const double change = std::abs(model.diagnostics(state).volume / report.initial.volume - 1.0);
       report.max_volume_change = std::max(report.max_volume_change, change);
+      if (!(change <= kVolumeChangeLimit))
+        throw NumericalTrouble("volume changed by " + std::to_string(100.0 * change) + " % at t = " + std::to_string(t) +
+                               " (step " + std::to_string(step) + "): the run is unstable; the rows up to this one are in " +
+                               (out_dir / "timeseries.csv").string() + " — try a smaller time.dt or the rkc integrator");
     }
     if (is_snapshot_step(step)) model.write_snapshot(snapshot_dir, t, state);
   };
@@ -86,8 +94,8 @@ TimeLoopReport run_time_loop(const Model& model, const TimeParams& time, const O
     stepper.advance(state, t, report.dt, [&](double, const Eigen::VectorXd& y) { return model.velocity(y); });
     if (!state.allFinite())
       throw NumericalTrouble("non-finite marker positions after step " + std::to_string(step) + " (t = " +
-                             std::to_string(step * report.dt) + "); the last good state is in " +
-                             (out_dir / "timeseries.csv").string() + " — try a smaller time.dt or the rk4 integrator");
+                             std::to_string(step * report.dt) + "); the rows up to the last good output time are in " +
+                             (out_dir / "timeseries.csv").string() + " — try a smaller time.dt or the rkc integrator");
     record(step);
     if (progress && clock::now() - last_progress > std::chrono::seconds(1)) {
       last_progress = clock::now();

@@ -45,11 +45,9 @@ Eigen::Vector3d position(const Eigen::Matrix<double, 3, 6>& X, const Eigen::Vect
 /// element map there (L: the upper Cholesky factor).
 TriangleRule element_polar_rule(const Eigen::Matrix<double, 3, 6>& X, int k, int points) {
   const Eigen::Vector2d centre(kLocalNodeCoordinates[k][0], kLocalNodeCoordinates[k][1]);
-  const Eigen::Matrix<double, 3, 6> N = shape_functions(centre(0), centre(1));
-  Eigen::Matrix<double, 3, 2> J;
-  J.col(0) = X * N.row(1).transpose();
-  J.col(1) = X * N.row(2).transpose();
-  const Eigen::Matrix2d metric = J.transpose() * J;
+  const SurfacePoint p = surface_point(X, centre(0), centre(1));
+  Eigen::Matrix2d metric;
+  metric << p.x_xi.squaredNorm(), p.x_xi.dot(p.x_eta), p.x_xi.dot(p.x_eta), p.x_eta.squaredNorm();
   return polar_triangle_rule(centre, metric.llt().matrixU(), points);
 }
 
@@ -116,11 +114,17 @@ void BoundaryIntegral::for_each_source_point(int i, const Eigen::Matrix3Xd& node
 }
 
 Eigen::Matrix3Xd BoundaryIntegral::single_layer(const Eigen::Matrix3Xd& nodes, const Eigen::Matrix3Xd& density) const {
-  const int n = mesh_.node_count();
+  return single_layer(nodes, density, all_nodes());
+}
+
+Eigen::Matrix3Xd BoundaryIntegral::single_layer(const Eigen::Matrix3Xd& nodes, const Eigen::Matrix3Xd& density,
+                                                const std::vector<int>& targets) const {
+  const int count = static_cast<int>(targets.size());
   const SurfaceSamples regular = sample_surface(mesh_, nodes, regular_rule_);
-  Eigen::Matrix3Xd S(3, n);
+  Eigen::Matrix3Xd S(3, count);
 #pragma omp parallel for schedule(dynamic, 16)
-  for (int i = 0; i < n; ++i) {
+  for (int t = 0; t < count; ++t) {
+    const int i = targets[t];
     const Eigen::Vector3d x0 = nodes.col(i);
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     for_each_source_point(i, nodes, regular,
@@ -129,29 +133,40 @@ Eigen::Matrix3Xd BoundaryIntegral::single_layer(const Eigen::Matrix3Xd& nodes, c
                             for (int k = 0; k < 6; ++k) f += N(k) * density.col(mesh_.elements[e][k]);
                             sum += w * (stokeslet(x - x0) * f);
                           });
-    S.col(i) = sum;
+    S.col(t) = sum;
   }
   return S;
 }
 
 Eigen::MatrixXd BoundaryIntegral::double_layer_matrix(const Eigen::Matrix3Xd& nodes) const {
-  const int n = mesh_.node_count();
+  return double_layer_matrix(nodes, all_nodes());
+}
+
+Eigen::MatrixXd BoundaryIntegral::double_layer_matrix(const Eigen::Matrix3Xd& nodes, const std::vector<int>& targets) const {
+  const int n = mesh_.node_count(), count = static_cast<int>(targets.size());
   const SurfaceSamples regular = sample_surface(mesh_, nodes, regular_rule_);
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(3 * n, 3 * n);
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(3 * count, 3 * n);
 #pragma omp parallel for schedule(dynamic, 16)
-  for (int i = 0; i < n; ++i) {
+  for (int t = 0; t < count; ++t) {
+    const int i = targets[t];
     const Eigen::Vector3d x0 = nodes.col(i);
     Eigen::Matrix3d total = Eigen::Matrix3d::Zero();  // int K dS, for the subtraction of u(x_i)
     for_each_source_point(i, nodes, regular,
                           [&](int e, const RowShape& N, const Eigen::Vector3d& x, const Eigen::Vector3d& normal, double w) {
                             const Eigen::Matrix3d K = w * stresslet_dot_normal(x - x0, normal);
                             total += K;
-                            for (int k = 0; k < 6; ++k) A.block<3, 3>(3 * i, 3 * mesh_.elements[e][k]) += N(k) * K;
+                            for (int k = 0; k < 6; ++k) A.block<3, 3>(3 * t, 3 * mesh_.elements[e][k]) += N(k) * K;
                           });
     // int (u - u(x_i)) . K dS - 4 pi u(x_i): the rigid-motion identity, eq. (2.2).
-    A.block<3, 3>(3 * i, 3 * i) -= total + 4.0 * std::numbers::pi * Eigen::Matrix3d::Identity();
+    A.block<3, 3>(3 * t, 3 * i) -= total + 4.0 * std::numbers::pi * Eigen::Matrix3d::Identity();
   }
   return A;
+}
+
+std::vector<int> BoundaryIntegral::all_nodes() const {
+  std::vector<int> all(mesh_.node_count());
+  for (int i = 0; i < mesh_.node_count(); ++i) all[i] = i;
+  return all;
 }
 
 Eigen::Matrix3Xd BoundaryIntegral::double_layer(const Eigen::Matrix3Xd& nodes, const Eigen::Matrix3Xd& u) const {

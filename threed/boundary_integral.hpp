@@ -41,10 +41,15 @@ class BoundaryIntegral {
   /// @param nodes   [3 x n] node positions
   /// @param density [3 x n] f at the nodes
   Eigen::Matrix3Xd single_layer(const Eigen::Matrix3Xd& nodes, const Eigen::Matrix3Xd& density) const;
+  /// The same at the target nodes listed only [3 x targets.size()] (reflection symmetry).
+  Eigen::Matrix3Xd single_layer(const Eigen::Matrix3Xd& nodes, const Eigen::Matrix3Xd& density,
+                                const std::vector<int>& targets) const;
 
   /// The double-layer operator A [3n x 3n], node-major (row 3 i + a, column 3 j + b).
   /// @param nodes [3 x n] node positions
   Eigen::MatrixXd double_layer_matrix(const Eigen::Matrix3Xd& nodes) const;
+  /// The rows of the listed target nodes only [3 targets.size() x 3n] (row 3 t + a for targets[t]).
+  Eigen::MatrixXd double_layer_matrix(const Eigen::Matrix3Xd& nodes, const std::vector<int>& targets) const;
 
   /// (A u)_i at every node [3 x n] for u [3 x n] given at the nodes: the matrix's rows applied
   /// without storing them (same points, same sums; O(n) memory instead of 9 n^2 doubles).
@@ -55,6 +60,7 @@ class BoundaryIntegral {
   Eigen::Matrix3Xd stresslet_principal_value(const Eigen::Matrix3Xd& nodes) const;
 
  private:
+  std::vector<int> all_nodes() const;
   /// Calls visit(e, N, x, n, w) for every quadrature point of every element for target node i
   /// (the treatments above): N [1 x 6] the shape-function values, x the point, n the unit normal,
   /// w the weight times the area element. `regular` holds the geometry at the regular rule's points.

@@ -20,6 +20,26 @@ CapsuleModel::CapsuleModel(const RunParams& params)
       bending_(BendingLaw::from_params(params.bending)),
       reference_(membrane_reference(mesh_, mesh_.nodes,
                                     uniform_reference_curvature(params.bending.reference, params.shape.equivalent_radius))) {
+  const int n = mesh_.node_count();
+  source_.resize(n);
+  mirrored_.assign(n, false);
+  if (params.discretization.symmetry == SymmetryKind::z0) {
+    const std::vector<int> mirror = z_mirror_nodes(mesh_);
+    std::vector<int> target_of(n, -1);
+    for (int i = 0; i < n; ++i) {
+      if (mirror[i] == i) plane_nodes_.push_back(i);
+      if (mesh_.nodes(2, i) >= 0.0 || mirror[i] == i) {
+        target_of[i] = static_cast<int>(targets_.size());
+        targets_.push_back(i);
+      }
+    }
+    for (int i = 0; i < n; ++i) {
+      mirrored_[i] = target_of[i] < 0;
+      source_[i] = mirrored_[i] ? target_of[mirror[i]] : target_of[i];
+    }
+  } else {
+    for (int i = 0; i < n; ++i) targets_.push_back(i), source_[i] = i;
+  }
   // The node of largest x among those at z = 0 (the octahedron's +x vertex, before rotation).
   tracked_node_ = 0;
   for (int i = 0; i < mesh_.node_count(); ++i) {
@@ -32,35 +52,54 @@ Eigen::VectorXd CapsuleModel::initial_state() const {
   return Eigen::Map<const Eigen::VectorXd>(mesh_.nodes.data(), mesh_.nodes.size());
 }
 
+Eigen::Matrix3Xd CapsuleModel::expand(const Eigen::Matrix3Xd& at_targets) const {
+  const int n = mesh_.node_count();
+  Eigen::Matrix3Xd u(3, n);
+  for (int i = 0; i < n; ++i) {
+    u.col(i) = at_targets.col(source_[i]);
+    if (mirrored_[i]) u(2, i) = -u(2, i);
+  }
+  for (int i : plane_nodes_) u(2, i) = 0.0;
+  return u;
+}
+
 CapsuleEvaluation CapsuleModel::evaluate(const Eigen::VectorXd& state) const {
   const Eigen::Matrix3Xd nodes = as_nodes(state);
-  const int n = mesh_.node_count();
+  const int n = mesh_.node_count(), T = static_cast<int>(targets_.size());
   CapsuleEvaluation out;
   out.loads = membrane_loads(mesh_, nodes, reference_, membrane_, bending_);
   const double mu = params_.fluid.viscosity, lambda = params_.fluid.viscosity_ratio;
-  Eigen::Matrix3Xd u_inf(3, n);
-  for (int i = 0; i < n; ++i) u_inf.col(i) = imposed_velocity(params_.flow, nodes.col(i));
-  const Eigen::Matrix3Xd S = integral_.single_layer(nodes, out.loads.df);
+  Eigen::Matrix3Xd u_inf(3, T);
+  for (int t = 0; t < T; ++t) u_inf.col(t) = imposed_velocity(params_.flow, nodes.col(targets_[t]));
+  const Eigen::Matrix3Xd S = integral_.single_layer(nodes, out.loads.df, targets_);
   if (lambda == 1.0) {
     // Eq. (2.2) with lambda = 1: u = u_inf - 1/(8 pi mu) int G . Delta f dS.
-    out.velocity = u_inf - S / (8.0 * std::numbers::pi * mu);
+    out.velocity = expand(u_inf - S / (8.0 * std::numbers::pi * mu));
     return out;
   }
   // Eq. (2.2): (I - K) u = 2/(1+lambda) u_inf - S / (4 pi mu (1+lambda)), K = (1-lambda)/(1+lambda) A / (4 pi),
   // with the dense double-layer matrix A, from the last velocity as initial guess.
   const double c = (1.0 - lambda) / (1.0 + lambda);
-  const Eigen::MatrixXd K = c / (4.0 * std::numbers::pi) * integral_.double_layer_matrix(nodes);
+  const Eigen::MatrixXd A = integral_.double_layer_matrix(nodes, targets_);
+  // Fold the columns of the mirrored nodes onto their targets: u_j = diag(1, 1, -1) u_source(j).
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(3 * T, 3 * T);
+  for (int j = 0; j < n; ++j) {
+    auto block = A.middleCols(3 * j, 3);
+    K.middleCols(3 * source_[j], 2) += block.leftCols(2);
+    K.col(3 * source_[j] + 2) += mirrored_[j] ? Eigen::VectorXd(-block.col(2)) : Eigen::VectorXd(block.col(2));
+  }
+  K *= c / (4.0 * std::numbers::pi);
   const Eigen::Matrix3Xd rhs = 2.0 / (1.0 + lambda) * u_inf - S / (4.0 * std::numbers::pi * mu * (1.0 + lambda));
   const Eigen::Map<const Eigen::VectorXd> b(rhs.data(), rhs.size());
-  Eigen::VectorXd u = last_velocity_.size() == 3 * n ? last_velocity_ : Eigen::VectorXd::Zero(3 * n);
+  Eigen::VectorXd u = last_velocity_.size() == 3 * T ? last_velocity_ : Eigen::VectorXd::Zero(3 * T);
   if (params_.discretization.linear_solver == LinearSolverKind::successive_substitution) {
     out.solve = successive_substitution(K, b, u);
   } else {
-    out.solve = gmres(Eigen::MatrixXd(Eigen::MatrixXd::Identity(3 * n, 3 * n) - K), b, u);
+    out.solve = gmres(Eigen::MatrixXd(Eigen::MatrixXd::Identity(3 * T, 3 * T) - K), b, u);
   }
   last_velocity_ = u;
   last_solve_ = out.solve;
-  out.velocity = Eigen::Map<const Eigen::Matrix3Xd>(u.data(), 3, n);
+  out.velocity = expand(Eigen::Map<const Eigen::Matrix3Xd>(u.data(), 3, T));
   return out;
 }
 

@@ -57,6 +57,13 @@ class CapsuleModel {
   MembraneLaw membrane_;
   BendingLaw bending_;
   MembraneReference reference_;
+  // Targets of the boundary integrals: every node, or with z0 symmetry those with z >= 0; each
+  // node's velocity is that of target source_[j] (times diag(1, 1, -1) when mirrored_[j]).
+  std::vector<int> targets_;
+  std::vector<int> source_;
+  std::vector<bool> mirrored_;
+  std::vector<int> plane_nodes_;  // z0 symmetry: nodes on z = 0, whose velocity has no z part
+  Eigen::Matrix3Xd expand(const Eigen::Matrix3Xd& at_targets) const;
   int tracked_node_;                        // material point for tt_angle
   mutable double tracked_angle_ = 0.0;      // its last unwrapped angle
   mutable Eigen::VectorXd last_velocity_;   // GMRES initial guess for the next solve

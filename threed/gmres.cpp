@@ -24,9 +24,9 @@ SolveReport gmres(const LinearOperator& A, const Eigen::VectorXd& b, Eigen::Vect
     return {0, 0.0, true};
   }
   const int m = options.restart;
-  Eigen::MatrixXd V(n, m + 1);                             // Arnoldi basis
-  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(m + 1, m);     // Hessenberg matrix, rotated to triangular
-  Eigen::VectorXd cs(m), sn(m), g(m + 1);                  // Givens rotations and rotated residual
+  Eigen::MatrixXd V(n, m + 1);                          // Arnoldi basis
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(m + 1, m);  // Hessenberg matrix, rotated to triangular
+  Eigen::VectorXd cs(m), sn(m), g(m + 1);               // Givens rotations and rotated residual
   int iterations = 0;
   Eigen::VectorXd r = b - A(x);
   double residual = r.norm() / b_norm;
@@ -53,6 +53,7 @@ SolveReport gmres(const LinearOperator& A, const Eigen::VectorXd& b, Eigen::Vect
         H(j, k) = t;
       }
       const double rho = std::hypot(H(k, k), H(k + 1, k));
+      if (rho == 0.0) break;  // A is singular on the Krylov space: stop this cycle, restart from x
       cs(k) = H(k, k) / rho;
       sn(k) = H(k + 1, k) / rho;
       H(k, k) = rho;

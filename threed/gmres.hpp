@@ -17,7 +17,7 @@ struct GmresOptions {
 };
 
 struct SolveReport {
-  int iterations;   ///< Arnoldi steps taken (one operator application each)
+  int iterations;   ///< Arnoldi steps taken (one operator application each, plus one per cycle for the true residual)
   double residual;  ///< |b - A x| / |b| at exit (true residual, recomputed)
   bool converged;   ///< residual <= tolerance
 };

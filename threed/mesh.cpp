@@ -2,11 +2,13 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "common/reference_shapes.hpp"
 
@@ -118,5 +120,26 @@ Eigen::Matrix<double, 3, 6> element_nodes(const TriangleMesh& mesh, const Eigen:
 }
 
 Eigen::Matrix<double, 3, 6> element_nodes(const TriangleMesh& mesh, int e) { return element_nodes(mesh, mesh.nodes, e); }
+
+std::vector<int> z_mirror_nodes(const TriangleMesh& mesh) {
+  // Match nodes by their coordinates rounded to a tolerance relative to the mesh size.
+  const double tolerance = 1e-9 * std::max(1.0, mesh.nodes.cwiseAbs().maxCoeff());
+  auto key = [&](const Eigen::Vector3d& p) {
+    return std::array<long long, 3>{std::llround(p(0) / tolerance), std::llround(p(1) / tolerance),
+                                    std::llround(p(2) / tolerance)};
+  };
+  std::map<std::array<long long, 3>, int> index;
+  for (int i = 0; i < mesh.node_count(); ++i) index.emplace(key(mesh.nodes.col(i)), i);
+  std::vector<int> mirror(mesh.node_count());
+  for (int i = 0; i < mesh.node_count(); ++i) {
+    Eigen::Vector3d image = mesh.nodes.col(i);
+    image(2) = -image(2);
+    const auto found = index.find(key(image));
+    if (found == index.end())
+      throw std::invalid_argument("z_mirror_nodes: node " + std::to_string(i) + " has no mirror image about z = 0");
+    mirror[i] = found->second;
+  }
+  return mirror;
+}
 
 }  // namespace bendcap::threed

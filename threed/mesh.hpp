@@ -51,4 +51,9 @@ Eigen::Matrix<double, 3, 6> element_nodes(const TriangleMesh& mesh, int e);
 /// connectivity, other positions: a deformed capsule).
 Eigen::Matrix<double, 3, 6> element_nodes(const TriangleMesh& mesh, const Eigen::Matrix3Xd& nodes, int e);
 
+/// For a mesh symmetric about the plane z = 0: the index of each node's mirror image
+/// (x, y, -z); nodes on the plane are their own mirror. Throws std::invalid_argument naming a node
+/// without a mirror (to 1e-9 relative to the mesh size).
+std::vector<int> z_mirror_nodes(const TriangleMesh& mesh);
+
 }  // namespace bendcap::threed

@@ -89,8 +89,12 @@ TriangleRule triangle_rule(int order) {
 TriangleRule polar_triangle_rule(const Eigen::Vector2d& centre, const Eigen::Matrix2d& metric_factor, int n) {
   if (n < 1) throw std::invalid_argument("polar_triangle_rule: n must be >= 1 (got " + std::to_string(n) + ")");
   const Eigen::Matrix2d& L = metric_factor;
-  const Eigen::Matrix2d L_inverse = L.inverse();
   const double det_L = L.determinant();
+  // det L > 0 keeps the mapped sub-triangles counter-clockwise (the Cholesky factor has it).
+  if (!(det_L > 0.0))
+    throw std::invalid_argument("polar_triangle_rule: the metric factor must have det > 0 (got " +
+                                std::to_string(det_L) + ")");
+  const Eigen::Matrix2d L_inverse = L.inverse();
   const std::array<Eigen::Vector2d, 3> vertices = {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(1.0, 0.0),
                                                    Eigen::Vector2d(0.0, 1.0)};
   const QuadratureRule gauss = gauss_legendre_unit(n);

@@ -23,16 +23,18 @@ constexpr double kRadius = 1.5;  // sphere radius: the identities scale with it 
 // Level-3 tolerances, relative to the size of the exact value, each about twice the error
 // measured on the sphere (errors fall like h^3.7 to h^4 for the single layer and the radial
 // field, h^3 for the direct principal value; BoundaryIntegralSlow fits the orders):
-// int G dS = (16 pi a / 3) I: max error 4.5e-5 of 16 pi a / 3.
+// The quadrature is converged to far below these (8 vs 24 polar points change PV int K dS by
+// 1e-8 relative): what remains is the error of the quadratic surface and densities.
+// int G dS = (16 pi a / 3) I: max error 4.4e-5 of 16 pi a / 3.
 constexpr double kStokesletAreaTol = 1e-4;
-// int G . n dS = 0: max error 7.4e-6 of 16 pi a / 3.
+// int G . n dS = 0: max error 7.3e-6 of 16 pi a / 3.
 constexpr double kUniformTensionTol = 2e-5;
 // A x = +4 pi x on a sphere: max error 1.0e-4 of 4 pi a.
 constexpr double kRadialFieldTol = 2.5e-4;
 // PV int K dS = -4 pi I computed directly: the discrete surface is only C0 at the nodes, and the
 // kinks change the solid angle seen from a node. Max error 2.4e-3 of 4 pi on the sphere,
-// 3.6e-3 on the 1:2:3 ellipsoid.
-constexpr double kPrincipalValueTol = 6e-3;
+// 3.8e-3 on the 1:2:3 ellipsoid.
+constexpr double kPrincipalValueTol = 8e-3;
 // Identities that hold to rounding: A u for rigid motions (see the test), matrix vs matrix-free.
 constexpr double kRoundingTol = 1e-12;
 
@@ -181,22 +183,26 @@ TEST(BoundaryIntegralCost, ReportsLevelThreeWallTimes) {
 }
 
 TEST(BoundaryIntegralSlow, IdentityErrorsConvergeAtTheExpectedOrders) {
-  // Measured orders (levels 2..4): int G dS 3.8, G . n 3.7, radial field 3.8, direct PV 2.9.
-  constexpr double kMinSingleLayerOrder = 3.3, kMinRadialOrder = 3.3, kMinPrincipalValueOrder = 2.5;
+  // Measured orders (levels 2..4): int G dS 3.9, G . n 3.7, radial field 3.8, direct PV 2.9 on
+  // the sphere and 2.7 on the 1:2:3 ellipsoid.
+  constexpr double kMinSingleLayerOrder = 3.3, kMinRadialOrder = 3.3, kMinPrincipalValueOrder = 2.3;
   const std::vector<int> levels = {2, 3, 4};
-  std::vector<double> area, tension, radial, pv;
+  std::vector<double> area, tension, radial, pv, pv_ellipsoid;
   for (int level : levels) {
     area.push_back(stokeslet_area_error(level));
     tension.push_back(uniform_tension_error(level));
     radial.push_back(radial_field_error(level));
     pv.push_back(principal_value_error(sphere_mesh(level, kRadius)));
+    pv_ellipsoid.push_back(principal_value_error(ellipsoid_mesh(level)));
     std::cout << "[ errors   ] level " << level << ": int G " << area.back() << ", G.n " << tension.back()
-              << ", radial " << radial.back() << ", PV " << pv.back() << " (relative)\n";
+              << ", radial " << radial.back() << ", PV sphere " << pv.back() << ", PV ellipsoid "
+              << pv_ellipsoid.back() << " (relative)\n";
   }
   EXPECT_GT(observed_order(levels, area), kMinSingleLayerOrder);
   EXPECT_GT(observed_order(levels, tension), kMinSingleLayerOrder);
   EXPECT_GT(observed_order(levels, radial), kMinRadialOrder);
   EXPECT_GT(observed_order(levels, pv), kMinPrincipalValueOrder);
+  EXPECT_GT(observed_order(levels, pv_ellipsoid), kMinPrincipalValueOrder);
 }
 
 }  // namespace

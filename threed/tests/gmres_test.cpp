@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <cmath>
+#include <cstdlib>
 #include <numbers>
 
 #include "threed/boundary_integral.hpp"

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "threed/tests/observed_order.hpp"
+
 #include <Eigen/Geometry>
 #include <Eigen/QR>
 #include <chrono>
@@ -93,17 +95,6 @@ double radial_field_error(int level) {
   return (Ax - 4.0 * kPi * mesh.nodes).cwiseAbs().maxCoeff() / (4.0 * kPi * kRadius);
 }
 
-/// Least-squares slope of log(error) against log(h), h = 2^-level: the observed order.
-double observed_order(const std::vector<int>& levels, const std::vector<double>& errors) {
-  Eigen::MatrixXd design(levels.size(), 2);
-  Eigen::VectorXd log_error(levels.size());
-  for (std::size_t k = 0; k < levels.size(); ++k) {
-    design(k, 0) = 1.0;
-    design(k, 1) = -levels[k] * std::log(2.0);
-    log_error(k) = std::log(errors[k]);
-  }
-  return design.colPivHouseholderQr().solve(log_error)(1);
-}
 
 TEST(SingleLayer, StokesletIntegratesToSixteenPiAOverThreeOnASphere) {
   EXPECT_LT(stokeslet_area_error(3), kStokesletAreaTol);

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "threed/tests/observed_order.hpp"
+
 #include <Eigen/Geometry>
 #include <cmath>
 #include <map>
@@ -18,17 +20,6 @@ constexpr double kPi = std::numbers::pi;
 // Node positions and shape functions are exact to rounding.
 constexpr double kRoundingTol = 1e-13;
 
-/// Least-squares slope of log(error) against log(h), h = 2^-level: the observed order.
-double observed_order(const std::vector<int>& levels, const std::vector<double>& errors) {
-  Eigen::MatrixXd design(levels.size(), 2);
-  Eigen::VectorXd log_error(levels.size());
-  for (std::size_t k = 0; k < levels.size(); ++k) {
-    design(k, 0) = 1.0;
-    design(k, 1) = -levels[k] * std::log(2.0);
-    log_error(k) = std::log(std::abs(errors[k]));
-  }
-  return design.colPivHouseholderQr().solve(log_error)(1);
-}
 
 ShapeParams spheroid(double a, double b, double c) {
   ShapeParams shape;

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "common/tests/scratch_files.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -21,22 +23,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// A fresh, empty directory for this test.
-fs::path scratch_dir() {
-  const auto* info = testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::temp_directory_path() / (std::string("bendcap_vtk_output_test_") +
-                                                    info->test_suite_name() + "_" + info->name());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string read_all(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+fs::path scratch_dir() { return testing_support::scratch_dir("vtk_output_test"); }
+using testing_support::read_all;
 
 /// One curved six-node element, its nodes listed out of order (so connectivity is not 0..5).
 TriangleMesh single_element_mesh() {

@@ -120,7 +120,8 @@ ShapeDiagnostics CapsuleModel::diagnostics(const Eigen::VectorXd& state) const {
 }
 
 std::vector<std::string> CapsuleModel::timeseries_columns() const {
-  return {"t", "volume", "area", "a", "b", "D", "D_xy", "theta_xy", "tt_angle", "gmres_iterations", "gmres_residual"};
+  return {"t", "volume", "area", "a", "b", "D", "D_xy", "theta_xy", "tt_angle", "tt_frequency", "gmres_iterations",
+          "gmres_residual"};
 }
 
 std::vector<double> CapsuleModel::timeseries_row(double t, const Eigen::VectorXd& state) const {
@@ -130,9 +131,13 @@ std::vector<double> CapsuleModel::timeseries_row(double t, const Eigen::VectorXd
   const TraceMeasures m = trace_measures(trace);
   // Unwrap the tracked point's polar angle about the centroid by continuity with the last row.
   const Eigen::Vector2d r = nodes.col(tracked_node_).head<2>() - trace_centroid(trace);
-  const double angle = std::atan2(r(1), r(0));
-  tracked_angle_ += std::remainder(angle - tracked_angle_, 2.0 * std::numbers::pi);
-  return {t, d.volume, d.area, d.a, d.b, d.D, m.D_xy, m.theta_xy, tracked_angle_, double(last_solve_.iterations),
+  const double previous = tracked_angles_.empty() ? 0.0 : tracked_angles_.back().second;
+  const double angle = previous + std::remainder(std::atan2(r(1), r(0)) - previous, 2.0 * std::numbers::pi);
+  tracked_angles_.emplace_back(t, angle);
+  // Mean angular velocity since the row nearest t/2.
+  const auto& [t_half, angle_half] = tracked_angles_[tracked_angles_.size() / 2];
+  const double frequency = t > t_half ? 2.0 * std::abs(angle - angle_half) / (params_.flow.rate * (t - t_half)) : 0.0;
+  return {t,     d.volume, d.area,    d.a, d.b, d.D, m.D_xy, m.theta_xy, angle, frequency, double(last_solve_.iterations),
           last_solve_.residual};
 }
 

@@ -38,9 +38,10 @@ class CapsuleModel {
 
   /// timeseries.csv: t,volume,area,a,b,D,D_xy,theta_xy (section 6: the z = 0 trace), then
   /// tt_angle: the unwrapped polar angle [rad] about the trace centroid of the material point that
-  /// starts on the x-axis at z = 0 (tank treading: the reduced frequency 4 pi / (k T) follows from
-  /// the time T of one revolution), and gmres_iterations, gmres_residual of the last solve
-  /// (lambda != 1; 0 otherwise). Rows must be requested in time order.
+  /// starts on the x-axis at z = 0; tt_frequency: the reduced tank-treading frequency 4 pi / (k T)
+  /// = 2 <omega> / k from its mean angular velocity <omega> over the second half of the run so far
+  /// (it settles as the run covers several revolutions); gmres_iterations, gmres_residual of the
+  /// last solve (lambda != 1; 0 otherwise). Rows must be requested in time order.
   std::vector<std::string> timeseries_columns() const;
   std::vector<double> timeseries_row(double t, const Eigen::VectorXd& state) const;
   /// snapshots/trace_z0_t<T>.csv and, with output.vtk, snapshots/capsule_t<T>.vtu.
@@ -65,7 +66,7 @@ class CapsuleModel {
   std::vector<int> plane_nodes_;  // z0 symmetry: nodes on z = 0, whose velocity has no z part
   Eigen::Matrix3Xd expand(const Eigen::Matrix3Xd& at_targets) const;
   int tracked_node_;                        // material point for tt_angle
-  mutable double tracked_angle_ = 0.0;      // its last unwrapped angle
+  mutable std::vector<std::pair<double, double>> tracked_angles_;  // (t, unwrapped angle) per row
   mutable Eigen::VectorXd last_velocity_;   // GMRES initial guess for the next solve
   mutable SolveReport last_solve_{0, 0.0, true};
 };

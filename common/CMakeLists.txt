@@ -5,7 +5,7 @@ add_library(bendcap::common ALIAS bendcap_common)
 target_include_directories(bendcap_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(bendcap_common PUBLIC BENDCAP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(bendcap_common
-  PUBLIC Eigen3::Eigen GSL::gsl Boost::headers tomlplusplus::tomlplusplus bendcap_cli11
+  PUBLIC Eigen3::Eigen GSL::gsl tomlplusplus::tomlplusplus bendcap_cli11
   PRIVATE bendcap::warnings)
 
 if(BENDCAP_BUILD_TESTS)

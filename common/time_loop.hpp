@@ -19,6 +19,7 @@
 #include <stdexcept>
 #include <string>
 #include <unistd.h>
+#include <vector>
 
 #include "common/diagnostics.hpp"
 #include "common/output.hpp"
@@ -76,8 +77,9 @@ TimeLoopReport run_time_loop(const Model& model, const TimeParams& time, const O
   auto record = [&](long step) {
     const double t = step * report.dt;
     if (step % every == 0 || step == steps) {
-      series.row(model.timeseries_row(t, state));
-      const double change = std::abs(model.diagnostics(state).volume / report.initial.volume - 1.0);
+      const std::vector<double> row = model.timeseries_row(t, state);
+      series.row(row);
+      const double change = std::abs(row[1] / report.initial.volume - 1.0);  // row = t, volume, ...
       report.max_volume_change = std::max(report.max_volume_change, change);
       if (!(change <= kVolumeChangeLimit))
         throw NumericalTrouble("volume changed by " + std::to_string(100.0 * change) + " % at t = " + std::to_string(t) +

@@ -20,11 +20,6 @@ if(BENDCAP_BUILD_TESTS)
   gtest_discover_tests(bendcap_axisym_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "*Slow.*" PROPERTIES LABELS slow ENVIRONMENT OMP_NUM_THREADS=1)
 endif()
 
-if(BENDCAP_BUILD_BENCHMARKS)
-  add_executable(bendcap-bench-axisym bench/axisym_bench.cpp)
-  target_link_libraries(bendcap-bench-axisym PRIVATE bendcap::axisym bendcap::warnings)
-endif()
-
 if(BENDCAP_BUILD_TESTS)
   add_test(NAME AxisymCli.SmokeRun
            COMMAND ${PROJECT_SOURCE_DIR}/common/tests/solver_cli_smoke_test.sh $<TARGET_FILE:bendcap-axisym> axisym

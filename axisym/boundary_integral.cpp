@@ -94,8 +94,10 @@ Eigen::MatrixXd BoundaryIntegral::double_layer_operator(const Eigen::VectorXd& x
   const SourcePoints fine = source_points(fine_, x, sigma);
   // Far field: weights W [2n x 2P] of the coarse points, then A = W * (interpolation to the points).
   const int P = coarse_.size();
-  Eigen::MatrixXd W = Eigen::MatrixXd::Zero(2 * n, 2 * P);
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+  // Row-major: each thread fills whole rows (targets), so threads never share cache lines.
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  RowMajor W = RowMajor::Zero(2 * n, 2 * P);
+  RowMajor A = RowMajor::Zero(2 * n, 2 * n);
 #pragma omp parallel for schedule(dynamic, 4)
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector2d x0(x(i), sigma(i));
@@ -126,7 +128,7 @@ Eigen::MatrixXd BoundaryIntegral::double_layer_operator(const Eigen::VectorXd& x
   // Columns [0, P) of W act on u_x at the points (even), [P, 2P) on u_sigma (odd).
   A.leftCols(n).noalias() += W.leftCols(P) * coarse_.even;
   A.rightCols(n).noalias() += W.rightCols(P) * coarse_.odd;
-  return A;
+  return Eigen::MatrixXd(A);
 }
 
 }  // namespace bendcap::axisym

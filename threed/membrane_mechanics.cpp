@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 
 #include "common/quadrature.hpp"
+#include "threed/surface_geometry.hpp"
 
 namespace bendcap::threed {
 namespace {
@@ -51,8 +52,7 @@ NodalFrames nodal_frames(const TriangleMesh& mesh, const Eigen::Matrix3Xd& nodes
   frames.normals = Eigen::Matrix3Xd::Zero(3, nodes.cols());
   std::vector<std::array<std::pair<Eigen::Vector3d, Eigen::Vector3d>, 6>> t(mesh.element_count());
   for (int e = 0; e < mesh.element_count(); ++e) {
-    Matrix36 X;
-    for (int l = 0; l < 6; ++l) X.col(l) = nodes.col(mesh.elements[e][l]);
+    const Matrix36 X = element_nodes(mesh, nodes, e);
     for (int l = 0; l < 6; ++l) {
       t[e][l] = tangents(X, l);
       frames.normals.col(mesh.elements[e][l]) += t[e][l].first.cross(t[e][l].second).normalized();
@@ -100,8 +100,7 @@ MembraneReference membrane_reference(const TriangleMesh& mesh, const Eigen::Matr
   ref.kappa_m = kappa_m_reference;
   ref.inverse_frame.resize(mesh.element_count());
   for (int e = 0; e < mesh.element_count(); ++e) {
-    Matrix36 X;
-    for (int l = 0; l < 6; ++l) X.col(l) = reference_nodes.col(mesh.elements[e][l]);
+    const Matrix36 X = element_nodes(mesh, reference_nodes, e);
     for (int l = 0; l < 6; ++l) {
       const auto [X_xi, X_eta] = tangents(X, l);
       Eigen::Matrix3d frame;
@@ -141,8 +140,7 @@ MembraneLoads membrane_loads(const TriangleMesh& mesh, const Eigen::Matrix3Xd& n
   L.tau.assign(n, Eigen::Matrix3d::Zero());
   std::vector<int> count(n, 0);
   for (int e = 0; e < mesh.element_count(); ++e) {
-    Matrix36 X;
-    for (int l = 0; l < 6; ++l) X.col(l) = nodes.col(mesh.elements[e][l]);
+    const Matrix36 X = element_nodes(mesh, nodes, e);
     for (int l = 0; l < 6; ++l) {
       const auto [x_xi, x_eta] = tangents(X, l);
       Eigen::Matrix3d deformed;
@@ -187,14 +185,14 @@ Eigen::Matrix3Xd element_mean_traction(const TriangleMesh& mesh, const Eigen::Ma
   // Edges as (xi, eta)(s) = start + s (end - start), s in [0, 1], counterclockwise seen from outside.
   static constexpr double corners[3][2] = {{0.0, 0.0}, {1.0, 0.0}, {0.0, 1.0}};
   static const QuadratureRule rule = gauss_legendre_unit(4);
-  static const QuadratureRule radial = gauss_legendre_unit(6);  // collapsed rule for the element area
+  static const TriangleRule area_rule = triangle_rule(8);  // for the element area
   Eigen::Matrix3Xd mean(3, mesh.element_count());
   for (int e = 0; e < mesh.element_count(); ++e) {
-    Matrix36 X, Q, Nn;
+    const Matrix36 X = element_nodes(mesh, nodes, e);
+    Matrix36 Q, Nn;
     std::array<Eigen::Matrix3d, 6> tau;
     for (int l = 0; l < 6; ++l) {
       const int node = mesh.elements[e][l];
-      X.col(l) = nodes.col(node);
       Q.col(l) = loads.q.col(node);
       Nn.col(l) = loads.normals.col(node);
       tau[l] = loads.tau[node];
@@ -216,16 +214,9 @@ Eigen::Matrix3Xd element_mean_traction(const TriangleMesh& mesh, const Eigen::Ma
         contour += rule.weights[g] * (t.transpose() * b_dl + b_dl.dot(q) * n);
       }
     }
-    // Element area by a collapsed Gauss rule: xi = u (1 - v), eta = u v, Jacobian u.
     double area = 0.0;
-    for (int i = 0; i < radial.size(); ++i) {
-      for (int j = 0; j < radial.size(); ++j) {
-        const double u = radial.nodes[i], v = radial.nodes[j];
-        const Matrix36 N = shape_functions(u * (1.0 - v), u * v);
-        const Eigen::Vector3d x_xi = X * N.row(1).transpose(), x_eta = X * N.row(2).transpose();
-        area += radial.weights[i] * radial.weights[j] * u * x_xi.cross(x_eta).norm();
-      }
-    }
+    for (int q = 0; q < area_rule.size(); ++q)
+      area += area_rule.weights[q] * surface_point(X, area_rule.xi[q], area_rule.eta[q]).h;
     mean.col(e) = -contour / area;
   }
   return mean;

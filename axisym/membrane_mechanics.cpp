@@ -13,6 +13,15 @@ Eigen::VectorXd over_sigma(const Eigen::VectorXd& g, const Eigen::VectorXd& g_t,
   return out;
 }
 
+// The hoop term (sigma_s / sigma) d at the markers for an even difference d of principal
+// quantities (m_s - m_phi, tau_s - tau_phi), which vanishes at the poles to second order in s:
+// there the term's limit is zero.
+Eigen::VectorXd hoop_term(const Eigen::VectorXd& sigma_s, const Eigen::VectorXd& d, const MeridianGeometry& geo) {
+  Eigen::VectorXd out = sigma_s.cwiseProduct(d).cwiseQuotient(geo.sigma);
+  out(0) = out(out.size() - 1) = 0.0;
+  return out;
+}
+
 }  // namespace
 
 NodeOperators::NodeOperators(const MeridianBasis& basis)
@@ -67,11 +76,7 @@ MembraneLoads membrane_loads(const NodeOperators& ops, const MeridianGeometry& g
   const Eigen::VectorXd sigma_s = g.sigma_t.cwiseProduct(inv_s_t);
 
   // q = dm_s/ds + (sigma_s / sigma)(m_s - m_phi)   (eq. 3.15 with d/dsigma = (1/sigma_s) d/ds).
-  // m_s - m_phi is even and vanishes at the poles to second order, so the hoop term vanishes there.
-  const Eigen::VectorXd dm = L.m_s - L.m_phi;
-  Eigen::VectorXd hoop_m = sigma_s.cwiseProduct(dm).cwiseQuotient(g.sigma);
-  hoop_m(0) = hoop_m(last) = 0.0;
-  L.q = (ops.even_d1 * L.m_s).cwiseProduct(inv_s_t) + hoop_m;
+  L.q = (ops.even_d1 * L.m_s).cwiseProduct(inv_s_t) + hoop_term(sigma_s, L.m_s - L.m_phi, g);
   L.q(0) = L.q(last) = 0.0;
 
   // Normal traction jump: kappa_s tau_s + kappa_phi tau_phi - (1/sigma) d(sigma q)/ds, with
@@ -82,10 +87,8 @@ MembraneLoads membrane_loads(const NodeOperators& ops, const MeridianGeometry& g
   L.df_n = g.kappa_s.cwiseProduct(L.tau_s) + g.kappa_phi.cwiseProduct(L.tau_phi) - div_q;
 
   // Tangential traction jump: -[dtau_s/ds + (sigma_s/sigma)(tau_s - tau_phi) + kappa_s q].
-  const Eigen::VectorXd dtau = L.tau_s - L.tau_phi;
-  Eigen::VectorXd hoop_tau = sigma_s.cwiseProduct(dtau).cwiseQuotient(g.sigma);
-  hoop_tau(0) = hoop_tau(last) = 0.0;
-  L.df_t = -((ops.even_d1 * L.tau_s).cwiseProduct(inv_s_t) + hoop_tau + g.kappa_s.cwiseProduct(L.q));
+  L.df_t = -((ops.even_d1 * L.tau_s).cwiseProduct(inv_s_t) + hoop_term(sigma_s, L.tau_s - L.tau_phi, g) +
+              g.kappa_s.cwiseProduct(L.q));
   L.df_t(0) = L.df_t(last) = 0.0;
 
   // Delta f = df_n n + df_t t_s with t_s = (x_s, sigma_s), n = (-sigma_s, x_s).

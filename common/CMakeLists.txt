@@ -6,6 +6,7 @@ target_include_directories(bendcap_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(bendcap_common PUBLIC BENDCAP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(bendcap_common
   PUBLIC Eigen3::Eigen GSL::gsl tomlplusplus::tomlplusplus bendcap_cli11
+         bendcap::codegen  # PUBLIC: every target must see the same Eigen vector width (alignment, ODR)
   PRIVATE bendcap::warnings)
 
 if(BENDCAP_BUILD_TESTS)

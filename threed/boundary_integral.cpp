@@ -1,7 +1,6 @@
 #include "threed/boundary_integral.hpp"
 
 #include <Eigen/Cholesky>
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -9,12 +8,10 @@
 #include <stdexcept>
 #include <string>
 
-#include "common/stokes_green.hpp"
+#include "threed/surface_geometry.hpp"
 
 namespace bendcap::threed {
 namespace {
-
-using RowShape = Eigen::Matrix<double, 1, 6>;  // shape-function values at a point
 
 // The regular rule integrates an element, or a piece of one, whose distance from the target is at
 // least kFarRatio times its size; nearer pieces are split in four, at most kMaxSplits times. On the
@@ -27,18 +24,48 @@ constexpr int kMaxSplits = 8;
 /// A triangle in the (xi, eta) plane: a piece of an element's parameter domain.
 using Corners = std::array<Eigen::Vector2d, 3>;
 
-/// Whether the target x0 is far from a (piece of an) element with corners a, b, c and centroid m:
-/// at least kFarRatio times its longest chord away from all four.
-bool is_far(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c, const Eigen::Vector3d& m,
-            const Eigen::Vector3d& x0) {
-  const double size = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
-  const double distance = std::min({(a - x0).norm(), (b - x0).norm(), (c - x0).norm(), (m - x0).norm()});
-  return distance >= kFarRatio * size;
+/// A piece of an element's subdivision: its parameter triangle, its corners and centroid on the
+/// surface (for the distance test), its children once split and its regular points once needed.
+struct Piece {
+  Corners uv;
+  std::array<Eigen::Vector3d, 4> points;  // the three corners and the centroid on the surface
+  double size = 0.0;                      // the longest chord between corners
+  int depth = 0;
+  int first_child = -1;  // the four children are consecutive in the piece list
+  int first_point = -1;  // its Q points, consecutive in the element's QuadraturePoints
+};
+
+Piece make_piece(const Eigen::Matrix<double, 3, 6>& X, const Corners& uv, int depth) {
+  Piece piece{uv, {}, 0.0, depth};
+  const auto position = [&X](const Eigen::Vector2d& xi) -> Eigen::Vector3d {
+    return X * shape_functions(xi(0), xi(1)).row(0).transpose();
+  };
+  for (int k = 0; k < 3; ++k) piece.points[k] = position(uv[k]);
+  piece.points[3] = position((uv[0] + uv[1] + uv[2]) / 3.0);
+  piece.size = std::max({(piece.points[1] - piece.points[0]).norm(), (piece.points[2] - piece.points[1]).norm(),
+                         (piece.points[0] - piece.points[2]).norm()});
+  return piece;
 }
 
-/// The position of the element X at the local point xi.
-Eigen::Vector3d position(const Eigen::Matrix<double, 3, 6>& X, const Eigen::Vector2d& xi) {
-  return X * shape_functions(xi(0), xi(1)).row(0).transpose();
+/// Whether x0 is at least kFarRatio times the piece's size away from its corners and centroid.
+bool is_far(const Piece& piece, const Eigen::Vector3d& x0) {
+  double distance = (piece.points[0] - x0).norm();
+  for (int k = 1; k < 4; ++k) distance = std::min(distance, (piece.points[k] - x0).norm());
+  return distance >= kFarRatio * piece.size;
+}
+
+/// Appends the points of `rule` mapped onto the parameter triangle uv (affinely) of element X.
+void add_rule_points(const Eigen::Matrix<double, 3, 6>& X, const TriangleRule& rule, const Corners& uv,
+                     QuadraturePoints& out) {
+  // xi = p0 + (p1 - p0) u + (p2 - p0) v: d xi d eta = |det| du dv.
+  const Eigen::Vector2d e1 = uv[1] - uv[0], e2 = uv[2] - uv[0];
+  const double jacobian = std::abs(e1(0) * e2(1) - e1(1) * e2(0));
+  for (int q = 0; q < rule.size(); ++q) {
+    const Eigen::Vector2d xi = uv[0] + rule.xi[q] * e1 + rule.eta[q] * e2;
+    const Eigen::Matrix<double, 3, 6> N = shape_functions(xi(0), xi(1));
+    const SurfacePoint p = surface_point(X, N);
+    out.push_back(p.x, p.normal, rule.weights[q] * jacobian * p.h, xi(0), xi(1));
+  }
 }
 
 /// The polar rule of element X centred on its local node k, in the metric J^T J = L^T L of the
@@ -51,6 +78,8 @@ TriangleRule element_polar_rule(const Eigen::Matrix<double, 3, 6>& X, int k, int
   return polar_triangle_rule(centre, metric.llt().matrixU(), points);
 }
 
+const Corners kWholeElement = {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(1.0, 0.0), Eigen::Vector2d(0.0, 1.0)};
+
 }  // namespace
 
 BoundaryIntegral::BoundaryIntegral(const TriangleMesh& mesh, int regular_order, int singular_points)
@@ -58,150 +87,190 @@ BoundaryIntegral::BoundaryIntegral(const TriangleMesh& mesh, int regular_order, 
   if (singular_points < 1)
     throw std::invalid_argument("BoundaryIntegral: singular_points must be >= 1 (got " +
                                 std::to_string(singular_points) + ")");
-  for (int q = 0; q < regular_rule_.size(); ++q)
-    regular_values_.push_back(shape_functions(regular_rule_.xi[q], regular_rule_.eta[q]).row(0));
 }
 
-template <class Visit>
-void BoundaryIntegral::for_each_source_point(int i, const Eigen::Matrix3Xd& nodes, const SurfaceSamples& regular,
-                                             Visit&& visit) const {
-  const Eigen::Vector3d x0 = nodes.col(i);
-  const int Q = regular_rule_.size();
-  const auto visit_at = [&](int e, const Eigen::Matrix<double, 3, 6>& X, double xi, double eta, double weight) {
-    const Eigen::Matrix<double, 3, 6> N = shape_functions(xi, eta);
-    const SurfacePoint p = surface_point(X, N);
-    visit(e, N.row(0), p.x, p.normal, weight * p.h);
-  };
-  const Corners whole = {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(1.0, 0.0), Eigen::Vector2d(0.0, 1.0)};
-  const Eigen::Matrix<double, 6, 1> centroid_values = shape_functions(1.0 / 3.0, 1.0 / 3.0).row(0).transpose();
-  for (int e = 0; e < mesh_.element_count(); ++e) {
-    const Eigen::Matrix<double, 3, 6> X = element_nodes(mesh_, nodes, e);
-    const auto held = std::find_if(mesh_.node_elements[i].begin(), mesh_.node_elements[i].end(),
-                                   [e](const std::pair<int, int>& p) { return p.first == e; });
-    if (held != mesh_.node_elements[i].end()) {  // singular: the polar rule centred on the target
-      const TriangleRule rule = element_polar_rule(X, held->second, singular_points_);
-      for (int q = 0; q < rule.size(); ++q) visit_at(e, X, rule.xi[q], rule.eta[q], rule.weights[q]);
-    } else if (is_far(X.col(0), X.col(1), X.col(2), X * centroid_values, x0)) {  // regular: the precomputed points
-      for (int q = 0; q < Q; ++q) {
-        const Eigen::Index c = static_cast<Eigen::Index>(e) * Q + q;
-        visit(e, regular_values_[q], regular.x.col(c), regular.normal.col(c), regular.weight(c));
-      }
-    } else {  // near-singular: split until every piece is far, the regular rule on each piece
-      std::vector<std::pair<Corners, int>> pieces = {{whole, 0}};
-      while (!pieces.empty()) {
-        const auto [piece, splits] = pieces.back();
-        pieces.pop_back();
-        const Eigen::Vector3d centroid = position(X, (piece[0] + piece[1] + piece[2]) / 3.0);
-        if (splits < kMaxSplits &&
-            !is_far(position(X, piece[0]), position(X, piece[1]), position(X, piece[2]), centroid, x0)) {
-          const Eigen::Vector2d m01 = 0.5 * (piece[0] + piece[1]), m12 = 0.5 * (piece[1] + piece[2]),
-                                m20 = 0.5 * (piece[2] + piece[0]);
-          for (const Corners& child : {Corners{piece[0], m01, m20}, Corners{m01, piece[1], m12},
-                                       Corners{m20, m12, piece[2]}, Corners{m01, m12, m20}})
-            pieces.emplace_back(child, splits + 1);
-          continue;
-        }
-        // xi = p0 + (p1 - p0) u + (p2 - p0) v: d xi d eta = |det| du dv.
-        const Eigen::Vector2d e1 = piece[1] - piece[0], e2 = piece[2] - piece[0];
-        const double jacobian = std::abs(e1(0) * e2(1) - e1(1) * e2(0));
-        for (int q = 0; q < Q; ++q) {
-          const Eigen::Vector2d xi = piece[0] + regular_rule_.xi[q] * e1 + regular_rule_.eta[q] * e2;
-          visit_at(e, X, xi(0), xi(1), regular_rule_.weights[q] * jacobian);
-        }
-      }
-    }
-  }
+LayerPotentials BoundaryIntegral::at(const Eigen::Matrix3Xd& nodes) const {
+  std::vector<int> all(mesh_.node_count());
+  for (int i = 0; i < mesh_.node_count(); ++i) all[i] = i;
+  return at(nodes, std::move(all));
+}
+
+LayerPotentials BoundaryIntegral::at(const Eigen::Matrix3Xd& nodes, std::vector<int> targets) const {
+  return LayerPotentials(*this, nodes, std::move(targets));
 }
 
 Eigen::Matrix3Xd BoundaryIntegral::single_layer(const Eigen::Matrix3Xd& nodes, const Eigen::Matrix3Xd& density) const {
-  return single_layer(nodes, density, all_nodes());
-}
-
-Eigen::Matrix3Xd BoundaryIntegral::single_layer(const Eigen::Matrix3Xd& nodes, const Eigen::Matrix3Xd& density,
-                                                const std::vector<int>& targets) const {
-  const int count = static_cast<int>(targets.size());
-  const SurfaceSamples regular = sample_surface(mesh_, nodes, regular_rule_);
-  Eigen::Matrix3Xd S(3, count);
-#pragma omp parallel for schedule(dynamic, 16)
-  for (int t = 0; t < count; ++t) {
-    const int i = targets[t];
-    const Eigen::Vector3d x0 = nodes.col(i);
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    for_each_source_point(i, nodes, regular,
-                          [&](int e, const RowShape& N, const Eigen::Vector3d& x, const Eigen::Vector3d&, double w) {
-                            Eigen::Vector3d f = Eigen::Vector3d::Zero();
-                            for (int k = 0; k < 6; ++k) f += N(k) * density.col(mesh_.elements[e][k]);
-                            sum += w * (stokeslet(x - x0) * f);
-                          });
-    S.col(t) = sum;
-  }
-  return S;
-}
-
-Eigen::MatrixXd BoundaryIntegral::double_layer_matrix(const Eigen::Matrix3Xd& nodes) const {
-  return double_layer_matrix(nodes, all_nodes());
-}
-
-Eigen::MatrixXd BoundaryIntegral::double_layer_matrix(const Eigen::Matrix3Xd& nodes, const std::vector<int>& targets) const {
-  const int n = mesh_.node_count(), count = static_cast<int>(targets.size());
-  const SurfaceSamples regular = sample_surface(mesh_, nodes, regular_rule_);
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(3 * count, 3 * n);
-#pragma omp parallel for schedule(dynamic, 16)
-  for (int t = 0; t < count; ++t) {
-    const int i = targets[t];
-    const Eigen::Vector3d x0 = nodes.col(i);
-    Eigen::Matrix3d total = Eigen::Matrix3d::Zero();  // int K dS, for the subtraction of u(x_i)
-    for_each_source_point(i, nodes, regular,
-                          [&](int e, const RowShape& N, const Eigen::Vector3d& x, const Eigen::Vector3d& normal, double w) {
-                            const Eigen::Matrix3d K = w * stresslet_dot_normal(x - x0, normal);
-                            total += K;
-                            for (int k = 0; k < 6; ++k) A.block<3, 3>(3 * t, 3 * mesh_.elements[e][k]) += N(k) * K;
-                          });
-    // int (u - u(x_i)) . K dS - 4 pi u(x_i): the rigid-motion identity, eq. (2.2).
-    A.block<3, 3>(3 * t, 3 * i) -= total + 4.0 * std::numbers::pi * Eigen::Matrix3d::Identity();
-  }
-  return A;
-}
-
-std::vector<int> BoundaryIntegral::all_nodes() const {
-  std::vector<int> all(mesh_.node_count());
-  for (int i = 0; i < mesh_.node_count(); ++i) all[i] = i;
-  return all;
+  return at(nodes).single_layer(density);
 }
 
 Eigen::Matrix3Xd BoundaryIntegral::double_layer(const Eigen::Matrix3Xd& nodes, const Eigen::Matrix3Xd& u) const {
-  const int n = mesh_.node_count();
-  const SurfaceSamples regular = sample_surface(mesh_, nodes, regular_rule_);
-  Eigen::Matrix3Xd Au(3, n);
-#pragma omp parallel for schedule(dynamic, 16)
-  for (int i = 0; i < n; ++i) {
-    const Eigen::Vector3d x0 = nodes.col(i);
-    const Eigen::Vector3d u0 = u.col(i);
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    for_each_source_point(i, nodes, regular,
-                          [&](int e, const RowShape& N, const Eigen::Vector3d& x, const Eigen::Vector3d& normal, double w) {
-                            Eigen::Vector3d u_x = Eigen::Vector3d::Zero();
-                            for (int k = 0; k < 6; ++k) u_x += N(k) * u.col(mesh_.elements[e][k]);
-                            sum += w * (stresslet_dot_normal(x - x0, normal) * (u_x - u0));
-                          });
-    Au.col(i) = sum - 4.0 * std::numbers::pi * u0;
-  }
-  return Au;
+  return at(nodes).double_layer(u);
 }
 
 Eigen::Matrix3Xd BoundaryIntegral::stresslet_principal_value(const Eigen::Matrix3Xd& nodes) const {
-  const int n = mesh_.node_count();
-  const SurfaceSamples regular = sample_surface(mesh_, nodes, regular_rule_);
-  Eigen::Matrix3Xd pv(3, 3 * n);
-#pragma omp parallel for schedule(dynamic, 16)
-  for (int i = 0; i < n; ++i) {
-    const Eigen::Vector3d x0 = nodes.col(i);
-    Eigen::Matrix3d total = Eigen::Matrix3d::Zero();
-    for_each_source_point(i, nodes, regular,
-                          [&](int, const RowShape&, const Eigen::Vector3d& x, const Eigen::Vector3d& normal, double w) {
-                            total += w * stresslet_dot_normal(x - x0, normal);
-                          });
-    pv.block<3, 3>(0, 3 * i) = total;
+  return at(nodes).stresslet_principal_value();
+}
+
+LayerPotentials::LayerPotentials(const BoundaryIntegral& integral, const Eigen::Matrix3Xd& nodes, std::vector<int> targets)
+    : mesh_(&integral.mesh()), integral_(&integral), targets_(std::move(targets)),
+      target_of_node_(mesh_->node_count(), -1), corrections_(mesh_->element_count()) {
+  for (int t = 0; t < target_count(); ++t) target_of_node_[targets_[t]] = t;
+  update(nodes);
+}
+
+void LayerPotentials::update(const Eigen::Matrix3Xd& nodes) {
+  nodes_ = nodes;
+  const int E = mesh_->element_count();
+  regular_.clear();
+  for (int e = 0; e < E; ++e)
+    add_rule_points(element_nodes(*mesh_, nodes_, e), integral_->regular_rule(), kWholeElement, regular_);
+#pragma omp parallel for schedule(dynamic, 4)
+  for (int e = 0; e < E; ++e) build_correction(e, corrections_[e]);
+  slot_count_ = 0;
+  for (ElementCorrection& c : corrections_) {
+    c.first_slot = slot_count_;
+    slot_count_ += static_cast<int>(c.targets.size());
+  }
+}
+
+void LayerPotentials::build_correction(int e, ElementCorrection& c) const {
+  const TriangleRule& rule = integral_->regular_rule();
+  const int Q = rule.size();
+  const Eigen::Matrix<double, 3, 6> X = element_nodes(*mesh_, nodes_, e);
+  c.points.clear();
+  c.targets.clear();
+  c.ranges.clear();
+  c.first_range.assign(1, 0);
+  const auto add_range = [&c](int begin, int end) {
+    if (c.ranges.size() > static_cast<size_t>(c.first_range.back()) && c.ranges.back().second == begin)
+      c.ranges.back().second = end;  // contiguous with the last range of this target: merge
+    else
+      c.ranges.emplace_back(begin, end);
+  };
+  const auto close_target = [&c](int t) {
+    c.targets.push_back(t);
+    c.first_range.push_back(static_cast<int>(c.ranges.size()));
+  };
+  // Singular: the targets among the element's own nodes.
+  std::array<int, 6> own_targets;
+  for (int k = 0; k < 6; ++k) {
+    const int t = own_targets[k] = target_of_node_[mesh_->elements[e][k]];
+    if (t < 0) continue;
+    const int begin = c.points.size();
+    add_rule_points(X, element_polar_rule(X, k, integral_->singular_points()), kWholeElement, c.points);
+    add_range(begin, c.points.size());
+    close_target(t);
+  }
+  // Near-singular: every other target closer than kFarRatio sizes, by recursive subdivision whose
+  // pieces are shared between targets. A cheap bound first: corners and centroid lie within
+  // `reach` of the centroid, so a target farther than kFarRatio size + reach passes is_far.
+  std::vector<Piece> pieces = {make_piece(X, kWholeElement, 0)};
+  pieces.reserve(256);
+  const Eigen::Vector3d centroid = pieces[0].points[3];
+  double reach = 0.0;
+  for (int k = 0; k < 3; ++k) reach = std::max(reach, (pieces[0].points[k] - centroid).norm());
+  const double clear = kFarRatio * pieces[0].size + reach;
+  std::vector<int> stack;
+  for (int t = 0; t < target_count(); ++t) {
+    const Eigen::Vector3d x0 = nodes_.col(targets_[t]);
+    if ((x0 - centroid).squaredNorm() >= clear * clear || is_far(pieces[0], x0)) continue;
+    if (std::find(own_targets.begin(), own_targets.end(), t) != own_targets.end()) continue;
+    stack.assign(1, 0);
+    while (!stack.empty()) {
+      const int p = stack.back();
+      stack.pop_back();
+      if (pieces[p].depth < kMaxSplits && !is_far(pieces[p], x0)) {
+        if (pieces[p].first_child < 0) {
+          const Corners uv = pieces[p].uv;
+          const Eigen::Vector2d m01 = 0.5 * (uv[0] + uv[1]), m12 = 0.5 * (uv[1] + uv[2]), m20 = 0.5 * (uv[2] + uv[0]);
+          const int depth = pieces[p].depth + 1;
+          pieces[p].first_child = static_cast<int>(pieces.size());
+          for (const Corners& child : {Corners{uv[0], m01, m20}, Corners{m01, uv[1], m12}, Corners{m20, m12, uv[2]},
+                                       Corners{m01, m12, m20}})
+            pieces.push_back(make_piece(X, child, depth));
+        }
+        for (int k = 3; k >= 0; --k) stack.push_back(pieces[p].first_child + k);
+        continue;
+      }
+      if (pieces[p].first_point < 0) {
+        pieces[p].first_point = c.points.size();
+        add_rule_points(X, rule, pieces[p].uv, c.points);
+      }
+      add_range(pieces[p].first_point, pieces[p].first_point + Q);
+    }
+    close_target(t);
+  }
+}
+
+long LayerPotentials::pair_count() const {
+  const int Q = integral_->regular_rule().size();
+  long count = static_cast<long>(target_count()) * regular_.size();
+  for (const ElementCorrection& c : corrections_) {
+    count += static_cast<long>(c.targets.size()) * Q;
+    for (const auto& [begin, end] : c.ranges) count += end - begin;
+  }
+  return count;
+}
+
+template <class Sum>
+Eigen::Matrix3Xd LayerPotentials::apply(const Eigen::Matrix3Xd& nodal, Sum&& sum) const {
+  const int T = target_count(), E = mesh_->element_count(), Q = integral_->regular_rule().size();
+  PointField at_regular;
+  at_regular.resize(regular_.size());
+  for (int e = 0; e < E; ++e) interpolate(regular_, e * Q, (e + 1) * Q, element_nodes(*mesh_, nodal, e), at_regular);
+  Eigen::Matrix3Xd out(3, T);
+#pragma omp parallel for schedule(static)
+  for (int t = 0; t < T; ++t) out.col(t) = sum(regular_, at_regular, 0, regular_.size(), t);
+  // Corrections per (element, target) slot, then added in element order: thread-count independent.
+  Eigen::Matrix3Xd slots(3, slot_count_);
+#pragma omp parallel
+  {
+    PointField at_points;
+#pragma omp for schedule(dynamic, 4)
+    for (int e = 0; e < E; ++e) {
+      const ElementCorrection& c = corrections_[e];
+      if (c.targets.empty()) continue;
+      at_points.resize(c.points.size());
+      interpolate(c.points, 0, c.points.size(), element_nodes(*mesh_, nodal, e), at_points);
+      for (size_t j = 0; j < c.targets.size(); ++j) {
+        const int t = c.targets[j];
+        Eigen::Vector3d s = -sum(regular_, at_regular, e * Q, (e + 1) * Q, t);
+        for (int r = c.first_range[j]; r < c.first_range[j + 1]; ++r)
+          s += sum(c.points, at_points, c.ranges[r].first, c.ranges[r].second, t);
+        slots.col(c.first_slot + static_cast<int>(j)) = s;
+      }
+    }
+  }
+  for (const ElementCorrection& c : corrections_)
+    for (size_t j = 0; j < c.targets.size(); ++j) out.col(c.targets[j]) += slots.col(c.first_slot + static_cast<int>(j));
+  return out;
+}
+
+Eigen::Matrix3Xd LayerPotentials::single_layer(const Eigen::Matrix3Xd& density) const {
+  return apply(density, [this](const QuadraturePoints& p, const PointField& f, int begin, int end, int t) {
+    return stokeslet_sum(p, f, begin, end, nodes_.col(targets_[t]));
+  });
+}
+
+Eigen::Matrix3Xd LayerPotentials::double_layer(const Eigen::Matrix3Xd& u) const {
+  Eigen::Matrix3Xd Au = apply(u, [this, &u](const QuadraturePoints& p, const PointField& v, int begin, int end, int t) {
+    return stresslet_sum(p, v, begin, end, nodes_.col(targets_[t]), u.col(targets_[t]));
+  });
+  // int (u - u(x_i)) . K dS - 4 pi u(x_i): the rigid-motion identity, eq. (2.2).
+  for (int t = 0; t < target_count(); ++t) Au.col(t) -= 4.0 * std::numbers::pi * u.col(targets_[t]);
+  return Au;
+}
+
+Eigen::Matrix3Xd LayerPotentials::stresslet_principal_value() const {
+  Eigen::Matrix3Xd pv(3, 3 * target_count());
+  for (int j = 0; j < 3; ++j) {
+    // PV int K e_j dS: the double-layer sum of the constant field e_j without the subtraction.
+    const Eigen::Matrix3Xd e_j = Eigen::Vector3d::Unit(j).replicate(1, mesh_->node_count());
+    const Eigen::Matrix3Xd column =
+        apply(e_j, [this](const QuadraturePoints& p, const PointField& v, int begin, int end, int t) {
+          return stresslet_sum(p, v, begin, end, nodes_.col(targets_[t]), Eigen::Vector3d::Zero());
+        });
+    for (int t = 0; t < target_count(); ++t) pv.col(3 * t + j) = column.col(t);
   }
   return pv;
 }

@@ -20,57 +20,109 @@
 //    constructor on each piece. A fixed rule on near elements would leave errors falling only like
 //    h (their share of the integral is O(h), integrated to a fixed relative error);
 //  * otherwise (regular): the triangle rule of the constructor on the whole element.
+//
+// Evaluation (LayerPotentials, built once per state of the nodes): every target sums the regular
+// rule over ALL elements in one vectorized loop; each singular or near element then corrects its
+// targets by (its accurate points) - (its regular points). The pieces of an element's subdivision
+// are shared by all its near targets, so their geometry is computed once per state; the
+// corrections are summed per element and then added in a fixed order (results do not depend on
+// the number of threads).
 
 #include <Eigen/Core>
+#include <utility>
 #include <vector>
 
 #include "threed/mesh.hpp"
-#include "threed/surface_geometry.hpp"
+#include "threed/stokes_sums.hpp"
 #include "threed/triangle_quadrature.hpp"
 
 namespace bendcap::threed {
 
+class BoundaryIntegral;
+
+/// The quadrature of the boundary integrals for one state of the nodes and a set of target nodes.
+/// Holds a pointer to the BoundaryIntegral's mesh: the BoundaryIntegral must outlive it.
+class LayerPotentials {
+ public:
+  /// @param nodes   [3 x n] node positions
+  /// @param targets the target (collocation) nodes, indices into the mesh's nodes
+  LayerPotentials(const BoundaryIntegral& integral, const Eigen::Matrix3Xd& nodes, std::vector<int> targets);
+
+  int target_count() const { return static_cast<int>(targets_.size()); }
+
+  /// Rebuilds the quadrature for a new state of the nodes [3 x n], same targets; reuses the memory
+  /// of the last state (a time loop updates one LayerPotentials instead of building new ones).
+  void update(const Eigen::Matrix3Xd& nodes);
+
+  /// S_t = int G(x_t, x) f(x) dS(x) at the targets [3 x T]; density f [3 x n] at all nodes.
+  Eigen::Matrix3Xd single_layer(const Eigen::Matrix3Xd& density) const;
+  /// (A u)_t at the targets [3 x T]; u [3 x n] at all nodes.
+  Eigen::Matrix3Xd double_layer(const Eigen::Matrix3Xd& u) const;
+  /// PV int K(x_t, x) dS(x) computed directly by the quadrature [3 x 3T], block t in columns
+  /// 3t..3t+2; -4 pi I on a closed smooth surface, up to discretization error.
+  Eigen::Matrix3Xd stresslet_principal_value() const;
+
+  /// Kernel evaluations (source point - target pairs) in one application: every target with the
+  /// regular points of all elements, plus the corrections (for benchmarks).
+  long pair_count() const;
+
+ private:
+  /// An element's accurate points and, per target that needs them, the ranges of those points it sums.
+  struct ElementCorrection {
+    QuadraturePoints points;
+    std::vector<int> targets;                 ///< indices into targets_
+    std::vector<int> first_range;             ///< [targets + 1] CSR offsets into ranges
+    std::vector<std::pair<int, int>> ranges;  ///< [begin, end) into points
+    int first_slot = 0;                       ///< offset of this element's targets in the slot array
+  };
+  /// Fills c (emptied first) for element e and the current nodes.
+  void build_correction(int e, ElementCorrection& c) const;
+
+  /// out_t = sum(all regular points) + sum_e (accurate - regular points of e) for each target t,
+  /// with the field `nodal` [3 x n] interpolated to the points and
+  /// sum(points, field, begin, end, t) -> Eigen::Vector3d the kernel sum over a point range.
+  template <class Sum>
+  Eigen::Matrix3Xd apply(const Eigen::Matrix3Xd& nodal, Sum&& sum) const;
+
+  const TriangleMesh* mesh_;
+  const BoundaryIntegral* integral_;
+  Eigen::Matrix3Xd nodes_;
+  std::vector<int> targets_;
+  std::vector<int> target_of_node_;  // index into targets_, or -1
+  QuadraturePoints regular_;  // element-major: point q of element e at e * Q + q
+  std::vector<ElementCorrection> corrections_;
+  int slot_count_ = 0;
+};
+
+/// The mesh and the quadrature rules of the boundary integrals; LayerPotentials does the work.
 class BoundaryIntegral {
  public:
   /// @param mesh            connectivity (node positions of any state are ignored)
   /// @param regular_order   polynomial degree of the triangle rule on regular elements and pieces
-  /// @param singular_points Gauss points per polar direction and angular panel on singular elements
-  explicit BoundaryIntegral(const TriangleMesh& mesh, int regular_order = 5, int singular_points = 8);
+  /// @param singular_points Gauss points per polar direction and angular panel on singular elements.
+  ///        The default 6 integrates the singular elements of the 1:2:3 ellipsoid at level 3 to
+  ///        4e-7 of the largest single layer (1e-8 with 8, 3e-6 with 5, against 16 points): far
+  ///        below the discretization error there (4e-5 on the sphere identities), at 56 % of the
+  ///        points of 8. The polar points are the largest part of the quadrature (~370 per node).
+  explicit BoundaryIntegral(const TriangleMesh& mesh, int regular_order = 5, int singular_points = 6);
 
-  /// S_i = int G(x_i, x) f(x) dS(x) at every node [3 x n].
-  /// @param nodes   [3 x n] node positions
-  /// @param density [3 x n] f at the nodes
+  const TriangleMesh& mesh() const { return mesh_; }
+  const TriangleRule& regular_rule() const { return regular_rule_; }
+  int singular_points() const { return singular_points_; }
+
+  /// The integrals at every node for the state `nodes` [3 x n].
+  LayerPotentials at(const Eigen::Matrix3Xd& nodes) const;
+  /// The same at the target nodes listed only (reflection symmetry).
+  LayerPotentials at(const Eigen::Matrix3Xd& nodes, std::vector<int> targets) const;
+
+  /// Shorthands for one application: LayerPotentials' methods at every node.
   Eigen::Matrix3Xd single_layer(const Eigen::Matrix3Xd& nodes, const Eigen::Matrix3Xd& density) const;
-  /// The same at the target nodes listed only [3 x targets.size()] (reflection symmetry).
-  Eigen::Matrix3Xd single_layer(const Eigen::Matrix3Xd& nodes, const Eigen::Matrix3Xd& density,
-                                const std::vector<int>& targets) const;
-
-  /// The double-layer operator A [3n x 3n], node-major (row 3 i + a, column 3 j + b).
-  /// @param nodes [3 x n] node positions
-  Eigen::MatrixXd double_layer_matrix(const Eigen::Matrix3Xd& nodes) const;
-  /// The rows of the listed target nodes only [3 targets.size() x 3n] (row 3 t + a for targets[t]).
-  Eigen::MatrixXd double_layer_matrix(const Eigen::Matrix3Xd& nodes, const std::vector<int>& targets) const;
-
-  /// (A u)_i at every node [3 x n] for u [3 x n] given at the nodes: the matrix's rows applied
-  /// without storing them (same points, same sums; O(n) memory instead of 9 n^2 doubles).
   Eigen::Matrix3Xd double_layer(const Eigen::Matrix3Xd& nodes, const Eigen::Matrix3Xd& u) const;
-
-  /// PV int K(x_i, x) dS(x) computed directly by the quadrature above, [3 x 3n], block i in
-  /// columns 3i..3i+2; -4 pi I on a closed smooth surface, up to discretization error.
   Eigen::Matrix3Xd stresslet_principal_value(const Eigen::Matrix3Xd& nodes) const;
 
  private:
-  std::vector<int> all_nodes() const;
-  /// Calls visit(e, N, x, n, w) for every quadrature point of every element for target node i
-  /// (the treatments above): N [1 x 6] the shape-function values, x the point, n the unit normal,
-  /// w the weight times the area element. `regular` holds the geometry at the regular rule's points.
-  template <class Visit>
-  void for_each_source_point(int i, const Eigen::Matrix3Xd& nodes, const SurfaceSamples& regular,
-                             Visit&& visit) const;
-
   TriangleMesh mesh_;
   TriangleRule regular_rule_;
-  std::vector<Eigen::Matrix<double, 1, 6>> regular_values_;  // shape functions at the regular rule's points
   int singular_points_;
 };
 

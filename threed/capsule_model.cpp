@@ -1,5 +1,6 @@
 #include "threed/capsule_model.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -52,51 +53,68 @@ Eigen::VectorXd CapsuleModel::initial_state() const {
   return Eigen::Map<const Eigen::VectorXd>(mesh_.nodes.data(), mesh_.nodes.size());
 }
 
-Eigen::Matrix3Xd CapsuleModel::expand(const Eigen::Matrix3Xd& at_targets) const {
+Eigen::Matrix3Xd CapsuleModel::unfold(const Eigen::Matrix3Xd& at_targets) const {
   const int n = mesh_.node_count();
   Eigen::Matrix3Xd u(3, n);
   for (int i = 0; i < n; ++i) {
     u.col(i) = at_targets.col(source_[i]);
     if (mirrored_[i]) u(2, i) = -u(2, i);
   }
+  return u;
+}
+
+Eigen::Matrix3Xd CapsuleModel::expand(const Eigen::Matrix3Xd& at_targets) const {
+  Eigen::Matrix3Xd u = unfold(at_targets);
   for (int i : plane_nodes_) u(2, i) = 0.0;
   return u;
 }
 
 CapsuleEvaluation CapsuleModel::evaluate(const Eigen::VectorXd& state) const {
   const Eigen::Matrix3Xd nodes = as_nodes(state);
-  const int n = mesh_.node_count(), T = static_cast<int>(targets_.size());
+  const int T = static_cast<int>(targets_.size());
   CapsuleEvaluation out;
+  using clock = std::chrono::steady_clock;
+  clock::time_point tick = clock::now();
+  const auto lap = [&tick](double& seconds) {
+    const clock::time_point now = clock::now();
+    seconds = std::chrono::duration<double>(now - tick).count();
+    tick = now;
+  };
   out.loads = membrane_loads(mesh_, nodes, reference_, membrane_, bending_);
+  lap(out.timings.loads);
   const double mu = params_.fluid.viscosity, lambda = params_.fluid.viscosity_ratio;
   Eigen::Matrix3Xd u_inf(3, T);
   for (int t = 0; t < T; ++t) u_inf.col(t) = imposed_velocity(params_.flow, nodes.col(targets_[t]));
-  const Eigen::Matrix3Xd S = integral_.single_layer(nodes, out.loads.df, targets_);
+  if (layers_)
+    layers_->update(nodes);
+  else
+    layers_.emplace(integral_.at(nodes, targets_));
+  const LayerPotentials& layers = *layers_;
+  lap(out.timings.quadrature);
+  const Eigen::Matrix3Xd S = layers.single_layer(out.loads.df);
+  lap(out.timings.single_layer);
   if (lambda == 1.0) {
     // Eq. (2.2) with lambda = 1: u = u_inf - 1/(8 pi mu) int G . Delta f dS.
     out.velocity = expand(u_inf - S / (8.0 * std::numbers::pi * mu));
     return out;
   }
   // Eq. (2.2): (I - K) u = 2/(1+lambda) u_inf - S / (4 pi mu (1+lambda)), K = (1-lambda)/(1+lambda) A / (4 pi),
-  // with the dense double-layer matrix A, from the last velocity as initial guess.
-  const double c = (1.0 - lambda) / (1.0 + lambda);
-  const Eigen::MatrixXd A = integral_.double_layer_matrix(nodes, targets_);
-  // Fold the columns of the mirrored nodes onto their targets: u_j = diag(1, 1, -1) u_source(j).
-  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(3 * T, 3 * T);
-  for (int j = 0; j < n; ++j) {
-    auto block = A.middleCols(3 * j, 3);
-    K.middleCols(3 * source_[j], 2) += block.leftCols(2);
-    K.col(3 * source_[j] + 2) += mirrored_[j] ? Eigen::VectorXd(-block.col(2)) : Eigen::VectorXd(block.col(2));
-  }
-  K *= c / (4.0 * std::numbers::pi);
+  // with the double layer A applied matrix-free to the velocity at the targets (unfolded onto all
+  // nodes), from the last velocity as initial guess.
+  const double c = (1.0 - lambda) / (1.0 + lambda) / (4.0 * std::numbers::pi);
+  const auto K = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
+    const Eigen::Matrix3Xd Av = layers.double_layer(unfold(Eigen::Map<const Eigen::Matrix3Xd>(v.data(), 3, T)));
+    return c * Eigen::Map<const Eigen::VectorXd>(Av.data(), Av.size());
+  };
   const Eigen::Matrix3Xd rhs = 2.0 / (1.0 + lambda) * u_inf - S / (4.0 * std::numbers::pi * mu * (1.0 + lambda));
   const Eigen::Map<const Eigen::VectorXd> b(rhs.data(), rhs.size());
   Eigen::VectorXd u = last_velocity_.size() == 3 * T ? last_velocity_ : Eigen::VectorXd::Zero(3 * T);
   if (params_.discretization.linear_solver == LinearSolverKind::successive_substitution) {
     out.solve = successive_substitution(K, b, u);
   } else {
-    out.solve = gmres(Eigen::MatrixXd(Eigen::MatrixXd::Identity(3 * T, 3 * T) - K), b, u);
+    out.solve = gmres([&K](const Eigen::VectorXd& v) -> Eigen::VectorXd { return v - K(v); }, b, u);
   }
+  lap(out.timings.solve);
   last_velocity_ = u;
   last_solve_ = out.solve;
   out.velocity = expand(Eigen::Map<const Eigen::Matrix3Xd>(u.data(), 3, T));

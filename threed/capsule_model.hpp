@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,15 +18,27 @@
 
 namespace bendcap::threed {
 
+/// Wall time [s] of the parts of one velocity evaluation (for benchmarks and run summaries).
+struct EvaluationTimings {
+  double loads = 0.0;         ///< geometry, tensions, bending: the traction jump
+  double quadrature = 0.0;    ///< the boundary-integral quadrature of the state (LayerPotentials)
+  double single_layer = 0.0;  ///< the single-layer integral of the traction jump
+  double solve = 0.0;         ///< lambda != 1: the second-kind equation (double layer in every iteration)
+};
+
 struct CapsuleEvaluation {
   MembraneLoads loads;
   Eigen::Matrix3Xd velocity;  ///< [3 x n] node velocities
   SolveReport solve{0, 0.0, true};  ///< GMRES for lambda != 1 (0 iterations for lambda = 1)
+  EvaluationTimings timings;
 };
 
 class CapsuleModel {
  public:
   explicit CapsuleModel(const RunParams& params);
+  // The quadrature workspace points into integral_: a model stays where it was built.
+  CapsuleModel(const CapsuleModel&) = delete;
+  CapsuleModel& operator=(const CapsuleModel&) = delete;
 
   const TriangleMesh& mesh() const { return mesh_; }
   Eigen::VectorXd initial_state() const;
@@ -64,9 +77,13 @@ class CapsuleModel {
   std::vector<int> source_;
   std::vector<bool> mirrored_;
   std::vector<int> plane_nodes_;  // z0 symmetry: nodes on z = 0, whose velocity has no z part
+  /// Values at all nodes [3 x n] from values at the targets [3 x T] (mirrored where needed).
+  Eigen::Matrix3Xd unfold(const Eigen::Matrix3Xd& at_targets) const;
+  /// The node velocities: unfold, with no z part on the plane z = 0.
   Eigen::Matrix3Xd expand(const Eigen::Matrix3Xd& at_targets) const;
   int tracked_node_;                        // material point for tt_angle
   mutable std::vector<std::pair<double, double>> tracked_angles_;  // (t, unwrapped angle) per row
+  mutable std::optional<LayerPotentials> layers_;  // the quadrature of the last state, rebuilt in place
   mutable Eigen::VectorXd last_velocity_;   // GMRES initial guess for the next solve
   mutable SolveReport last_solve_{0, 0.0, true};
 };

@@ -12,7 +12,7 @@ namespace bendcap::threed {
 
 /// Iterates x <- b + K x from the initial x until |x_new - x| <= tolerance |x_new|, at most
 /// max_iterations times. The report's residual is the relative true residual |b - (I - K) x| / |b|.
-SolveReport successive_substitution(const Eigen::MatrixXd& K, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+SolveReport successive_substitution(const LinearOperator& K, const Eigen::VectorXd& b, Eigen::VectorXd& x,
                                     double tolerance = 1e-10, int max_iterations = 2000);
 
 }  // namespace bendcap::threed

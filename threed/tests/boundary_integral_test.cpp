@@ -6,15 +6,10 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/QR>
-#include <chrono>
 #include <cmath>
-#include <iostream>
 #include <numbers>
 #include <vector>
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 namespace bendcap::threed {
 namespace {
@@ -25,8 +20,9 @@ constexpr double kRadius = 1.5;  // sphere radius: the identities scale with it 
 // Level-3 tolerances, relative to the size of the exact value, each about twice the error
 // measured on the sphere (errors fall like h^3.7 to h^4 for the single layer and the radial
 // field, h^3 for the direct principal value; BoundaryIntegralSlow fits the orders):
-// The quadrature is converged to far below these (8 vs 24 polar points change PV int K dS by
-// 1e-8 relative): what remains is the error of the quadratic surface and densities.
+// The quadrature is converged to far below these (the default 6 polar points vs 16 change the single
+// and double layers by 4e-7 relative on the 1:2:3 ellipsoid): what remains is the error of the
+// quadratic surface and densities.
 // int G dS = (16 pi a / 3) I: max error 4.4e-5 of 16 pi a / 3.
 constexpr double kStokesletAreaTol = 1e-4;
 // int G . n dS = 0: max error 7.3e-6 of 16 pi a / 3.
@@ -37,7 +33,7 @@ constexpr double kRadialFieldTol = 2.5e-4;
 // kinks change the solid angle seen from a node. Max error 2.4e-3 of 4 pi on the sphere,
 // 3.8e-3 on the 1:2:3 ellipsoid.
 constexpr double kPrincipalValueTol = 8e-3;
-// Identities that hold to rounding: A u for rigid motions (see the test), matrix vs matrix-free.
+// Identities that hold to rounding: A u for rigid motions (see the test).
 constexpr double kRoundingTol = 1e-12;
 
 TriangleMesh sphere_mesh(int level, double radius) {
@@ -120,57 +116,21 @@ TEST(DoubleLayer, MapsRigidBodyMotionsToMinusFourPiTimesThemselves) {
   // reason worth a test: u - u(x_i) = Omega x d and K (Omega x d) = -6 d (d . Omega x d)(d . n) / r^5
   // = 0 pointwise, provided u is interpolated with the position's shape functions (then
   // sum_k N_k Omega x x_k = Omega x x(xi, eta) exactly). This checks the kernel's structure, the
-  // interpolation and the node-major assembly, not the quadrature (the radial-field test does that).
+  // interpolation and the correction bookkeeping, not the quadrature (the radial-field test does that).
   const TriangleMesh mesh = ellipsoid_mesh(2);
   const int n = mesh.node_count();
-  const Eigen::MatrixXd A = BoundaryIntegral(mesh).double_layer_matrix(mesh.nodes);
-  ASSERT_EQ(A.rows(), 3 * n);
-  ASSERT_EQ(A.cols(), 3 * n);
+  const BoundaryIntegral integral(mesh);
+  const LayerPotentials layers = integral.at(mesh.nodes);
   const Eigen::Vector3d centre(0.3, -0.2, 0.1);
   for (int axis = 0; axis < 3; ++axis) {
     const Eigen::Matrix3Xd translation = Eigen::Vector3d::Unit(axis).replicate(1, n);
     Eigen::Matrix3Xd rotation(3, n);
     for (int i = 0; i < n; ++i) rotation.col(i) = Eigen::Vector3d::Unit(axis).cross(mesh.nodes.col(i) - centre);
     for (const Eigen::Matrix3Xd& u : {translation, rotation}) {
-      const Eigen::VectorXd residual = A * u.reshaped() + 4.0 * kPi * u.reshaped();
+      const Eigen::Matrix3Xd residual = layers.double_layer(u) + 4.0 * kPi * u;
       EXPECT_LT(residual.cwiseAbs().maxCoeff(), kRoundingTol * 4.0 * kPi * u.cwiseAbs().maxCoeff()) << "axis " << axis;
     }
   }
-}
-
-TEST(DoubleLayer, MatrixFreeApplicationEqualsTheMatrix) {
-  const TriangleMesh mesh = ellipsoid_mesh(2);
-  const BoundaryIntegral integral(mesh);
-  const Eigen::Matrix3Xd u = Eigen::Matrix3Xd::Random(3, mesh.node_count());
-  const Eigen::VectorXd from_matrix = integral.double_layer_matrix(mesh.nodes) * u.reshaped();
-  const Eigen::Matrix3Xd matrix_free = integral.double_layer(mesh.nodes, u);
-  EXPECT_LT((matrix_free.reshaped() - from_matrix).cwiseAbs().maxCoeff(), kRoundingTol * from_matrix.cwiseAbs().maxCoeff());
-}
-
-TEST(BoundaryIntegralCost, ReportsLevelThreeWallTimes) {
-  const TriangleMesh mesh = unit_sphere_mesh(3);
-  const BoundaryIntegral integral(mesh);
-  const auto seconds_since = [](std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  };
-  auto start = std::chrono::steady_clock::now();
-  const Eigen::Matrix3Xd S = integral.single_layer(mesh.nodes, mesh.nodes);
-  const double single_layer_s = seconds_since(start);
-  start = std::chrono::steady_clock::now();
-  const Eigen::MatrixXd A = integral.double_layer_matrix(mesh.nodes);
-  const double matrix_s = seconds_since(start);
-  start = std::chrono::steady_clock::now();
-  const Eigen::Matrix3Xd Au = integral.double_layer(mesh.nodes, mesh.nodes);
-  const double matrix_free_s = seconds_since(start);
-  int threads = 1;
-#ifdef _OPENMP
-  threads = omp_get_max_threads();
-#endif
-  std::cout << "[ cost     ] level 3 (1026 nodes), " << threads << " thread(s): single_layer " << single_layer_s
-            << " s, double_layer_matrix " << matrix_s << " s, double_layer (matrix-free) " << matrix_free_s << " s\n";
-  RecordProperty("single_layer_s", std::to_string(single_layer_s));
-  RecordProperty("double_layer_matrix_s", std::to_string(matrix_s));
-  EXPECT_TRUE(S.allFinite() && A.allFinite() && Au.allFinite());
 }
 
 TEST(BoundaryIntegralSlow, IdentityErrorsConvergeAtTheExpectedOrders) {

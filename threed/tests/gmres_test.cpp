@@ -98,14 +98,18 @@ TEST(Gmres, SolvesTheSecondKindEquationOfACapsuleWithViscosityRatioFive) {
   ShapeParams shape;
   shape.axes = {1.0, 2.0, 3.0};
   const TriangleMesh mesh = capsule_mesh(shape, 2);
-  const Eigen::MatrixXd A = BoundaryIntegral(mesh).double_layer_matrix(mesh.nodes);
+  const BoundaryIntegral integral(mesh);
+  const LayerPotentials layers = integral.at(mesh.nodes);
   const double c = (1.0 - kLambda) / (1.0 + kLambda) / (4.0 * std::numbers::pi);
-  const Eigen::MatrixXd L = Eigen::MatrixXd::Identity(A.rows(), A.cols()) - c * A;
+  const LinearOperator L = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
+    const Eigen::Matrix3Xd Av = layers.double_layer(v.reshaped(3, v.size() / 3));
+    return v - c * Av.reshaped();
+  };
   Eigen::Matrix3Xd u_exact(3, mesh.node_count());  // a shear-like field
   u_exact.row(0) = mesh.nodes.row(1);
   u_exact.row(1).setZero();
   u_exact.row(2) = 0.5 * mesh.nodes.row(0);
-  const Eigen::VectorXd rhs = L * u_exact.reshaped();
+  const Eigen::VectorXd rhs = L(u_exact.reshaped());
   Eigen::VectorXd u;
   const SolveReport report = gmres(L, rhs, u);
   RecordProperty("iterations", report.iterations);

@@ -7,13 +7,17 @@
 namespace bendcap::threed {
 namespace {
 
+LinearOperator as_operator(const Eigen::MatrixXd& K) {
+  return [K](const Eigen::VectorXd& x) -> Eigen::VectorXd { return K * x; };
+}
+
 TEST(SuccessiveSubstitution, SolvesAContractionAndAgreesWithGmres) {
   const int n = 40;
   Eigen::MatrixXd K = Eigen::MatrixXd::Random(n, n);
   K *= 0.5 / K.operatorNorm();  // spectral radius <= 0.5: converges ~ 0.5^k
   const Eigen::VectorXd b = Eigen::VectorXd::Random(n);
   Eigen::VectorXd x, y;
-  const SolveReport report = successive_substitution(K, b, x);
+  const SolveReport report = successive_substitution(as_operator(K), b, x);
   EXPECT_TRUE(report.converged);
   EXPECT_LT(report.residual, 1e-9);
   EXPECT_LT(report.iterations, 45);
@@ -24,7 +28,7 @@ TEST(SuccessiveSubstitution, SolvesAContractionAndAgreesWithGmres) {
 TEST(SuccessiveSubstitution, ReportsDivergenceWithoutThrowing) {
   const Eigen::MatrixXd K = 1.5 * Eigen::MatrixXd::Identity(3, 3);  // spectral radius 1.5
   Eigen::VectorXd x;
-  const SolveReport report = successive_substitution(K, Eigen::VectorXd::Ones(3), x, 1e-10, 50);
+  const SolveReport report = successive_substitution(as_operator(K), Eigen::VectorXd::Ones(3), x, 1e-10, 50);
   EXPECT_FALSE(report.converged);
   EXPECT_EQ(report.iterations, 50);
 }

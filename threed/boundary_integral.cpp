@@ -49,22 +49,43 @@ Piece make_piece(const Eigen::Matrix<double, 3, 6>& X, const Corners& uv, int de
 
 /// Whether x0 is at least kFarRatio times the piece's size away from its corners and centroid.
 bool is_far(const Piece& piece, const Eigen::Vector3d& x0) {
-  double distance = (piece.points[0] - x0).norm();
-  for (int k = 1; k < 4; ++k) distance = std::min(distance, (piece.points[k] - x0).norm());
-  return distance >= kFarRatio * piece.size;
+  const double reach2 = kFarRatio * kFarRatio * piece.size * piece.size;
+  for (const Eigen::Vector3d& p : piece.points)
+    if ((p - x0).squaredNorm() < reach2) return false;
+  return true;
 }
 
-/// Appends the points of `rule` mapped onto the parameter triangle uv (affinely) of element X.
+/// Appends the points of `rule` mapped onto the parameter triangle uv (affinely) of element X:
+/// position, unit normal and weight times area element, as surface_point() does, vectorized over
+/// the points.
 void add_rule_points(const Eigen::Matrix<double, 3, 6>& X, const TriangleRule& rule, const Corners& uv,
                      QuadraturePoints& out) {
   // xi = p0 + (p1 - p0) u + (p2 - p0) v: d xi d eta = |det| du dv.
   const Eigen::Vector2d e1 = uv[1] - uv[0], e2 = uv[2] - uv[0];
   const double jacobian = std::abs(e1(0) * e2(1) - e1(1) * e2(0));
-  for (int q = 0; q < rule.size(); ++q) {
-    const Eigen::Vector2d xi = uv[0] + rule.xi[q] * e1 + rule.eta[q] * e2;
-    const Eigen::Matrix<double, 3, 6> N = shape_functions(xi(0), xi(1));
-    const SurfacePoint p = surface_point(X, N);
-    out.push_back(p.x, p.normal, rule.weights[q] * jacobian * p.h, xi(0), xi(1));
+  const int n = rule.size(), first = out.size();
+  out.resize(first + n);
+  double Xs[3][6];
+  for (int c = 0; c < 3; ++c)
+    for (int k = 0; k < 6; ++k) Xs[c][k] = X(c, k);
+  const double *u = rule.xi.data(), *v = rule.eta.data(), *rw = rule.weights.data();
+  double *px = out.x.data() + first, *py = out.y.data() + first, *pz = out.z.data() + first;
+  double *pnx = out.nx.data() + first, *pny = out.ny.data() + first, *pnz = out.nz.data() + first;
+  double *pw = out.w.data() + first, *pxi = out.xi.data() + first, *peta = out.eta.data() + first;
+#pragma omp simd
+  for (int q = 0; q < n; ++q) {
+    const double xi = uv[0](0) + u[q] * e1(0) + v[q] * e2(0), eta = uv[0](1) + u[q] * e1(1) + v[q] * e2(1);
+    double N[6], N_xi[6], N_eta[6];
+    shape_function_values(xi, eta, N, N_xi, N_eta);
+    double x[3] = {0.0, 0.0, 0.0}, t1[3] = {0.0, 0.0, 0.0}, t2[3] = {0.0, 0.0, 0.0};
+    for (int k = 0; k < 6; ++k)
+      for (int c = 0; c < 3; ++c) x[c] += N[k] * Xs[c][k], t1[c] += N_xi[k] * Xs[c][k], t2[c] += N_eta[k] * Xs[c][k];
+    const double ax = t1[1] * t2[2] - t1[2] * t2[1], ay = t1[2] * t2[0] - t1[0] * t2[2], az = t1[0] * t2[1] - t1[1] * t2[0];
+    const double h = std::sqrt(ax * ax + ay * ay + az * az);  // area element |x_xi x x_eta|
+    px[q] = x[0], py[q] = x[1], pz[q] = x[2];
+    pnx[q] = ax / h, pny[q] = ay / h, pnz[q] = az / h;
+    pw[q] = rw[q] * jacobian * h;
+    pxi[q] = xi, peta[q] = eta;
   }
 }
 
@@ -139,27 +160,28 @@ void LayerPotentials::build_correction(int e, ElementCorrection& c) const {
   const Eigen::Matrix<double, 3, 6> X = element_nodes(*mesh_, nodes_, e);
   c.points.clear();
   c.targets.clear();
-  c.ranges.clear();
-  c.first_range.assign(1, 0);
-  const auto add_range = [&c](int begin, int end) {
-    if (c.ranges.size() > static_cast<size_t>(c.first_range.back()) && c.ranges.back().second == begin)
-      c.ranges.back().second = end;  // contiguous with the last range of this target: merge
-    else
-      c.ranges.emplace_back(begin, end);
+  c.groups.clear();
+  c.first_user.assign(1, 0);
+  c.users.clear();
+  // Group 0: the regular rule with negated weights, summed by every target of the element.
+  add_rule_points(X, rule, kWholeElement, c.points);
+  for (int q = 0; q < Q; ++q) c.points.w[q] = -c.points.w[q];
+  c.groups.emplace_back(0, Q);
+  c.first_user.push_back(0);
+  const auto add_group = [&c](int begin, int end, int slot) {
+    c.groups.emplace_back(begin, end);
+    c.users.push_back(slot);
+    c.first_user.push_back(static_cast<int>(c.users.size()));
   };
-  const auto close_target = [&c](int t) {
-    c.targets.push_back(t);
-    c.first_range.push_back(static_cast<int>(c.ranges.size()));
-  };
-  // Singular: the targets among the element's own nodes.
+  // Singular: the targets among the element's own nodes, each with its polar points.
   std::array<int, 6> own_targets;
   for (int k = 0; k < 6; ++k) {
     const int t = own_targets[k] = target_of_node_[mesh_->elements[e][k]];
     if (t < 0) continue;
     const int begin = c.points.size();
     add_rule_points(X, element_polar_rule(X, k, integral_->singular_points()), kWholeElement, c.points);
-    add_range(begin, c.points.size());
-    close_target(t);
+    add_group(begin, c.points.size(), static_cast<int>(c.targets.size()));
+    c.targets.push_back(t);
   }
   // Near-singular: every other target closer than kFarRatio sizes, by recursive subdivision whose
   // pieces are shared between targets. A cheap bound first: corners and centroid lie within
@@ -171,10 +193,13 @@ void LayerPotentials::build_correction(int e, ElementCorrection& c) const {
   for (int k = 0; k < 3; ++k) reach = std::max(reach, (pieces[0].points[k] - centroid).norm());
   const double clear = kFarRatio * pieces[0].size + reach;
   std::vector<int> stack;
+  std::vector<std::pair<int, int>> leaf_users;  // (piece, slot)
   for (int t = 0; t < target_count(); ++t) {
     const Eigen::Vector3d x0 = nodes_.col(targets_[t]);
     if ((x0 - centroid).squaredNorm() >= clear * clear || is_far(pieces[0], x0)) continue;
     if (std::find(own_targets.begin(), own_targets.end(), t) != own_targets.end()) continue;
+    const int slot = static_cast<int>(c.targets.size());
+    c.targets.push_back(t);
     stack.assign(1, 0);
     while (!stack.empty()) {
       const int p = stack.back();
@@ -196,48 +221,79 @@ void LayerPotentials::build_correction(int e, ElementCorrection& c) const {
         pieces[p].first_point = c.points.size();
         add_rule_points(X, rule, pieces[p].uv, c.points);
       }
-      add_range(pieces[p].first_point, pieces[p].first_point + Q);
+      leaf_users.emplace_back(p, slot);
     }
-    close_target(t);
   }
+  // One group per leaf piece, with the targets that sum it (sorted by piece: counting sort).
+  std::vector<int> count(pieces.size() + 1, 0);
+  for (const auto& [p, slot] : leaf_users) ++count[p + 1];
+  for (size_t p = 0; p < pieces.size(); ++p) count[p + 1] += count[p];
+  const size_t first = c.users.size();
+  c.users.resize(first + leaf_users.size());
+  std::vector<int> next(count.begin(), count.end() - 1);
+  for (const auto& [p, slot] : leaf_users) c.users[first + next[p]++] = slot;
+  for (size_t p = 0; p < pieces.size(); ++p) {
+    if (count[p + 1] == count[p]) continue;
+    c.groups.emplace_back(pieces[p].first_point, pieces[p].first_point + Q);
+    c.first_user.push_back(static_cast<int>(first) + count[p + 1]);
+  }
+  // Group 0 (the regular rule subtracted) is summed by every slot.
+  std::vector<int> all(c.targets.size());
+  for (size_t j = 0; j < all.size(); ++j) all[j] = static_cast<int>(j);
+  c.users.insert(c.users.begin(), all.begin(), all.end());
+  for (size_t g = 1; g < c.first_user.size(); ++g) c.first_user[g] += static_cast<int>(all.size());
 }
 
 long LayerPotentials::pair_count() const {
-  const int Q = integral_->regular_rule().size();
   long count = static_cast<long>(target_count()) * regular_.size();
-  for (const ElementCorrection& c : corrections_) {
-    count += static_cast<long>(c.targets.size()) * Q;
-    for (const auto& [begin, end] : c.ranges) count += end - begin;
-  }
+  for (const ElementCorrection& c : corrections_)
+    for (size_t g = 0; g < c.groups.size(); ++g)
+      count += static_cast<long>(c.groups[g].second - c.groups[g].first) * (c.first_user[g + 1] - c.first_user[g]);
   return count;
 }
 
-template <class Sum>
-Eigen::Matrix3Xd LayerPotentials::apply(const Eigen::Matrix3Xd& nodal, Sum&& sum) const {
+template <KernelKind kind>
+Eigen::Matrix3Xd LayerPotentials::apply(const Eigen::Matrix3Xd& nodal, bool subtract_target_value) const {
   const int T = target_count(), E = mesh_->element_count(), Q = integral_->regular_rule().size();
+  const auto target_value = [&](int t) -> Eigen::Vector3d {
+    return subtract_target_value ? Eigen::Vector3d(nodal.col(targets_[t])) : Eigen::Vector3d::Zero();
+  };
   PointField at_regular;
   at_regular.resize(regular_.size());
   for (int e = 0; e < E; ++e) interpolate(regular_, e * Q, (e + 1) * Q, element_nodes(*mesh_, nodal, e), at_regular);
   Eigen::Matrix3Xd out(3, T);
 #pragma omp parallel for schedule(static)
-  for (int t = 0; t < T; ++t) out.col(t) = sum(regular_, at_regular, 0, regular_.size(), t);
+  for (int t = 0; t < T; ++t)
+    out.col(t) = sum_over_points<kind>(regular_, at_regular, 0, regular_.size(), nodes_.col(targets_[t]), target_value(t));
   // Corrections per (element, target) slot, then added in element order: thread-count independent.
   Eigen::Matrix3Xd slots(3, slot_count_);
 #pragma omp parallel
   {
     PointField at_points;
+    TargetBlock block;
 #pragma omp for schedule(dynamic, 4)
     for (int e = 0; e < E; ++e) {
       const ElementCorrection& c = corrections_[e];
-      if (c.targets.empty()) continue;
+      const int J = static_cast<int>(c.targets.size());
+      if (J == 0) continue;
       at_points.resize(c.points.size());
       interpolate(c.points, 0, c.points.size(), element_nodes(*mesh_, nodal, e), at_points);
-      for (size_t j = 0; j < c.targets.size(); ++j) {
-        const int t = c.targets[j];
-        Eigen::Vector3d s = -sum(regular_, at_regular, e * Q, (e + 1) * Q, t);
-        for (int r = c.first_range[j]; r < c.first_range[j + 1]; ++r)
-          s += sum(c.points, at_points, c.ranges[r].first, c.ranges[r].second, t);
-        slots.col(c.first_slot + static_cast<int>(j)) = s;
+      auto sums = slots.middleCols(c.first_slot, J);
+      sums.setZero();
+      for (size_t g = 0; g < c.groups.size(); ++g) {
+        const auto [begin, end] = c.groups[g];
+        const int u0 = c.first_user[g], u1 = c.first_user[g + 1];
+        if (u1 - u0 <= end - begin) {  // few targets, many points: vectorize over the points
+          for (int u = u0; u < u1; ++u) {
+            const int t = c.targets[c.users[u]];
+            sums.col(c.users[u]) += sum_over_points<kind>(c.points, at_points, begin, end, nodes_.col(targets_[t]), target_value(t));
+          }
+          continue;
+        }
+        block.resize(u1 - u0);  // many targets: vectorize over them, one point at a time
+        for (int u = u0; u < u1; ++u) block.set(u - u0, nodes_.col(targets_[c.targets[c.users[u]]]), target_value(c.targets[c.users[u]]));
+        for (int q = begin; q < end; ++q) sum_to_targets<kind>(c.points, at_points, q, block);
+        for (int u = u0; u < u1; ++u) sums.col(c.users[u]) += block.sum(u - u0);
       }
     }
   }
@@ -247,15 +303,11 @@ Eigen::Matrix3Xd LayerPotentials::apply(const Eigen::Matrix3Xd& nodal, Sum&& sum
 }
 
 Eigen::Matrix3Xd LayerPotentials::single_layer(const Eigen::Matrix3Xd& density) const {
-  return apply(density, [this](const QuadraturePoints& p, const PointField& f, int begin, int end, int t) {
-    return stokeslet_sum(p, f, begin, end, nodes_.col(targets_[t]));
-  });
+  return apply<KernelKind::stokeslet>(density, false);
 }
 
 Eigen::Matrix3Xd LayerPotentials::double_layer(const Eigen::Matrix3Xd& u) const {
-  Eigen::Matrix3Xd Au = apply(u, [this, &u](const QuadraturePoints& p, const PointField& v, int begin, int end, int t) {
-    return stresslet_sum(p, v, begin, end, nodes_.col(targets_[t]), u.col(targets_[t]));
-  });
+  Eigen::Matrix3Xd Au = apply<KernelKind::stresslet>(u, true);
   // int (u - u(x_i)) . K dS - 4 pi u(x_i): the rigid-motion identity, eq. (2.2).
   for (int t = 0; t < target_count(); ++t) Au.col(t) -= 4.0 * std::numbers::pi * u.col(targets_[t]);
   return Au;
@@ -265,11 +317,8 @@ Eigen::Matrix3Xd LayerPotentials::stresslet_principal_value() const {
   Eigen::Matrix3Xd pv(3, 3 * target_count());
   for (int j = 0; j < 3; ++j) {
     // PV int K e_j dS: the double-layer sum of the constant field e_j without the subtraction.
-    const Eigen::Matrix3Xd e_j = Eigen::Vector3d::Unit(j).replicate(1, mesh_->node_count());
     const Eigen::Matrix3Xd column =
-        apply(e_j, [this](const QuadraturePoints& p, const PointField& v, int begin, int end, int t) {
-          return stresslet_sum(p, v, begin, end, nodes_.col(targets_[t]), Eigen::Vector3d::Zero());
-        });
+        apply<KernelKind::stresslet>(Eigen::Vector3d::Unit(j).replicate(1, mesh_->node_count()), false);
     for (int t = 0; t < target_count(); ++t) pv.col(3 * t + j) = column.col(t);
   }
   return pv;

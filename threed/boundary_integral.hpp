@@ -67,22 +67,26 @@ class LayerPotentials {
   long pair_count() const;
 
  private:
-  /// An element's accurate points and, per target that needs them, the ranges of those points it sums.
+  /// An element's corrections: its accurate points in groups (point ranges), each summed by a
+  /// list of the element's target slots. Group 0 is the regular rule with negated weights, summed
+  /// by every slot; then the polar points of each singular target; then the subdivision's leaf
+  /// pieces, each summed by the near targets whose subdivision reached it.
   struct ElementCorrection {
     QuadraturePoints points;
-    std::vector<int> targets;                 ///< indices into targets_
-    std::vector<int> first_range;             ///< [targets + 1] CSR offsets into ranges
-    std::vector<std::pair<int, int>> ranges;  ///< [begin, end) into points
-    int first_slot = 0;                       ///< offset of this element's targets in the slot array
+    std::vector<int> targets;                 ///< slot j -> index into targets_
+    std::vector<std::pair<int, int>> groups;  ///< [begin, end) into points
+    std::vector<int> first_user;              ///< [groups + 1] CSR offsets into users
+    std::vector<int> users;                   ///< slots
+    int first_slot = 0;                       ///< offset of this element's slots in the slot array
   };
   /// Fills c (emptied first) for element e and the current nodes.
   void build_correction(int e, ElementCorrection& c) const;
 
-  /// out_t = sum(all regular points) + sum_e (accurate - regular points of e) for each target t,
-  /// with the field `nodal` [3 x n] interpolated to the points and
-  /// sum(points, field, begin, end, t) -> Eigen::Vector3d the kernel sum over a point range.
-  template <class Sum>
-  Eigen::Matrix3Xd apply(const Eigen::Matrix3Xd& nodal, Sum&& sum) const;
+  /// out_t = sum over all regular points + sum_e (accurate - regular points of e), for the field
+  /// `nodal` [3 x n] interpolated to the points; with subtract_target_value the kernel acts on
+  /// (field - field at the target).
+  template <KernelKind kind>
+  Eigen::Matrix3Xd apply(const Eigen::Matrix3Xd& nodal, bool subtract_target_value) const;
 
   const TriangleMesh* mesh_;
   const BoundaryIntegral* integral_;

@@ -103,13 +103,8 @@ TriangleMesh capsule_mesh(const ShapeParams& shape, int level) {
 }
 
 Eigen::Matrix<double, 3, 6> shape_functions(double xi, double eta) {
-  const double zeta = 1.0 - xi - eta;
-  Eigen::Matrix<double, 3, 6> N;
-  // Values: vertices zeta(2 zeta - 1), xi(2 xi - 1), eta(2 eta - 1); mid-edge 4 xi zeta, 4 xi eta, 4 eta zeta.
-  N.row(0) << zeta * (2.0 * zeta - 1.0), xi * (2.0 * xi - 1.0), eta * (2.0 * eta - 1.0), 4.0 * xi * zeta,
-      4.0 * xi * eta, 4.0 * eta * zeta;
-  N.row(1) << 1.0 - 4.0 * zeta, 4.0 * xi - 1.0, 0.0, 4.0 * (zeta - xi), 4.0 * eta, -4.0 * eta;
-  N.row(2) << 1.0 - 4.0 * zeta, 0.0, 4.0 * eta - 1.0, -4.0 * xi, 4.0 * xi, 4.0 * (zeta - eta);
+  Eigen::Matrix<double, 3, 6, Eigen::RowMajor> N;
+  shape_function_values(xi, eta, N.row(0).data(), N.row(1).data(), N.row(2).data());
   return N;
 }
 

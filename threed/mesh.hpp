@@ -40,6 +40,18 @@ TriangleMesh capsule_mesh(const ShapeParams& shape, int level);
 /// rows 0, 1, 2 = value, d/dxi, d/deta; columns = local nodes 0..5.
 Eigen::Matrix<double, 3, 6> shape_functions(double xi, double eta);
 
+/// The same values as plain arrays (for vectorized loops over points): N[k], dN/dxi[k], dN/deta[k].
+inline void shape_function_values(double xi, double eta, double N[6], double N_xi[6], double N_eta[6]) {
+  const double zeta = 1.0 - xi - eta;
+  // Values: vertices zeta(2 zeta - 1), xi(2 xi - 1), eta(2 eta - 1); mid-edge 4 xi zeta, 4 xi eta, 4 eta zeta.
+  N[0] = zeta * (2.0 * zeta - 1.0), N[1] = xi * (2.0 * xi - 1.0), N[2] = eta * (2.0 * eta - 1.0);
+  N[3] = 4.0 * xi * zeta, N[4] = 4.0 * xi * eta, N[5] = 4.0 * eta * zeta;
+  N_xi[0] = 1.0 - 4.0 * zeta, N_xi[1] = 4.0 * xi - 1.0, N_xi[2] = 0.0;
+  N_xi[3] = 4.0 * (zeta - xi), N_xi[4] = 4.0 * eta, N_xi[5] = -4.0 * eta;
+  N_eta[0] = 1.0 - 4.0 * zeta, N_eta[1] = 0.0, N_eta[2] = 4.0 * eta - 1.0;
+  N_eta[3] = -4.0 * xi, N_eta[4] = 4.0 * xi, N_eta[5] = 4.0 * (zeta - eta);
+}
+
 /// Local coordinates (xi, eta) of the six local nodes.
 constexpr std::array<std::array<double, 2>, 6> kLocalNodeCoordinates = {
     {{0.0, 0.0}, {1.0, 0.0}, {0.0, 1.0}, {0.5, 0.0}, {0.5, 0.5}, {0.0, 0.5}}};

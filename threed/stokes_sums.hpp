@@ -1,8 +1,9 @@
 #pragma once
 // The inner loops of the boundary integrals: sums of the Stokeslet and the stresslet of
-// common/stokes_green.hpp over a range of quadrature points, for one target. The points are stored
-// as structure of arrays so that the loops vectorize (SIMD over points); everything else in
-// threed/boundary_integral.cpp only decides which ranges each target sums.
+// common/stokes_green.hpp (eq. 2.2 of [Pozrikidis2001]) over quadrature points and targets, stored
+// as structures of arrays so that the loops vectorize: over the points for one target (long
+// ranges), or over the targets for one point (a piece of a subdivision shared by many near
+// targets). threed/boundary_integral.cpp decides which points each target sums.
 
 #include <Eigen/Core>
 #include <cmath>
@@ -21,6 +22,9 @@ struct QuadraturePoints {
   std::vector<double> xi, eta;
 
   int size() const { return static_cast<int>(w.size()); }
+  void resize(size_t n) {
+    for (std::vector<double>* v : {&x, &y, &z, &nx, &ny, &nz, &w, &xi, &eta}) v->resize(n);
+  }
   /// Empties the arrays, keeping their memory for the next state.
   void clear() {
     for (std::vector<double>* v : {&x, &y, &z, &nx, &ny, &nz, &w, &xi, &eta}) v->clear();
@@ -44,56 +48,92 @@ struct PointField {
 /// element: f(p) = sum_k N_k(p) f(node_k). @param element_values [3 x 6] the element's node values.
 inline void interpolate(const QuadraturePoints& p, int begin, int end, const Eigen::Matrix<double, 3, 6>& element_values,
                         PointField& out) {
+  double V[3][6];
+  for (int c = 0; c < 3; ++c)
+    for (int k = 0; k < 6; ++k) V[c][k] = element_values(c, k);
+  const double *XI = p.xi.data(), *ETA = p.eta.data();
+  double *FX = out.x.data(), *FY = out.y.data(), *FZ = out.z.data();
+#pragma omp simd
   for (int q = begin; q < end; ++q) {
-    const Eigen::Vector3d f = element_values * shape_functions(p.xi[q], p.eta[q]).row(0).transpose();
-    out.x[q] = f(0), out.y[q] = f(1), out.z[q] = f(2);
+    double N[6], N_xi[6], N_eta[6];  // the derivatives are not used (and not computed once inlined)
+    shape_function_values(XI[q], ETA[q], N, N_xi, N_eta);
+    double f[3] = {0.0, 0.0, 0.0};
+    for (int k = 0; k < 6; ++k)
+      for (int c = 0; c < 3; ++c) f[c] += N[k] * V[c][k];
+    FX[q] = f[0], FY[q] = f[1], FZ[q] = f[2];
   }
 }
 
-/// sum over q in [begin, end) of w_q G(x_q - x0) f_q, with G = I / r + d d / r^3 (d = x_q - x0).
-/// The points never coincide with x0 (singular elements use interior points only).
-inline Eigen::Vector3d stokeslet_sum(const QuadraturePoints& p, const PointField& f, int begin, int end,
-                                     const Eigen::Vector3d& x0) {
-  const double *X = p.x.data(), *Y = p.y.data(), *Z = p.z.data(), *W = p.w.data();
-  const double *FX = f.x.data(), *FY = f.y.data(), *FZ = f.z.data();
-  const double x0x = x0(0), x0y = x0(1), x0z = x0(2);
-  double sx = 0.0, sy = 0.0, sz = 0.0;
-#pragma omp simd reduction(+ : sx, sy, sz)
-  for (int q = begin; q < end; ++q) {
-    const double dx = X[q] - x0x, dy = Y[q] - x0y, dz = Z[q] - x0z;
-    const double r2 = dx * dx + dy * dy + dz * dz;
-    const double inv_r = 1.0 / std::sqrt(r2);
-    const double w_r = W[q] * inv_r;
-    const double d_dot_f_r2 = (dx * FX[q] + dy * FY[q] + dz * FZ[q]) * (inv_r * inv_r);
-    sx += w_r * (FX[q] + dx * d_dot_f_r2);
-    sy += w_r * (FY[q] + dy * d_dot_f_r2);
-    sz += w_r * (FZ[q] + dz * d_dot_f_r2);
-  }
-  return {sx, sy, sz};
-}
+/// The two kernels of eq. (2.2): the Stokeslet G acting on a density f, and the stresslet
+/// K_ij = T_ijk n_k acting on (u - u0), u0 the field at the target (zero for the plain sum).
+enum class KernelKind { stokeslet, stresslet };
 
-/// sum over q in [begin, end) of w_q K(x_q - x0) (u_q - u0), K_ij = T_ijk n_k = -6 d_i d_j (d.n) / r^5.
-inline Eigen::Vector3d stresslet_sum(const QuadraturePoints& p, const PointField& u, int begin, int end,
-                                     const Eigen::Vector3d& x0, const Eigen::Vector3d& u0) {
-  const double *X = p.x.data(), *Y = p.y.data(), *Z = p.z.data(), *W = p.w.data();
-  const double *NX = p.nx.data(), *NY = p.ny.data(), *NZ = p.nz.data();
-  const double *UX = u.x.data(), *UY = u.y.data(), *UZ = u.z.data();
-  const double x0x = x0(0), x0y = x0(1), x0z = x0(2), u0x = u0(0), u0y = u0(1), u0z = u0(2);
-  double sx = 0.0, sy = 0.0, sz = 0.0;
-#pragma omp simd reduction(+ : sx, sy, sz)
-  for (int q = begin; q < end; ++q) {
-    const double dx = X[q] - x0x, dy = Y[q] - x0y, dz = Z[q] - x0z;
-    const double r2 = dx * dx + dy * dy + dz * dz;
-    const double inv_r = 1.0 / std::sqrt(r2);
-    const double inv_r2 = inv_r * inv_r;
-    const double d_dot_n = dx * NX[q] + dy * NY[q] + dz * NZ[q];
-    const double d_dot_v = dx * (UX[q] - u0x) + dy * (UY[q] - u0y) + dz * (UZ[q] - u0z);
-    const double c = -6.0 * W[q] * d_dot_n * d_dot_v * (inv_r2 * inv_r2 * inv_r);
+/// w G(d) f = w (f / r + d (d.f) / r^3) or w K(d) v = -6 w d (d.v)(d.n) / r^5, d = x - x0; the
+/// points never coincide with a target (singular elements use interior points only).
+template <KernelKind kind>
+inline void add_kernel(double dx, double dy, double dz, double w, double nx, double ny, double nz, double vx,
+                       double vy, double vz, double& sx, double& sy, double& sz) {
+  const double inv_r = 1.0 / std::sqrt(dx * dx + dy * dy + dz * dz);
+  const double inv_r2 = inv_r * inv_r;
+  const double d_dot_v = dx * vx + dy * vy + dz * vz;
+  if constexpr (kind == KernelKind::stokeslet) {
+    const double w_r = w * inv_r, c = d_dot_v * inv_r2;
+    sx += w_r * (vx + dx * c);
+    sy += w_r * (vy + dy * c);
+    sz += w_r * (vz + dz * c);
+  } else {
+    const double c = -6.0 * w * (dx * nx + dy * ny + dz * nz) * d_dot_v * (inv_r2 * inv_r2 * inv_r);
     sx += c * dx;
     sy += c * dy;
     sz += c * dz;
   }
+}
+
+/// sum over points q in [begin, end) of the kernel for one target at x0 (field value u0 there):
+/// vectorized over the points.
+template <KernelKind kind>
+inline Eigen::Vector3d sum_over_points(const QuadraturePoints& p, const PointField& f, int begin, int end,
+                                       const Eigen::Vector3d& x0, const Eigen::Vector3d& u0) {
+  const double *X = p.x.data(), *Y = p.y.data(), *Z = p.z.data(), *W = p.w.data();
+  const double *NX = p.nx.data(), *NY = p.ny.data(), *NZ = p.nz.data();
+  const double *FX = f.x.data(), *FY = f.y.data(), *FZ = f.z.data();
+  const double x0x = x0(0), x0y = x0(1), x0z = x0(2), u0x = u0(0), u0y = u0(1), u0z = u0(2);
+  double sx = 0.0, sy = 0.0, sz = 0.0;
+#pragma omp simd reduction(+ : sx, sy, sz)
+  for (int q = begin; q < end; ++q)
+    add_kernel<kind>(X[q] - x0x, Y[q] - x0y, Z[q] - x0z, W[q], NX[q], NY[q], NZ[q], FX[q] - u0x, FY[q] - u0y,
+                     FZ[q] - u0z, sx, sy, sz);
   return {sx, sy, sz};
+}
+
+/// Targets (position, field value) with running sums, structure of arrays.
+struct TargetBlock {
+  std::vector<double> x, y, z, ux, uy, uz, sx, sy, sz;
+  int size() const { return static_cast<int>(x.size()); }
+  /// m targets, sums zero.
+  void resize(int m) {
+    for (std::vector<double>* v : {&x, &y, &z, &ux, &uy, &uz}) v->resize(m);
+    for (std::vector<double>* v : {&sx, &sy, &sz}) v->assign(m, 0.0);
+  }
+  void set(int k, const Eigen::Vector3d& x0, const Eigen::Vector3d& u0) {
+    x[k] = x0(0), y[k] = x0(1), z[k] = x0(2), ux[k] = u0(0), uy[k] = u0(1), uz[k] = u0(2);
+  }
+  Eigen::Vector3d sum(int k) const { return {sx[k], sy[k], sz[k]}; }
+};
+
+/// Adds the kernel of point q to the sums of every target of the block: vectorized over targets.
+template <KernelKind kind>
+inline void sum_to_targets(const QuadraturePoints& p, const PointField& f, int q, TargetBlock& b) {
+  const double x = p.x[q], y = p.y[q], z = p.z[q], w = p.w[q], nx = p.nx[q], ny = p.ny[q], nz = p.nz[q];
+  const double fx = f.x[q], fy = f.y[q], fz = f.z[q];
+  const double *TX = b.x.data(), *TY = b.y.data(), *TZ = b.z.data();
+  const double *UX = b.ux.data(), *UY = b.uy.data(), *UZ = b.uz.data();
+  double *SX = b.sx.data(), *SY = b.sy.data(), *SZ = b.sz.data();
+  const int m = b.size();
+#pragma omp simd
+  for (int k = 0; k < m; ++k)
+    add_kernel<kind>(x - TX[k], y - TY[k], z - TZ[k], w, nx, ny, nz, fx - UX[k], fy - UY[k], fz - UZ[k], SX[k], SY[k],
+                     SZ[k]);
 }
 
 }  // namespace bendcap::threed

@@ -55,16 +55,15 @@ bool is_far(const Piece& piece, const Eigen::Vector3d& x0) {
   return true;
 }
 
-/// Appends the points of `rule` mapped onto the parameter triangle uv (affinely) of element X:
-/// position, unit normal and weight times area element, as surface_point() does, vectorized over
-/// the points.
-void add_rule_points(const Eigen::Matrix<double, 3, 6>& X, const TriangleRule& rule, const Corners& uv,
-                     QuadraturePoints& out) {
+/// Writes the points of `rule` mapped onto the parameter triangle uv (affinely) of element X into
+/// out from index `first` on: position, unit normal and weight times area element, as
+/// surface_point() does, vectorized over the points.
+void write_rule_points(const Eigen::Matrix<double, 3, 6>& X, const TriangleRule& rule, const Corners& uv,
+                       QuadraturePoints& out, int first) {
   // xi = p0 + (p1 - p0) u + (p2 - p0) v: d xi d eta = |det| du dv.
   const Eigen::Vector2d e1 = uv[1] - uv[0], e2 = uv[2] - uv[0];
   const double jacobian = std::abs(e1(0) * e2(1) - e1(1) * e2(0));
-  const int n = rule.size(), first = out.size();
-  out.resize(first + n);
+  const int n = rule.size();
   double Xs[3][6];
   for (int c = 0; c < 3; ++c)
     for (int k = 0; k < 6; ++k) Xs[c][k] = X(c, k);
@@ -87,6 +86,14 @@ void add_rule_points(const Eigen::Matrix<double, 3, 6>& X, const TriangleRule& r
     pw[q] = rw[q] * jacobian * h;
     pxi[q] = xi, peta[q] = eta;
   }
+}
+
+/// Appends the points of `rule` on the parameter triangle uv of element X to out.
+void add_rule_points(const Eigen::Matrix<double, 3, 6>& X, const TriangleRule& rule, const Corners& uv,
+                     QuadraturePoints& out) {
+  const int first = out.size();
+  out.resize(first + rule.size());
+  write_rule_points(X, rule, uv, out, first);
 }
 
 /// The polar rule of element X centred on its local node k, in the metric J^T J = L^T L of the
@@ -141,12 +148,13 @@ LayerPotentials::LayerPotentials(const BoundaryIntegral& integral, const Eigen::
 
 void LayerPotentials::update(const Eigen::Matrix3Xd& nodes) {
   nodes_ = nodes;
-  const int E = mesh_->element_count();
-  regular_.clear();
-  for (int e = 0; e < E; ++e)
-    add_rule_points(element_nodes(*mesh_, nodes_, e), integral_->regular_rule(), kWholeElement, regular_);
+  const int E = mesh_->element_count(), Q = integral_->regular_rule().size();
+  regular_.resize(static_cast<size_t>(E) * Q);
 #pragma omp parallel for schedule(dynamic, 4)
-  for (int e = 0; e < E; ++e) build_correction(e, corrections_[e]);
+  for (int e = 0; e < E; ++e) {
+    write_rule_points(element_nodes(*mesh_, nodes_, e), integral_->regular_rule(), kWholeElement, regular_, e * Q);
+    build_correction(e, corrections_[e]);
+  }
   slot_count_ = 0;
   for (ElementCorrection& c : corrections_) {
     c.first_slot = slot_count_;
@@ -260,6 +268,7 @@ Eigen::Matrix3Xd LayerPotentials::apply(const Eigen::Matrix3Xd& nodal, bool subt
   };
   PointField at_regular;
   at_regular.resize(regular_.size());
+#pragma omp parallel for schedule(static)
   for (int e = 0; e < E; ++e) interpolate(regular_, e * Q, (e + 1) * Q, element_nodes(*mesh_, nodal, e), at_regular);
   Eigen::Matrix3Xd out(3, T);
 #pragma omp parallel for schedule(static)

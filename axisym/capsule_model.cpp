@@ -153,4 +153,48 @@ void CapsuleModel::write_snapshot(const std::filesystem::path& dir, double t, co
             rows);
 }
 
+// ---- Checkpoints and checks of the time loop ------------------------------------------------
+
+void CapsuleModel::restore_history(const ModelHistory& history) {
+  if (!history.empty()) throw CheckpointError("the checkpoint holds a model history the axisym model does not keep");
+}
+
+std::string CapsuleModel::state_trouble(const Eigen::VectorXd& state) const {
+  const int n = basis_.nodes();
+  const auto point = [&](const Eigen::VectorXd& s, int j) { return Eigen::Vector2d(s(j), s(n + j)); };
+  char buf[200];
+  for (int j = 1; j + 1 < n; ++j) {
+    if (!(state(n + j) > 0.0)) {
+      std::snprintf(buf, sizeof buf, "marker crossed the axis: marker %d of %d has sigma = %.3g <= 0", j, n, state(n + j));
+      return buf;
+    }
+  }
+  for (int j = 0; j + 1 < n; ++j) {
+    const double h = (point(state, j + 1) - point(state, j)).norm();
+    const double h0 = (point(initial_state_, j + 1) - point(initial_state_, j)).norm();
+    if (!(h > kMinSpacingRatio * h0)) {
+      std::snprintf(buf, sizeof buf, "markers collapsed: markers %d and %d are %.3g apart (%.3g times the initial spacing)",
+                    j, j + 1, h, h / h0);
+      return buf;
+    }
+  }
+  // Intervals [j, j+1] and [k, k+1] with k >= j + 2 cross when each separates the other's ends.
+  const auto side = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& p) {
+    const Eigen::Vector2d ab = b - a, ap = p - a;
+    return ab(0) * ap(1) - ab(1) * ap(0);
+  };
+  for (int j = 0; j + 1 < n; ++j) {
+    const Eigen::Vector2d a = point(state, j), b = point(state, j + 1);
+    for (int k = j + 2; k + 1 < n; ++k) {
+      const Eigen::Vector2d c = point(state, k), d = point(state, k + 1);
+      if (side(a, b, c) * side(a, b, d) < 0.0 && side(c, d, a) * side(c, d, b) < 0.0) {
+        std::snprintf(buf, sizeof buf, "markers crossed: the meridian intervals %d-%d and %d-%d intersect", j, j + 1, k,
+                      k + 1);
+        return buf;
+      }
+    }
+  }
+  return "";
+}
+
 }  // namespace bendcap::axisym

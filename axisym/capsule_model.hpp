@@ -11,6 +11,7 @@
 #include "axisym/boundary_integral.hpp"
 #include "axisym/membrane_mechanics.hpp"
 #include "axisym/meridian_basis.hpp"
+#include "common/checkpoint.hpp"
 #include "common/diagnostics.hpp"
 #include "common/parameters.hpp"
 
@@ -52,6 +53,23 @@ class CapsuleModel {
   BendingLaw bending_;
   MembraneReference reference_;
   Eigen::VectorXd initial_state_;
+
+ public:
+  // For the time loop's checkpoints and checks (common/time_loop.hpp).
+
+  /// The model keeps no history between evaluations (evaluate() is a pure function of the
+  /// state): the history is empty.
+  ModelHistory save_history() const { return {}; }
+  /// Accepts only the empty history of save_history(); CheckpointError otherwise.
+  void restore_history(const ModelHistory& history);
+  /// "" or what is wrong with the meridian: an interior marker on or across the axis
+  /// (sigma <= 0), two neighbouring markers collapsed to below kMinSpacingRatio of their initial
+  /// spacing, or two non-neighbouring marker intervals crossing.
+  std::string state_trouble(const Eigen::VectorXd& state) const;
+  /// Always "": the dense system of eq. (2.2) is solved by LU, whose failure shows in the state.
+  std::string solver_trouble() const { return ""; }
+  /// Neighbouring markers this much closer than at t = 0 no longer resolve the meridian.
+  static constexpr double kMinSpacingRatio = 1e-4;
 };
 
 }  // namespace bendcap::axisym

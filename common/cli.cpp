@@ -18,7 +18,8 @@ std::optional<CommandLine> parse_command_line(int argc, const char* const* argv,
                                               std::string_view description, int* exit_code) {
   CommandLine cl;
   CLI::App app{std::string(description), std::string(program)};
-  app.add_option("CONFIG", cl.config, "TOML configuration file")->type_name("FILE")->required();
+  app.add_option("CONFIG", cl.config, "TOML configuration file (with --restart: optional, the checkpoint's by default)")
+      ->type_name("FILE");
   app.add_option("--set", cl.overrides,
                  "Override one configuration key, e.g. --set flow.rate=0.5 (repeatable)")
       ->type_name("SECTION.KEY=VALUE")
@@ -26,6 +27,10 @@ std::optional<CommandLine> parse_command_line(int argc, const char* const* argv,
       ->allow_extra_args(false)  // one value per --set: never swallow CONFIG
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   app.add_option("--out", cl.out, "Output directory (created if missing)")->type_name("DIR");
+  app.add_option("--restart", cl.restart,
+                 "Continue the run saved in CHECKPOINT (DIR/checkpoint.bin or DIR/last_good_checkpoint.bin); "
+                 "--set may change time.t_end, time.volume_change_limit and output.* only")
+      ->type_name("CHECKPOINT");
   app.add_flag("--overwrite", cl.overwrite, "Allow writing into a non-empty output directory");
   app.add_flag("--quiet", cl.quiet, "Print no progress, only errors");
   app.add_flag("--dry-run", cl.dry_run,
@@ -35,6 +40,9 @@ std::optional<CommandLine> parse_command_line(int argc, const char* const* argv,
 
   try {
     app.parse(argc, argv);
+    if (cl.config.empty() && cl.restart.empty()) {
+      throw CLI::RequiredError("CONFIG is required (unless --restart)", CLI::ExitCodes::RequiredError);
+    }
     if (!cl.dry_run && cl.out.empty()) {
       throw CLI::RequiredError("--out DIR is required (unless --dry-run)", CLI::ExitCodes::RequiredError);
     }

@@ -1,6 +1,7 @@
 #pragma once
 // The command line shared by the solver binaries:
 //   PROGRAM CONFIG [--set section.key=value]... --out DIR [--overwrite] [--quiet] [--dry-run]
+//   PROGRAM [CONFIG] --restart CHECKPOINT [--set section.key=value]... --out DIR [--quiet]
 
 #include <filesystem>
 #include <optional>
@@ -12,7 +13,8 @@ namespace bendcap {
 
 /// What a solver binary was asked to do.
 struct CommandLine {
-  std::filesystem::path config;         ///< the TOML configuration file
+  std::filesystem::path config;         ///< the TOML configuration file (empty: a restart's own)
+  std::filesystem::path restart;        ///< continue from this checkpoint (empty: start at t = 0)
   std::vector<std::string> overrides;   ///< "section.key=value", in command-line order
   std::filesystem::path out;            ///< the output directory (empty with --dry-run)
   bool overwrite = false;               ///< write into a non-empty output directory
@@ -20,8 +22,9 @@ struct CommandLine {
   bool dry_run = false;                 ///< check and print the configuration, run nothing
 };
 
-/// Parses argv for a solver binary: positional CONFIG, repeated --set key=value, --out DIR
-/// (required unless --dry-run), --overwrite, --quiet, --dry-run, --version, --help (CLI11).
+/// Parses argv for a solver binary: positional CONFIG (required unless --restart), repeated
+/// --set key=value, --out DIR (required unless --dry-run), --restart CHECKPOINT, --overwrite,
+/// --quiet, --dry-run, --version, --help (CLI11).
 /// `program` and `description` appear in --help, which lists every option and points to the
 /// README configuration reference.
 /// Returns std::nullopt when the program should exit at once with *exit_code: 0 after --help or

@@ -284,9 +284,11 @@ const Field fields[] = {
     BENDCAP_FIELD(time, integrator),
     BENDCAP_FIELD(time, dt),
     BENDCAP_FIELD(time, t_end),
+    BENDCAP_FIELD(time, volume_change_limit),
     BENDCAP_FIELD(output, every),
     BENDCAP_FIELD(output, snapshots),
     BENDCAP_FIELD(output, vtk),
+    BENDCAP_FIELD(output, checkpoint_every),
 };
 #undef BENDCAP_FIELD
 
@@ -527,10 +529,14 @@ std::optional<Problem> first_problem(const RunParams& p, SolverKind solver) {
 
   c.in_range(positive(p.time.dt), "time.dt", p.time.dt, "a number > 0");
   c.in_range(non_negative(p.time.t_end), "time.t_end", p.time.t_end, "a number >= 0");
+  c.in_range(positive(p.time.volume_change_limit), "time.volume_change_limit", p.time.volume_change_limit,
+             "a number > 0");
 
   c.in_range(positive(p.output.every), "output.every", p.output.every, "a number > 0");
   c.in_range(all(p.output.snapshots, non_negative), "output.snapshots", p.output.snapshots,
              "times >= 0");
+  c.in_range(non_negative(p.output.checkpoint_every), "output.checkpoint_every", p.output.checkpoint_every,
+             "a number >= 0 (0: checkpoint only at the end and on an interruption)");
 
   // Combinations.
   const FlowKind flow = p.flow.kind;

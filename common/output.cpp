@@ -99,13 +99,27 @@ CsvWriter::CsvWriter(const fs::path& path, std::vector<std::string> columns)
   check_columns(columns_);
   out_.open(path_, std::ios::binary | std::ios::trunc);
   if (!out_) throw OutputError("cannot create " + path_.string());
-  out_ << header_line(columns_) << std::flush;
+  contents_ = header_line(columns_);
+  out_ << contents_ << std::flush;
   if (!out_) throw OutputError("cannot write " + path_.string());
 }
 
+CsvWriter::CsvWriter(const fs::path& path, std::vector<std::string> columns, const std::string& written)
+    : path_(path), columns_(std::move(columns)), contents_(written) {
+  check_columns(columns_);
+  if (!contents_.starts_with(header_line(columns_))) {
+    throw OutputError("cannot continue " + path_.string() + ": the rows to continue from have another header");
+  }
+  write_file_atomic(path_, contents_);
+  out_.open(path_, std::ios::binary | std::ios::app);
+  if (!out_) throw OutputError("cannot append to " + path_.string());
+}
+
 void CsvWriter::row(std::span<const double> values) {
-  out_ << row_line(values, columns_.size()) << std::flush;
+  const std::string line = row_line(values, columns_.size());
+  out_ << line << std::flush;
   if (!out_) throw OutputError("cannot write " + path_.string());
+  contents_ += line;
 }
 
 void write_csv(const fs::path& path, const std::vector<std::string>& columns,

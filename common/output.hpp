@@ -40,15 +40,22 @@ class CsvWriter {
   /// Creates (truncates) the file and writes the header. Column names must be non-empty and
   /// contain no comma, quote or line break (std::invalid_argument).
   CsvWriter(const std::filesystem::path& path, std::vector<std::string> columns);
+  /// Continues a table from a checkpoint: writes `written` (header and rows, as contents()
+  /// returned them) atomically, replacing whatever the file held, then appends. OutputError
+  /// unless `written` starts with this header line.
+  CsvWriter(const std::filesystem::path& path, std::vector<std::string> columns, const std::string& written);
 
   /// Appends one row; values.size() must equal the column count, else std::invalid_argument.
   void row(std::span<const double> values);
   const std::vector<std::string>& columns() const { return columns_; }
+  /// Everything written so far, header included, exactly as on disk.
+  const std::string& contents() const { return contents_; }
 
  private:
   std::filesystem::path path_;
   std::vector<std::string> columns_;
   std::ofstream out_;
+  std::string contents_;
 };
 
 /// Writes a whole table (header + rows) atomically; every row must have one value per column

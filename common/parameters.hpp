@@ -77,12 +77,19 @@ struct TimeParams {
   IntegratorKind integrator = IntegratorKind::euler;
   double dt = 5e-4;    ///< time step [time]
   double t_end = 0.75; ///< final time [time]
+  /// The largest |V(t)/V(0) - 1| tolerated after any step before the run stops as numerically
+  /// unstable: the paper's runs kept the volume to 1e-4; a runaway instability passes 5 % within
+  /// a few steps, while a stable run at any resolution of the paper stays far below it.
+  double volume_change_limit = 0.05;
 };
 
 struct OutputParams {
   double every = 0.01;                        ///< timeseries cadence [time]
   std::vector<double> snapshots = {0.25, 0.5, 0.75};  ///< times of shape snapshots [time]
   bool vtk = true;                            ///< 3D: also write .vtu snapshots
+  /// Simulation time between checkpoints DIR/checkpoint.bin [time]; 0: only at the end of the run
+  /// and on an interruption (SIGINT/SIGTERM).
+  double checkpoint_every = 0.0;
 };
 
 /// The full resolved configuration of one run.

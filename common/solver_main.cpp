@@ -1,7 +1,11 @@
 #include "common/solver_main.hpp"
 
+#include <csignal>
+
 namespace bendcap {
 namespace {
+
+namespace fs = std::filesystem;
 
 JsonObject diagnostics_json(const ShapeDiagnostics& d) {
   JsonObject j;
@@ -15,21 +19,55 @@ JsonObject groups_json(const DerivedGroups& g) {
   return j;
 }
 
+std::string_view status_name(RunStatus s) {
+  switch (s) {
+    case RunStatus::complete: return "complete";
+    case RunStatus::interrupted: return "interrupted";
+    case RunStatus::failed: return "failed";
+  }
+  return "failed";
+}
+
+std::string signal_name(int signal_number) {
+  if (signal_number == SIGINT) return "SIGINT";
+  if (signal_number == SIGTERM) return "SIGTERM";
+  return "signal " + std::to_string(signal_number);
+}
+
+JsonObject summary_head(const RunParams& params, SolverKind solver, std::string_view status) {
+  JsonObject summary;
+  summary.set("status", status)
+      .set("version", version_string())
+      .set("solver", name_of(solver))
+      .set_raw("config", to_json(params))
+      .set("derived", groups_json(derived_groups(params)));
+  return summary;
+}
+
 }  // namespace
 
 std::string run_summary_json(const RunParams& params, SolverKind solver, const TimeLoopReport& report) {
-  JsonObject summary;
-  summary.set("version", version_string())
-      .set("solver", name_of(solver))
-      .set_raw("config", to_json(params))
-      .set("derived", groups_json(derived_groups(params)))
-      .set("steps", static_cast<long long>(report.steps))
+  JsonObject summary = summary_head(params, solver, status_name(report.status));
+  summary.set("steps", static_cast<long long>(report.steps))
+      .set("first_step", static_cast<long long>(report.first_step))
+      .set("last_step", static_cast<long long>(report.last_step))
+      .set("t", double(report.last_step) * report.dt)
       .set("dt", report.dt)
       .set("velocity_evaluations", static_cast<long long>(report.evaluations))
       .set("wall_seconds", report.wall_seconds)
       .set("initial", diagnostics_json(report.initial))
       .set("final", diagnostics_json(report.final))
-      .set("max_volume_change", report.max_volume_change);
+      .set("max_volume_change", report.max_volume_change)
+      .set("checkpoint", report.checkpoint.string());
+  if (report.status == RunStatus::failed) summary.set("trouble", report.trouble);
+  if (report.status == RunStatus::interrupted) summary.set("signal", signal_name(report.signal));
+  return summary.dump(2) + "\n";
+}
+
+std::string provisional_summary_json(const RunParams& params, SolverKind solver, std::string_view status,
+                                     std::string_view error) {
+  JsonObject summary = summary_head(params, solver, status);
+  if (!error.empty()) summary.set("error", error);
   return summary.dump(2) + "\n";
 }
 
@@ -39,7 +77,81 @@ void print_dry_run(const RunParams& params, SolverKind solver) {
   std::printf("# derived groups: G = %.6g, kappa_hat = %.6g, lambda = %.6g, bending time mu a^3/kappa_B = %.6g\n",
               g.capillary_G, g.kappa_hat, g.lambda, g.bending_time);
   std::printf("# %ld steps of dt = %.6g to t_end = %.6g\n", step_count(params.time.t_end, params.time.dt),
-              params.time.t_end / double(step_count(params.time.t_end, params.time.dt)), params.time.t_end);
+              step_length(params.time), params.time.t_end);
+}
+
+RunParams restart_params(const CommandLine& cli, const RunCheckpoint& checkpoint, SolverKind solver) {
+  const std::string file = cli.restart.string();
+  if (checkpoint.solver != solver) {
+    throw CheckpointError(file + ": written by the " + std::string(name_of(checkpoint.solver)) + " solver, not " +
+                          std::string(name_of(solver)));
+  }
+  const RunParams saved = parse_config(checkpoint.config_toml, file + " (its configuration)", {}, solver);
+  const RunParams now = cli.config.empty() ? parse_config(checkpoint.config_toml, file, cli.overrides, solver)
+                                           : load_config(cli.config, cli.overrides, solver);
+  if (const std::vector<std::string> conflicts = restart_conflicts(saved, now); !conflicts.empty()) {
+    std::string list;
+    for (const std::string& c : conflicts) list += "\n  " + c;
+    throw CheckpointError(file + ": the configuration differs from the checkpoint's in" + list +
+                          "\n  a run continues only with the same physics, mesh, integrator and step; on a restart "
+                          "only time.t_end, time.volume_change_limit and output.* may change");
+  }
+  // t_end / step_count is the step: a new t_end must keep it, bit for bit.
+  if (const double dt = step_length(now.time); dt != checkpoint.dt) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  ": time.t_end = %.17g would make the step %.17g, the checkpoint's is %.17g; choose a t_end that "
+                  "is a whole number of its steps",
+                  now.time.t_end, dt, checkpoint.dt);
+    throw CheckpointError(file + buf);
+  }
+  if (checkpoint.step > step_count(now.time.t_end, now.time.dt)) {
+    throw CheckpointError(file + ": the checkpoint is at t = " + std::to_string(double(checkpoint.step) * checkpoint.dt) +
+                          ", beyond time.t_end = " + std::to_string(now.time.t_end));
+  }
+  return now;
+}
+
+void remove_stale_outputs(const fs::path& dir, bool restart) {
+  std::error_code ec;  // a file that is not there is fine
+  fs::remove(dir / "summary.json", ec);
+  fs::remove(dir / "last_good_checkpoint.bin", ec);
+  fs::remove_all(dir / "last_good", ec);
+  if (restart) return;  // the rows, snapshots and checkpoint up to the restart belong to this run
+  fs::remove(dir / "checkpoint.bin", ec);
+  fs::remove(dir / "timeseries.csv", ec);
+  for (const char* prefix : {"meridian_t", "trace_z0_t", "capsule_t"}) {
+    for (const auto& entry : fs::directory_iterator(dir / "snapshots", ec)) {
+      if (entry.path().filename().string().starts_with(prefix)) fs::remove(entry.path(), ec);
+    }
+  }
+}
+
+int report_outcome(const TimeLoopReport& report, std::string_view program, const fs::path& out, bool quiet) {
+  const std::string name(program);
+  switch (report.status) {
+    case RunStatus::failed:
+      std::fprintf(stderr, "numerical trouble: %s\n", report.trouble.c_str());
+      return 3;
+    case RunStatus::interrupted:
+      std::fprintf(stderr,
+                   "%s: interrupted by %s after step %ld (t = %.10g); outputs flushed, summary.json marked "
+                   "interrupted\n  checkpoint: %s\n  continue with: %s --restart %s --out %s\n",
+                   name.c_str(), signal_name(report.signal).c_str(), report.last_step,
+                   double(report.last_step) * report.dt, report.checkpoint.string().c_str(), name.c_str(),
+                   report.checkpoint.string().c_str(), out.string().c_str());
+      return kInterruptedExitCode;
+    case RunStatus::complete:
+      break;
+  }
+  if (!quiet) {
+    std::printf("%s: %ld steps of dt = %.3g to t = %.4g in %.2f s\n", name.c_str(), report.steps, report.dt,
+                report.steps * report.dt, report.wall_seconds);
+    std::printf("  a = %.6f  b = %.6f  D = %.6f  (initial D = %.6f), max volume change %.2e\n", report.final.a,
+                report.final.b, report.final.D, report.initial.D, report.max_volume_change);
+    std::printf("  output: %s\n", out.string().c_str());
+  }
+  return 0;
 }
 
 }  // namespace bendcap

@@ -1,26 +1,59 @@
 #pragma once
-// The main() shared by the solver binaries: command line, configuration, output directory, the
-// time loop, summary.json, and the mapping of failures to exit codes
-//   0 success, 2 bad input (configuration, command line, output directory), 3 numerical trouble,
+// The main() shared by the solver binaries: command line, configuration (or a checkpoint to
+// continue), output directory, the time loop, summary.json, and the mapping of outcomes to exit
+// codes
+//   0 success, 2 bad input (configuration, command line, output directory, checkpoint),
+//   3 numerical trouble, 130 interrupted by SIGINT/SIGTERM (after writing a checkpoint),
 //   1 anything else. Messages go to stderr without a stack trace.
+//
+// summary.json says how the run stands: "status" is "running" from the start, then
+// "complete", "interrupted" or "failed"; a file still saying "running" is a run that is going
+// on or was killed without a chance to write (SIGKILL, power loss).
 
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <optional>
 
+#include "common/checkpoint.hpp"
 #include "common/cli.hpp"
 #include "common/config.hpp"
+#include "common/interrupt.hpp"
 #include "common/output.hpp"
 #include "common/time_loop.hpp"
 
 namespace bendcap {
 
-/// summary.json: the resolved configuration, derived groups, step counts, initial and final
-/// diagnostics, wall time, version.
+/// The exit code of a run stopped by SIGINT or SIGTERM (128 + SIGINT, the shell's code for Ctrl-C).
+inline constexpr int kInterruptedExitCode = 130;
+
+/// summary.json of a finished invocation: status, the resolved configuration, derived groups,
+/// step counts, initial and final diagnostics, wall time, version, the checkpoint written, and
+/// for a failed run the diagnosis.
 std::string run_summary_json(const RunParams& params, SolverKind solver, const TimeLoopReport& report);
+
+/// summary.json while running (or after an error outside the time loop: status "failed" and the
+/// message).
+std::string provisional_summary_json(const RunParams& params, SolverKind solver, std::string_view status,
+                                     std::string_view error = {});
 
 /// Prints the resolved configuration and the derived groups (--dry-run).
 void print_dry_run(const RunParams& params, SolverKind solver);
+
+/// The parameters of a restart, checked against the checkpoint: from CONFIG if given, else from
+/// the checkpoint's own configuration, with the overrides applied. CheckpointError when the run
+/// cannot continue bit for bit (a changed mesh, physics, integrator or step, or a t_end before
+/// the checkpoint).
+RunParams restart_params(const CommandLine& cli, const RunCheckpoint& checkpoint, SolverKind solver);
+
+/// Before a run writes into DIR: removes what an earlier run left there that this one would not
+/// overwrite and that could pass for its output (summary.json, the last good state; for a run
+/// from t = 0 also checkpoint.bin and the snapshots).
+void remove_stale_outputs(const std::filesystem::path& dir, bool restart);
+
+/// Prints how the run ended (quiet: only problems) and returns the exit code.
+int report_outcome(const TimeLoopReport& report, std::string_view program, const std::filesystem::path& out,
+                   bool quiet);
 
 /// Runs a solver binary. make_model(params) builds the model for run_time_loop.
 template <class MakeModel>
@@ -29,37 +62,49 @@ int solver_main(int argc, const char* const* argv, SolverKind solver, std::strin
   int exit_code = 0;
   const auto cli = parse_command_line(argc, argv, program, description, &exit_code);
   if (!cli) return exit_code;
+  std::optional<RunParams> running;  // set once summary.json says "running"
   try {
-    const RunParams params = load_config(cli->config, cli->overrides, solver);
+    std::optional<RunCheckpoint> resume;
+    if (!cli->restart.empty()) resume = read_checkpoint(cli->restart);
+    const RunParams params =
+        resume ? restart_params(*cli, *resume, solver) : load_config(cli->config, cli->overrides, solver);
     if (cli->dry_run) {
       print_dry_run(params, solver);
       return 0;
     }
-    prepare_output_dir(cli->out, cli->overwrite);
-    write_file_atomic(cli->out / "config.toml", to_toml(params));
-    const auto model = make_model(params);
-    const TimeLoopReport report = run_time_loop(model, params.time, params.output, cli->out, cli->quiet);
-    write_file_atomic(cli->out / "summary.json", run_summary_json(params, solver, report));
-    if (!cli->quiet) {
-      std::printf("%s: %ld steps of dt = %.3g to t = %.4g in %.2f s\n", std::string(program).c_str(), report.steps,
-                  report.dt, report.steps * report.dt, report.wall_seconds);
-      std::printf("  a = %.6f  b = %.6f  D = %.6f  (initial D = %.6f), max volume change %.2e\n", report.final.a,
-                  report.final.b, report.final.D, report.initial.D, report.max_volume_change);
-      std::printf("  output: %s\n", cli->out.string().c_str());
+    // A restart may continue in the checkpoint's own directory without --overwrite.
+    std::error_code ec;
+    const bool same_dir = resume && std::filesystem::equivalent(cli->out, std::filesystem::absolute(cli->restart).parent_path(), ec);
+    prepare_output_dir(cli->out, cli->overwrite || same_dir);
+    remove_stale_outputs(cli->out, resume.has_value());
+    auto model = make_model(params);
+    if (resume) {
+      if (resume->state.size() != model.initial_state().size()) {
+        throw CheckpointError(cli->restart.string() + ": its state has " + std::to_string(resume->state.size()) +
+                              " entries, this model " + std::to_string(model.initial_state().size()));
+      }
+      model.restore_history(resume->history);
     }
-    return 0;
-  } catch (const ConfigError& e) {
-    std::cerr << "error: " << e.what() << '\n';
-    return 2;
-  } catch (const OutputError& e) {
-    std::cerr << "error: " << e.what() << '\n';
-    return 2;
-  } catch (const NumericalTrouble& e) {
-    std::cerr << "numerical trouble: " << e.what() << '\n';
-    return 3;
+    write_file_atomic(cli->out / "config.toml", to_toml(params));
+    write_file_atomic(cli->out / "summary.json", provisional_summary_json(params, solver, "running"));
+    running = params;
+    install_interrupt_handlers();
+    const TimeLoopSetup setup{cli->out, cli->quiet, solver, to_toml(params), resume ? &*resume : nullptr};
+    const TimeLoopReport report = run_time_loop(model, params, setup);
+    write_file_atomic(cli->out / "summary.json", run_summary_json(params, solver, report));
+    return report_outcome(report, program, cli->out, cli->quiet);
   } catch (const std::exception& e) {
+    const bool user_error = dynamic_cast<const ConfigError*>(&e) || dynamic_cast<const OutputError*>(&e) ||
+                            dynamic_cast<const CheckpointError*>(&e);
     std::cerr << "error: " << e.what() << '\n';
-    return 1;
+    if (running) {  // never leave a summary that says "running" behind
+      try {
+        write_file_atomic(cli->out / "summary.json", provisional_summary_json(*running, solver, "failed", e.what()));
+      } catch (const std::exception&) {
+        // the error above is the one to report
+      }
+    }
+    return user_error ? 2 : 1;
   }
 }
 

@@ -30,6 +30,25 @@ class TimeStepper {
   int last_stages() const { return stages_; }        ///< stages of the last step
   double spectral_radius() const { return rho_; }    ///< rkc: the current estimate of rho
 
+  /// Everything the stepper carries from one step to the next: with it a run continues bit for
+  /// bit after a checkpoint (rkc: the spectral radius, the steps since it was estimated and the
+  /// power-method vector; every integrator: the evaluation count and the last stage count).
+  struct State {
+    double rho = 0.0;
+    long steps_since_estimate = kRadiusRefresh;
+    Eigen::VectorXd direction;
+    long evaluations = 0;
+    int stages = 1;
+  };
+  State state() const { return {rho_, steps_since_estimate_, direction_, evaluations_, stages_}; }
+  void restore(const State& s) {
+    rho_ = s.rho;
+    steps_since_estimate_ = s.steps_since_estimate;
+    direction_ = s.direction;
+    evaluations_ = s.evaluations;
+    stages_ = s.stages;
+  }
+
  private:
   template <class Rhs>
   Eigen::VectorXd eval(Rhs& rhs, double t, const Eigen::VectorXd& y) {

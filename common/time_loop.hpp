@@ -1,7 +1,8 @@
 #pragma once
-// The time loop shared by both solvers: fixed steps of an explicit integrator from t = 0 to
-// t_end, a timeseries row every output.every, shape snapshots at output.snapshots, a check of
-// the state after every step, and a progress line on a terminal.
+// The time loop shared by both solvers: fixed steps of an explicit integrator from t = 0 (or from
+// a checkpoint) to t_end, a timeseries row every output.every, shape snapshots at
+// output.snapshots, checks of the state after every step, checkpoints, interruption by
+// SIGINT/SIGTERM, and a progress line on a terminal.
 //
 // A Model provides
 //   Eigen::VectorXd initial_state() const;
@@ -10,107 +11,202 @@
 //   std::vector<double> timeseries_row(double t, const Eigen::VectorXd& state) const;
 //   ShapeDiagnostics diagnostics(const Eigen::VectorXd& state) const;
 //   void write_snapshot(const std::filesystem::path& dir, double t, const Eigen::VectorXd& state) const;
+//   ModelHistory save_history() const;                                  // mutable history, for checkpoints
+//   std::string state_trouble(const Eigen::VectorXd& state) const;     // "" or a degenerate-geometry diagnosis
+//   std::string solver_trouble() const;                                 // "" or why the last velocity solve failed
+//
+// Checks after every step, in this order (the first that fails stops the run, status failed):
+// a non-finite state; a failed linear solve in any evaluation of the step; degenerate geometry;
+// a volume change beyond time.volume_change_limit. The last good state (before the failed step)
+// is then written as DIR/last_good_checkpoint.bin with its shape in DIR/last_good/.
 
 #include <Eigen/Core>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <stdexcept>
+#include <optional>
 #include <string>
 #include <unistd.h>
 #include <vector>
 
+#include "common/checkpoint.hpp"
 #include "common/diagnostics.hpp"
+#include "common/interrupt.hpp"
 #include "common/output.hpp"
 #include "common/parameters.hpp"
+#include "common/state_checks.hpp"
 #include "common/time_integrators.hpp"
 
 namespace bendcap {
 
-/// A run that produced a non-finite state; what() names the step and the time.
-class NumericalTrouble : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+enum class RunStatus { complete, interrupted, failed };
 
 struct TimeLoopReport {
-  long steps = 0;
-  long evaluations = 0;        ///< velocity evaluations
+  RunStatus status = RunStatus::complete;
+  long steps = 0;              ///< steps to reach t_end
+  long first_step = 0;         ///< the step this invocation started from (a checkpoint's, or 0)
+  long last_step = 0;          ///< the last whole step taken
+  long evaluations = 0;        ///< velocity evaluations since t = 0
   double dt = 0.0;             ///< the step used: t_end / steps, at most time.dt
-  double wall_seconds = 0.0;
+  double wall_seconds = 0.0;   ///< since t = 0, over every restart
   ShapeDiagnostics initial, final;
-  double max_volume_change = 0.0;  ///< max |V(t)/V(0) - 1| over the output times
+  double max_volume_change = 0.0;  ///< max |V(t)/V(0) - 1| over the steps
   Eigen::VectorXd final_state;
+  std::string trouble;                ///< failed: what went wrong, where, and the likely cure
+  std::filesystem::path checkpoint;   ///< the checkpoint written last (failed: the last good state)
+  int signal = 0;                     ///< interrupted: the signal
 };
 
-/// A volume change beyond this fraction at an output time stops the run as numerically unstable
-/// (the paper's runs kept volume to 1e-4; a runaway instability passes 5 % within a few steps).
-inline constexpr double kVolumeChangeLimit = 0.05;
+/// Where a time loop writes, and where it starts from.
+struct TimeLoopSetup {
+  std::filesystem::path out_dir;
+  bool quiet = false;
+  SolverKind solver = SolverKind::axisym;
+  std::string config_toml;                    ///< to_toml of the parameters, stored in checkpoints
+  const RunCheckpoint* resume = nullptr;      ///< continue this checkpoint instead of starting at t = 0
+};
 
-/// Steps needed to reach t_end with steps no longer than dt (at least one).
+/// Steps needed to reach t_end with steps no longer than dt (at least one). The 1e-9 forgives
+/// t_end / dt landing a rounding error above a whole number (0.75 / 5e-4 = 1500.0000000000002).
 inline long step_count(double t_end, double dt) { return std::max(1L, static_cast<long>(std::ceil(t_end / dt - 1e-9))); }
 
+/// The step a run of these parameters uses: t_end / step_count, at most time.dt.
+inline double step_length(const TimeParams& time) {
+  return time.t_end > 0.0 ? time.t_end / double(step_count(time.t_end, time.dt)) : time.dt;
+}
+
+/// The message of a failed step: the step, the time, the check, the last good state, the cure.
+std::string trouble_message(long step, double t, const std::string& check, long good_step, double dt,
+                            const std::filesystem::path& good_checkpoint, const std::filesystem::path& good_shape);
+
+/// The progress line: time, step, step size and rkc stages, D, and the estimated time left.
+std::string progress_line(double t, double t_end, long step, long steps, double dt, int stages, double D,
+                          double eta_seconds);
+
 template <class Model>
-TimeLoopReport run_time_loop(const Model& model, const TimeParams& time, const OutputParams& output,
-                             const std::filesystem::path& out_dir, bool quiet) {
+TimeLoopReport run_time_loop(const Model& model, const RunParams& params, const TimeLoopSetup& setup) {
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
+  const TimeParams& time = params.time;
+  const OutputParams& output = params.output;
+  const std::filesystem::path& out_dir = setup.out_dir;
   TimeLoopReport report;
   report.steps = step_count(time.t_end, time.dt);
-  report.dt = time.t_end > 0.0 ? time.t_end / double(report.steps) : time.dt;
+  report.dt = step_length(time);
   const long steps = time.t_end > 0.0 ? report.steps : 0;
   const long every = std::max(1L, std::lround(output.every / report.dt));
+  const long checkpoint_every = output.checkpoint_every > 0.0 ? std::max(1L, std::lround(output.checkpoint_every / report.dt)) : 0;
   auto is_snapshot_step = [&](long step) {
-    for (double ts : output.snapshots)
+    for (double ts : output.snapshots)  // 1e-12: a snapshot time written as t_end counts as t_end
       if (ts <= time.t_end + 1e-12 && std::lround(ts / report.dt) == step) return true;
     return false;
   };
 
-  CsvWriter series(out_dir / "timeseries.csv", model.timeseries_columns());
+  const std::filesystem::path series_path = out_dir / "timeseries.csv";
   const std::filesystem::path snapshot_dir = out_dir / "snapshots";
   std::filesystem::create_directories(snapshot_dir);
-  const bool progress = !quiet && isatty(fileno(stderr));
+  std::optional<CsvWriter> series;
+  TimeStepper stepper(time.integrator);
+  Eigen::VectorXd state;
+  double wall_before = 0.0;  // wall time of earlier invocations
+  if (setup.resume) {
+    series.emplace(series_path, model.timeseries_columns(), setup.resume->timeseries);
+    state = setup.resume->state;
+    stepper.restore(setup.resume->stepper);
+    report.initial = setup.resume->initial;
+    report.max_volume_change = setup.resume->max_volume_change;
+    report.first_step = setup.resume->step;
+    wall_before = setup.resume->wall_seconds;
+  } else {
+    series.emplace(series_path, model.timeseries_columns());
+    state = model.initial_state();
+    report.initial = model.diagnostics(state);
+  }
+  const bool progress = !setup.quiet && isatty(fileno(stderr));
 
-  Eigen::VectorXd state = model.initial_state();
-  report.initial = model.diagnostics(state);
   auto record = [&](long step) {
     const double t = step * report.dt;
-    if (step % every == 0 || step == steps) {
-      const std::vector<double> row = model.timeseries_row(t, state);
-      series.row(row);
-      const double change = std::abs(row[1] / report.initial.volume - 1.0);  // row = t, volume, ...
-      report.max_volume_change = std::max(report.max_volume_change, change);
-      if (!(change <= kVolumeChangeLimit))
-        throw NumericalTrouble("volume changed by " + std::to_string(100.0 * change) + " % at t = " + std::to_string(t) +
-                               " (step " + std::to_string(step) + "): the run is unstable; the rows up to this one are in " +
-                               (out_dir / "timeseries.csv").string() + " — try a smaller time.dt or the rkc integrator");
-    }
+    if (step % every == 0 || step == steps) series->row(model.timeseries_row(t, state));
     if (is_snapshot_step(step)) model.write_snapshot(snapshot_dir, t, state);
   };
-  record(0);
-  TimeStepper stepper(time.integrator);
+  auto wall = [&] { return wall_before + std::chrono::duration<double>(clock::now() - start).count(); };
+  // A checkpoint of the state after `step` steps.
+  auto checkpoint = [&](long step, const Eigen::VectorXd& s, TimeStepper::State st, ModelHistory history,
+                        std::string rows, double max_change) {
+    return RunCheckpoint{setup.solver, setup.config_toml, step, report.dt, s, std::move(st), std::move(history),
+                         report.initial, max_change, std::move(rows), wall()};
+  };
+  auto write_final_checkpoint = [&](long step) {
+    report.checkpoint = out_dir / "checkpoint.bin";
+    write_checkpoint(report.checkpoint, checkpoint(step, state, stepper.state(), model.save_history(),
+                                                   series->contents(), report.max_volume_change));
+  };
+
+  if (!setup.resume) record(0);
+  report.last_step = report.first_step;
+  ShapeDiagnostics now = report.initial;
   auto last_progress = start;
-  for (long step = 1; step <= steps; ++step) {
+  for (long step = report.first_step + 1; step <= steps; ++step) {
+    // The state before the step: the last good state should this step fail.
+    const Eigen::VectorXd good_state = state;
+    const TimeStepper::State good_stepper = stepper.state();
+    const ModelHistory good_history = model.save_history();
+    const std::size_t good_rows = series->contents().size();
+    const double good_max_change = report.max_volume_change;
+
+    std::string solver_trouble;  // the first failed solve of the step
     const double t = (step - 1) * report.dt;
-    stepper.advance(state, t, report.dt, [&](double, const Eigen::VectorXd& y) { return model.velocity(y); });
-    if (!state.allFinite())
-      throw NumericalTrouble("non-finite marker positions after step " + std::to_string(step) + " (t = " +
-                             std::to_string(step * report.dt) + "); the rows up to the last good output time are in " +
-                             (out_dir / "timeseries.csv").string() + " — try a smaller time.dt or the rkc integrator");
+    stepper.advance(state, t, report.dt, [&](double, const Eigen::VectorXd& y) {
+      Eigen::VectorXd u = model.velocity(y);
+      if (solver_trouble.empty()) solver_trouble = model.solver_trouble();
+      return u;
+    });
+    std::string trouble;
+    if (const Eigen::Index i = first_non_finite(state); i >= 0) {
+      trouble = "non-finite state: entry " + std::to_string(i) + " of the state vector is " + std::to_string(state[i]);
+    } else if (!solver_trouble.empty()) {
+      trouble = solver_trouble;
+    } else {
+      trouble = model.state_trouble(state);
+      if (trouble.empty()) {
+        now = model.diagnostics(state);
+        report.max_volume_change = std::max(report.max_volume_change, std::abs(now.volume / report.initial.volume - 1.0));
+        trouble = volume_trouble(now.volume, report.initial.volume, time.volume_change_limit);
+      }
+    }
+    if (!trouble.empty()) {
+      report.status = RunStatus::failed;
+      report.checkpoint = out_dir / "last_good_checkpoint.bin";
+      const std::filesystem::path shape_dir = out_dir / "last_good";
+      write_checkpoint(report.checkpoint, checkpoint(step - 1, good_state, good_stepper, good_history,
+                                                     series->contents().substr(0, good_rows), good_max_change));
+      std::filesystem::create_directories(shape_dir);
+      model.write_snapshot(shape_dir, (step - 1) * report.dt, good_state);
+      report.trouble = trouble_message(step, step * report.dt, trouble, step - 1, report.dt, report.checkpoint, shape_dir);
+      state = good_state;
+      break;
+    }
+    report.last_step = step;
     record(step);
+    if (checkpoint_every > 0 && step % checkpoint_every == 0 && step < steps) write_final_checkpoint(step);
     if (progress && clock::now() - last_progress > std::chrono::seconds(1)) {
       last_progress = clock::now();
       const double elapsed = std::chrono::duration<double>(last_progress - start).count();
-      std::fprintf(stderr, "\r  t = %.4f / %.4f  step %ld / %ld  ETA %.0f s   ", step * report.dt, time.t_end, step,
-                   steps, elapsed * double(steps - step) / double(step));
+      const double eta = elapsed * double(steps - step) / double(step - report.first_step);
+      std::fprintf(stderr, "\r%s", progress_line(step * report.dt, time.t_end, step, steps, report.dt,
+                                                 stepper.last_stages(), now.D, eta).c_str());
+    }
+    if ((report.signal = interrupt_signal()) != 0 && step < steps) {
+      report.status = RunStatus::interrupted;
+      break;
     }
   }
-  if (progress) std::fprintf(stderr, "\r%80s\r", "");
+  if (progress) std::fprintf(stderr, "\r%100s\r", "");
+  if (report.status != RunStatus::failed) write_final_checkpoint(report.last_step);
   report.evaluations = stepper.evaluations();
   report.final = model.diagnostics(state);
   report.final_state = std::move(state);
-  report.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();
+  report.wall_seconds = wall();
   return report;
 }
 

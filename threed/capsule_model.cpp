@@ -1,5 +1,7 @@
 #include "threed/capsule_model.hpp"
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -161,6 +163,70 @@ void CapsuleModel::write_snapshot(const std::filesystem::path& dir, double t, co
   write_vtu(dir / ("capsule_" + std::string(stamp) + ".vtu"), mesh_, nodes,
             {vector_field("velocity", ev.velocity), vector_field("traction_jump", ev.loads.df),
              vector_field("transverse_shear", ev.loads.q), vector_field("normal", ev.loads.normals), kappa, tensions});
+}
+
+// ---- Checkpoints and checks of the time loop ------------------------------------------------
+
+ModelHistory CapsuleModel::save_history() const {
+  ModelHistory h;
+  h["last_velocity"] = std::vector<double>(last_velocity_.data(), last_velocity_.data() + last_velocity_.size());
+  h["last_solve"] = {double(last_solve_.iterations), last_solve_.residual, last_solve_.converged ? 1.0 : 0.0};
+  std::vector<double>& angles = h["tracked_angles"];
+  for (const auto& [t, angle] : tracked_angles_) angles.insert(angles.end(), {t, angle});
+  return h;
+}
+
+void CapsuleModel::restore_history(const ModelHistory& history) {
+  const auto entry = [&](const std::string& name) -> const std::vector<double>& {
+    const auto it = history.find(name);
+    if (it == history.end()) throw CheckpointError("the checkpoint holds no 3D model history '" + name + "'");
+    return it->second;
+  };
+  const std::vector<double>& u = entry("last_velocity");
+  const std::vector<double>& solve = entry("last_solve");
+  const std::vector<double>& angles = entry("tracked_angles");
+  if ((!u.empty() && u.size() != 3 * targets_.size()) || solve.size() != 3 || angles.size() % 2 != 0) {
+    throw CheckpointError("the checkpoint's 3D model history does not fit this mesh");
+  }
+  last_velocity_ = Eigen::Map<const Eigen::VectorXd>(u.data(), static_cast<Eigen::Index>(u.size()));
+  last_solve_ = {static_cast<int>(solve[0]), solve[1], solve[2] != 0.0};
+  tracked_angles_.clear();
+  for (std::size_t i = 0; i < angles.size(); i += 2) tracked_angles_.emplace_back(angles[i], angles[i + 1]);
+}
+
+std::string CapsuleModel::state_trouble(const Eigen::VectorXd& state) const {
+  const Eigen::Matrix3Xd nodes = as_nodes(state);
+  // The area element at a node, signed by the side of the element's flat triangle it faces: a
+  // curved element folding over itself turns it negative at some node before it can vanish.
+  const auto signed_area_element = [](const Eigen::Matrix<double, 3, 6>& X, int k) {
+    const auto [xi, eta] = kLocalNodeCoordinates[k];
+    const SurfacePoint p = surface_point(X, xi, eta);
+    const Eigen::Vector3d flat = (X.col(1) - X.col(0)).cross(X.col(2) - X.col(0)).normalized();
+    return p.x_xi.cross(p.x_eta).dot(flat);
+  };
+  for (int e = 0; e < mesh_.element_count(); ++e) {
+    const Eigen::Matrix<double, 3, 6> X = element_nodes(mesh_, nodes, e), X0 = element_nodes(mesh_, e);
+    for (int k = 0; k < 6; ++k) {
+      const double h = signed_area_element(X, k), h0 = signed_area_element(X0, k);
+      if (!(h > kMinAreaRatio * h0)) {  // NaN fails too
+        char buf[200];
+        std::snprintf(buf, sizeof buf,
+                      "degenerate element: element %d at its local node %d (mesh node %d) has area element %.3g, "
+                      "%.3g times its initial value",
+                      e, k, mesh_.elements[e][k], h, h / h0);
+        return buf;
+      }
+    }
+  }
+  return "";
+}
+
+std::string CapsuleModel::solver_trouble() const {
+  if (last_solve_.converged) return "";
+  const bool gmres = params_.discretization.linear_solver == LinearSolverKind::gmres;
+  return std::string("linear solve failed: ") + (gmres ? "GMRES" : "successive substitution") +
+         " did not converge for eq. (2.2) (" + std::to_string(last_solve_.iterations) + " iterations, residual " +
+         std::to_string(last_solve_.residual) + ")";
 }
 
 }  // namespace bendcap::threed

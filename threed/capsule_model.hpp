@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "common/checkpoint.hpp"
 #include "common/diagnostics.hpp"
 #include "common/parameters.hpp"
 #include "threed/boundary_integral.hpp"
@@ -69,6 +70,23 @@ class CapsuleModel {
   mutable std::vector<std::pair<double, double>> tracked_angles_;  // (t, unwrapped angle) per row
   mutable Eigen::VectorXd last_velocity_;   // GMRES initial guess for the next solve
   mutable SolveReport last_solve_{0, 0.0, true};
+
+ public:
+  // For the time loop's checkpoints and checks (common/time_loop.hpp).
+
+  /// The mutable history: "last_velocity" (the GMRES initial guess), "last_solve" (iterations,
+  /// residual, converged), "tracked_angles" (t, angle pairs of the tt_angle rows).
+  ModelHistory save_history() const;
+  /// Restores save_history(); CheckpointError when it does not fit this mesh.
+  void restore_history(const ModelHistory& history);
+  /// "" or the first degenerate element: its area element at a node turned non-positive, or fell
+  /// below kMinAreaRatio of its initial value.
+  std::string state_trouble(const Eigen::VectorXd& state) const;
+  /// "" or why the last solve of eq. (2.2) failed (lambda != 1).
+  std::string solver_trouble() const;
+  /// An area element this much smaller than at t = 0 marks a degenerate element: the membranes
+  /// here resist area change, so such a compression only happens in an element that is folding.
+  static constexpr double kMinAreaRatio = 1e-4;
 };
 
 }  // namespace bendcap::threed

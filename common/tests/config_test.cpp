@@ -44,6 +44,8 @@ void expect_same(const RunParams& a, const RunParams& b) {
   EXPECT_EQ(a.output.every, b.output.every);
   EXPECT_EQ(a.output.snapshots, b.output.snapshots);
   EXPECT_EQ(a.output.vtk, b.output.vtk);
+  EXPECT_EQ(a.time.volume_change_limit, b.time.volume_change_limit);
+  EXPECT_EQ(a.output.checkpoint_every, b.output.checkpoint_every);
 }
 
 /// The defaults plus a bending modulus: figure 2 of the paper. (The bare defaults are rejected:
@@ -163,6 +165,8 @@ TEST(ConfigRoundTrip, NonDefaultValuesSurviveToTomlAndBack) {
   RunParams a = parse_config(every_key_toml, "every.toml", {}, SolverKind::axisym);
   a.fluid.viscosity = 0.1 + 0.2;
   a.time.dt = 1.0 / 3.0;
+  a.time.volume_change_limit = 0.1 + 0.7;
+  a.output.checkpoint_every = 1.0 / 7.0;
   expect_same(parse_config(to_toml(a), "resolved.toml", {}, SolverKind::axisym), a);
 
   RunParams t = figure2();

@@ -1,0 +1,249 @@
+#include "common/checkpoint.hpp"
+
+#include <bit>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "common/config.hpp"
+#include "common/output.hpp"
+
+namespace bendcap {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr std::string_view kMagic = "bendcap-checkpoint 1";
+constexpr std::string_view kByteOrder = std::endian::native == std::endian::little ? "little" : "big";
+
+/// FNV-1a, 64 bits (Fowler, Noll & Vo): a cheap checksum that catches truncation and damage.
+std::uint64_t fnv1a64(std::string_view bytes) {
+  std::uint64_t h = 14695981039346656037ULL;  // the FNV-1a 64-bit offset basis
+  for (const char c : bytes) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 1099511628211ULL;  // the FNV 64-bit prime
+  }
+  return h;
+}
+
+std::string hex(std::uint64_t v) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
+  return buf;
+}
+
+/// The payload: named text and double-array entries, in a fixed order.
+class PayloadWriter {
+ public:
+  void text(std::string_view name, std::string_view value) { entry(name, 0, value.size(), value.data(), value.size()); }
+  void numbers(std::string_view name, const double* v, std::size_t n) { entry(name, 1, n, v, n * sizeof(double)); }
+  void numbers(std::string_view name, const std::vector<double>& v) { numbers(name, v.data(), v.size()); }
+  void number(std::string_view name, double v) { numbers(name, &v, 1); }
+  const std::string& bytes() const { return out_; }
+
+ private:
+  template <class T>
+  void raw(const T& v) {
+    out_.append(reinterpret_cast<const char*>(&v), sizeof v);
+  }
+  void entry(std::string_view name, std::uint8_t kind, std::uint64_t count, const void* data, std::size_t size) {
+    raw(static_cast<std::uint32_t>(name.size()));
+    out_.append(name);
+    raw(kind);
+    raw(count);
+    out_.append(static_cast<const char*>(data), size);
+  }
+  std::string out_;
+};
+
+/// Reads the entries of a payload into maps by name; a malformed payload throws `fail`.
+struct PayloadReader {
+  std::map<std::string, std::string> texts;
+  std::map<std::string, std::vector<double>> arrays;
+
+  PayloadReader(std::string_view bytes, const std::string& file) {
+    std::size_t at = 0;
+    const auto take = [&](std::size_t n) {
+      if (n > bytes.size() - at) throw CheckpointError(file + ": damaged checkpoint (an entry runs past the end)");
+      const std::string_view s = bytes.substr(at, n);
+      at += n;
+      return s;
+    };
+    const auto scalar = [&]<class T>(T) {
+      T v;
+      std::memcpy(&v, take(sizeof v).data(), sizeof v);
+      return v;
+    };
+    while (at < bytes.size()) {
+      const std::string name(take(scalar(std::uint32_t{})));
+      const auto kind = scalar(std::uint8_t{});
+      const auto count = scalar(std::uint64_t{});
+      if (kind == 0) {
+        texts[name] = std::string(take(count));
+      } else if (kind == 1 && count <= bytes.size() / sizeof(double)) {
+        std::vector<double>& v = arrays[name];
+        v.resize(count);
+        std::memcpy(v.data(), take(count * sizeof(double)).data(), count * sizeof(double));
+      } else {
+        throw CheckpointError(file + ": damaged checkpoint (entry '" + name + "' is malformed)");
+      }
+    }
+  }
+  const std::string& text(const std::string& name, const std::string& file) const {
+    const auto it = texts.find(name);
+    if (it == texts.end()) throw CheckpointError(file + ": incomplete checkpoint (no '" + name + "')");
+    return it->second;
+  }
+  const std::vector<double>& numbers(const std::string& name, const std::string& file, std::size_t size = 0) const {
+    const auto it = arrays.find(name);
+    if (it == arrays.end()) throw CheckpointError(file + ": incomplete checkpoint (no '" + name + "')");
+    if (size > 0 && it->second.size() != size) throw CheckpointError(file + ": damaged checkpoint ('" + name + "')");
+    return it->second;
+  }
+  double number(const std::string& name, const std::string& file) const { return numbers(name, file, 1)[0]; }
+};
+
+constexpr std::string_view kHistoryPrefix = "history.";
+
+/// resolved key -> value text, from to_toml's "key = value" lines under "[section]" headers.
+std::map<std::string, std::string> toml_values(const std::string& toml) {
+  std::map<std::string, std::string> values;
+  std::istringstream in(toml);
+  std::string section;
+  for (std::string line; std::getline(in, line);) {
+    if (line.starts_with("[")) {
+      section = line.substr(1, line.find(']') - 1);
+    } else if (const std::size_t eq = line.find(" = "); eq != std::string::npos) {
+      values[section + "." + line.substr(0, eq)] = line.substr(eq + 3);
+    }
+  }
+  return values;
+}
+
+}  // namespace
+
+void write_checkpoint(const fs::path& path, const RunCheckpoint& c) {
+  PayloadWriter p;
+  p.text("solver", name_of(c.solver));
+  p.text("config", c.config_toml);
+  p.number("step", static_cast<double>(c.step));  // exact: steps stay far below 2^53
+  p.number("dt", c.dt);
+  p.numbers("state", c.state.data(), static_cast<std::size_t>(c.state.size()));
+  p.number("stepper.rho", c.stepper.rho);
+  p.number("stepper.steps_since_estimate", static_cast<double>(c.stepper.steps_since_estimate));
+  p.numbers("stepper.direction", c.stepper.direction.data(), static_cast<std::size_t>(c.stepper.direction.size()));
+  p.number("stepper.evaluations", static_cast<double>(c.stepper.evaluations));
+  p.number("stepper.stages", c.stepper.stages);
+  const ShapeDiagnostics& d = c.initial;
+  p.numbers("initial", std::vector<double>{d.volume, d.area, d.a, d.b, d.D});
+  p.number("max_volume_change", c.max_volume_change);
+  p.number("wall_seconds", c.wall_seconds);
+  p.text("timeseries", c.timeseries);
+  for (const auto& [name, values] : c.history) p.numbers(std::string(kHistoryPrefix) + name, values);
+
+  char t[64];
+  std::snprintf(t, sizeof t, "%.17g", double(c.step) * c.dt);
+  std::string header = std::string(kMagic) + "\n";
+  header += "# A bendcap run stopped after a whole step; continue it with --restart THIS_FILE --out DIR.\n";
+  header += "solver: " + std::string(name_of(c.solver)) + "\n";
+  header += "step: " + std::to_string(c.step) + "\n";
+  header += "t: " + std::string(t) + "\n";
+  header += "dt: " + json_number(c.dt) + "\n";
+  header += "state_size: " + std::to_string(c.state.size()) + "\n";
+  // Two runs that agree bit for bit have the same state checksum: scripts compare this line.
+  const std::string_view state_bytes(reinterpret_cast<const char*>(c.state.data()), c.state.size() * sizeof(double));
+  header += "state_fnv1a64: " + hex(fnv1a64(state_bytes)) + "\n";
+  header += "byte_order: " + std::string(kByteOrder) + "\n";
+  header += "payload: " + std::to_string(p.bytes().size()) + " fnv1a64 " + hex(fnv1a64(p.bytes())) + "\n";
+  write_file_atomic(path, header + p.bytes());
+}
+
+RunCheckpoint read_checkpoint(const fs::path& path) {
+  const std::string file = path.string();
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw CheckpointError(file + ": no such checkpoint file");
+  if (fs::is_directory(path, ec)) throw CheckpointError(file + ": is a directory, expected a checkpoint file");
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  if (!in) throw CheckpointError(file + ": cannot be read");
+  const std::string bytes = buffer.str();
+  if (!bytes.starts_with(std::string(kMagic) + "\n")) {
+    throw CheckpointError(file + ": not a bendcap checkpoint (expected a first line '" + std::string(kMagic) + "')");
+  }
+  // Header lines up to and including "payload: ...".
+  std::size_t at = 0, payload_size = 0;
+  std::string checksum, byte_order;
+  for (std::size_t end; (end = bytes.find('\n', at)) != std::string::npos;) {
+    const std::string line = bytes.substr(at, end - at);
+    at = end + 1;
+    if (line.starts_with("byte_order: ")) byte_order = line.substr(12);
+    if (line.starts_with("payload: ")) {
+      std::istringstream fields(line.substr(9));
+      std::string label;
+      fields >> payload_size >> label >> checksum;
+      if (!fields || label != "fnv1a64") throw CheckpointError(file + ": damaged checkpoint header ('" + line + "')");
+      break;
+    }
+  }
+  if (checksum.empty()) throw CheckpointError(file + ": damaged checkpoint (no payload line)");
+  if (byte_order != kByteOrder) {
+    throw CheckpointError(file + ": written on a " + byte_order + "-endian machine, this one is " +
+                          std::string(kByteOrder) + "-endian");
+  }
+  if (bytes.size() - at != payload_size) {
+    throw CheckpointError(file + ": truncated or damaged checkpoint (payload of " + std::to_string(bytes.size() - at) +
+                          " bytes, the header says " + std::to_string(payload_size) + ")");
+  }
+  const std::string_view payload = std::string_view(bytes).substr(at);
+  if (hex(fnv1a64(payload)) != checksum) throw CheckpointError(file + ": damaged checkpoint (checksum mismatch)");
+
+  const PayloadReader r(payload, file);
+  RunCheckpoint c;
+  const std::string& solver = r.text("solver", file);
+  if (solver == name_of(SolverKind::axisym)) {
+    c.solver = SolverKind::axisym;
+  } else if (solver == name_of(SolverKind::threed)) {
+    c.solver = SolverKind::threed;
+  } else {
+    throw CheckpointError(file + ": unknown solver '" + solver + "'");
+  }
+  c.config_toml = r.text("config", file);
+  c.step = static_cast<long>(r.number("step", file));
+  c.dt = r.number("dt", file);
+  const std::vector<double>& state = r.numbers("state", file);
+  c.state = Eigen::Map<const Eigen::VectorXd>(state.data(), static_cast<Eigen::Index>(state.size()));
+  c.stepper.rho = r.number("stepper.rho", file);
+  c.stepper.steps_since_estimate = static_cast<long>(r.number("stepper.steps_since_estimate", file));
+  const std::vector<double>& direction = r.numbers("stepper.direction", file);
+  c.stepper.direction = Eigen::Map<const Eigen::VectorXd>(direction.data(), static_cast<Eigen::Index>(direction.size()));
+  c.stepper.evaluations = static_cast<long>(r.number("stepper.evaluations", file));
+  c.stepper.stages = static_cast<int>(r.number("stepper.stages", file));
+  const std::vector<double>& d = r.numbers("initial", file, 5);
+  c.initial = {d[0], d[1], d[2], d[3], d[4]};
+  c.max_volume_change = r.number("max_volume_change", file);
+  c.wall_seconds = r.number("wall_seconds", file);
+  c.timeseries = r.text("timeseries", file);
+  for (const auto& [name, values] : r.arrays) {
+    if (name.starts_with(kHistoryPrefix)) c.history[name.substr(kHistoryPrefix.size())] = values;
+  }
+  return c;
+}
+
+bool may_change_on_restart(const std::string& key) {
+  return key == "time.t_end" || key == "time.volume_change_limit" || key.starts_with("output.");
+}
+
+std::vector<std::string> restart_conflicts(const RunParams& checkpoint, const RunParams& now) {
+  const std::map<std::string, std::string> before = toml_values(to_toml(checkpoint)), after = toml_values(to_toml(now));
+  std::vector<std::string> conflicts;
+  for (const auto& [key, value] : before) {
+    const auto it = after.find(key);
+    if (may_change_on_restart(key) || (it != after.end() && it->second == value)) continue;
+    conflicts.push_back(key + " (checkpoint " + value + ", now " + (it == after.end() ? "unset" : it->second) + ")");
+  }
+  return conflicts;
+}
+
+}  // namespace bendcap

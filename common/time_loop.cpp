@@ -1,0 +1,44 @@
+#include "common/time_loop.hpp"
+
+#include <cmath>
+
+namespace bendcap {
+
+namespace {
+
+/// t as text with enough digits to tell neighbouring steps apart.
+std::string time_text(double t) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", t);
+  return buf;
+}
+
+/// Seconds as "42 s", "12 min 5 s" or "3 h 20 min".
+std::string duration_text(double seconds) {
+  const long s = std::lround(std::max(0.0, seconds));
+  if (s < 60) return std::to_string(s) + " s";
+  if (s < 3600) return std::to_string(s / 60) + " min " + std::to_string(s % 60) + " s";
+  return std::to_string(s / 3600) + " h " + std::to_string(s % 3600 / 60) + " min";
+}
+
+}  // namespace
+
+std::string trouble_message(long step, double t, const std::string& check, long good_step, double dt,
+                            const std::filesystem::path& good_checkpoint, const std::filesystem::path& good_shape) {
+  return "step " + std::to_string(step) + " (t = " + time_text(t) + ") failed the check: " + check +
+         "\n  last good state (step " + std::to_string(good_step) + ", t = " + time_text(good_step * dt) +
+         "): " + good_checkpoint.string() + " (restartable with --restart), its shape in " + good_shape.string() +
+         "/\n  likely cure: a smaller time.dt (now " + time_text(dt) +
+         "), time.integrator = \"rkc\" for stiff (bending-dominated) runs, or a finer mesh "
+         "(discretization.elements / discretization.level) for shapes the mesh no longer resolves";
+}
+
+std::string progress_line(double t, double t_end, long step, long steps, double dt, int stages, double D,
+                          double eta_seconds) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "  t = %.4f / %.4f  step %ld / %ld  dt = %.3g (%d stage%s)  D = %.5f  ETA %s   ", t,
+                t_end, step, steps, dt, stages, stages == 1 ? "" : "s", D, duration_text(eta_seconds).c_str());
+  return buf;
+}
+
+}  // namespace bendcap

@@ -24,3 +24,7 @@ add_subdirectory(common)
 add_subdirectory(axisym)
 add_subdirectory(threed)
 add_subdirectory(validation)
+
+if(BENDCAP_BUILD_TESTS)
+  include(common/tests/CliTests.cmake)
+endif()

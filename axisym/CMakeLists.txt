@@ -28,9 +28,5 @@ if(BENDCAP_BUILD_TESTS)
                    -- --set discretization.elements=16 --set time.t_end=0.02 --set "output.snapshots=[0.0, 0.02]")
   set_tests_properties(AxisymCli.SmokeRun PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1)
 
-  # Explicit Euler far beyond its stable step: the run must stop with exit code 3 and a diagnosis.
-  add_test(NAME AxisymCli.UnstableRunStopsWithDiagnosis
-           COMMAND sh -c "d=$(mktemp -d); \"$0\" \"$1\" --set time.integrator=euler --set time.dt=1e-2 --set discretization.elements=32 --out \"$d/run\" --quiet 2> \"$d/err\"; rc=$?; grep -q 'volume changed' \"$d/err\" && [ $rc -eq 3 ]; ok=$?; rm -rf \"$d\"; exit $ok"
-                   $<TARGET_FILE:bendcap-axisym> ${PROJECT_SOURCE_DIR}/data/cases/axisym/fig2_spheroid.toml)
-  set_tests_properties(AxisymCli.UnstableRunStopsWithDiagnosis PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1)
+  # The unstable run, restart, interruption and bad-invocation tests: common/tests/CliTests.cmake.
 endif()

@@ -1,0 +1,75 @@
+#!/usr/bin/env bash
+# Bad invocations of a solver binary, beyond the configuration corpus of data/cases/bad: each
+# must exit with the expected code and a message containing the expected text.
+#   bad_invocations_test.sh BINARY CASE_FILE -- --set OVERRIDES...   (overrides: a tiny, fast case)
+set -u
+bin="$1" case_file="$2"
+shift 2
+[ "${1:-}" = "--" ] && shift
+tiny=("$@")
+work="$(mktemp -d)"
+trap 'chmod -R u+rwx "$work" 2> /dev/null; rm -rf "$work"' EXIT
+passed=0 failed=0
+# expect CODE TEXT ARGS...: runs the binary with ARGS; checks the exit code and stderr.
+expect() {
+  local code="$1" text="$2"
+  shift 2
+  "$bin" "$@" > "$work/out" 2> "$work/err"
+  local rc=$?
+  if [ $rc -eq "$code" ] && grep -qF -- "$text" "$work/err"; then
+    passed=$((passed + 1))
+  else
+    failed=$((failed + 1))
+    echo "FAIL: $bin $* -> exit $rc (expected $code), stderr: $(head -3 "$work/err") (expected text: $text)"
+  fi
+}
+
+# The configuration file.
+expect 2 "no_such.toml: no such file" "$work/no_such.toml" --out "$work/o1"
+mkdir "$work/a_directory.toml"
+expect 2 "is a directory, expected a TOML file" "$work/a_directory.toml" --out "$work/o2"
+printf '\x00\x01\x02binary\xff\xfe' > "$work/binary.toml"
+expect 2 "binary.toml" "$work/binary.toml" --out "$work/o3"
+if [ "$(id -u)" -ne 0 ]; then  # root reads any file
+  cp "$case_file" "$work/unreadable.toml" && chmod 000 "$work/unreadable.toml"
+  expect 2 "unreadable.toml: cannot be read" "$work/unreadable.toml" --out "$work/o4"
+fi
+expect 2 "CONFIG is required (unless --restart)" --out "$work/o5"
+
+# --set with bad values.
+expect 2 "--set: time.dt: wrong type (got \"abc\"" "$case_file" --set time.dt='"abc"' --out "$work/o6"
+expect 2 "--set: time.dt: out of range (got -1" "$case_file" --set time.dt=-1 --out "$work/o7"
+expect 2 "is not of the form section.key=value" "$case_file" --set dt=1 --out "$work/o8"
+expect 2 "--set: time.volume_change_limit: out of range (got 0" "$case_file" --set time.volume_change_limit=0 --out "$work/o9"
+expect 2 "--set: output.checkpoint_every: out of range (got nan" "$case_file" --set output.checkpoint_every=nan --out "$work/o10"
+expect 2 "did you mean 'time.t_end'" "$case_file" --set time.tend=1 --out "$work/o11"
+
+# The output directory.
+touch "$work/a_file"
+expect 2 "output path $work/a_file exists and is not a directory" "$case_file" --out "$work/a_file"
+expect 2 "cannot create output directory $work/a_file/sub" "$case_file" --out "$work/a_file/sub"
+expect 2 "cannot create output directory /proc/bendcap-test" "$case_file" --out /proc/bendcap-test
+mkdir -p "$work/full" && touch "$work/full/x"
+expect 2 "is not empty (use --overwrite)" "$case_file" --out "$work/full"
+
+# --restart: missing, not a checkpoint, damaged, truncated, incompatible.
+"$bin" "$case_file" "${tiny[@]}" --set time.dt=0.0009765625 --set time.t_end=0.001953125 --out "$work/good" --quiet ||
+  { echo "FAIL: the run that makes a checkpoint exited $?"; exit 1; }
+cp=("$work/good/checkpoint.bin")
+expect 2 "no_such.bin: no such checkpoint file" --restart "$work/no_such.bin" --out "$work/r1"
+expect 2 "not a bendcap checkpoint" --restart "$case_file" --out "$work/r2"
+head -c -10 "${cp[0]}" > "$work/truncated.bin"
+expect 2 "truncated.bin: truncated or damaged checkpoint" --restart "$work/truncated.bin" --out "$work/r3"
+cp "${cp[0]}" "$work/flipped.bin"
+size=$(stat -c %s "$work/flipped.bin")
+printf '\x55' | dd of="$work/flipped.bin" bs=1 seek=$((size - 20)) conv=notrunc status=none
+expect 2 "flipped.bin: damaged checkpoint (checksum mismatch)" --restart "$work/flipped.bin" --out "$work/r4"
+expect 2 "differs from the checkpoint's in" --restart "${cp[0]}" --set fluid.viscosity_ratio=3 --out "$work/r5"
+expect 2 "fluid.viscosity_ratio (checkpoint" --restart "${cp[0]}" --set fluid.viscosity_ratio=3 --out "$work/r6"
+expect 2 "time.integrator (checkpoint" --restart "${cp[0]}" --set time.integrator=rk4 --out "$work/r7"
+expect 2 "time.dt (checkpoint 0.0009765625, now 5e-04)" --restart "${cp[0]}" --set time.dt=5e-4 --out "$work/r8"
+expect 2 "would make the step" --restart "${cp[0]}" --set time.t_end=0.003 --out "$work/r9"
+expect 2 "beyond time.t_end" --restart "${cp[0]}" --set time.t_end=0.0009765625 --out "$work/r10"
+expect 2 "is not empty (use --overwrite)" --restart "${cp[0]}" --out "$work/full"
+echo "$(basename "$bin") bad invocations: $passed passed, $failed failed"
+[ $failed -eq 0 ]

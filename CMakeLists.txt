@@ -13,6 +13,7 @@ option(BENDCAP_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(BENDCAP_BUILD_BENCHMARKS "Build the benchmark binaries" ON)
 
 include(cmake/Warnings.cmake)
+include(cmake/Sanitizers.cmake)
 include(cmake/Dependencies.cmake)
 
 if(BENDCAP_BUILD_TESTS)

@@ -1,0 +1,13 @@
+# BENDCAP_SANITIZE=ON: AddressSanitizer and UndefinedBehaviorSanitizer on every bendcap target,
+# through the bendcap::warnings INTERFACE target that all of them link (no global flags).
+# ./scripts/test.sh --sanitize builds this way into build-sanitize/ and runs the default tests.
+option(BENDCAP_SANITIZE "Build with -fsanitize=address,undefined (for scripts/test.sh --sanitize)" OFF)
+add_library(bendcap_sanitize INTERFACE)
+if(BENDCAP_SANITIZE)
+  # -fno-sanitize-recover: undefined behaviour stops the test that hit it, like a failed assert.
+  # -fno-omit-frame-pointer: readable stack traces in the reports.
+  set(_bendcap_sanitize_flags -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_compile_options(bendcap_sanitize INTERFACE ${_bendcap_sanitize_flags})
+  target_link_options(bendcap_sanitize INTERFACE -fsanitize=address,undefined)
+endif()
+target_link_libraries(bendcap_warnings INTERFACE bendcap_sanitize)

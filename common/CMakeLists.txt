@@ -14,4 +14,15 @@ if(BENDCAP_BUILD_TESTS)
   target_link_libraries(bendcap_common_tests PRIVATE bendcap::common bendcap::warnings GTest::gtest_main)
   target_compile_definitions(bendcap_common_tests PRIVATE BENDCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(bendcap_common_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+  # The NaN checks of the time loop rely on IEEE semantics: state_checks.hpp refuses to compile
+  # under -ffast-math (which lets the compiler delete std::isfinite tests).
+  get_target_property(_eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+  add_test(NAME StateChecks.RefuseToCompileWithFastMath
+           COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -ffast-math -fsyntax-only -x c++ -I${PROJECT_SOURCE_DIR}
+                   -I${_eigen_include} ${CMAKE_CURRENT_SOURCE_DIR}/state_checks.hpp)
+  set_tests_properties(StateChecks.RefuseToCompileWithFastMath PROPERTIES LABELS unit WILL_FAIL TRUE)
+  add_test(NAME StateChecks.CompileWithoutFastMath
+           COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -O3 -fsyntax-only -x c++ -I${PROJECT_SOURCE_DIR}
+                   -I${_eigen_include} ${CMAKE_CURRENT_SOURCE_DIR}/state_checks.hpp)
+  set_tests_properties(StateChecks.CompileWithoutFastMath PROPERTIES LABELS unit)
 endif()

@@ -1,0 +1,164 @@
+// Tests of common/checkpoint (the file format, damage detection, restart compatibility),
+// common/state_checks (NaN and volume checks in this optimised build) and the CSV continuation.
+
+#include "common/checkpoint.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "common/config.hpp"
+#include "common/output.hpp"
+#include "common/state_checks.hpp"
+#include "common/tests/scratch_files.hpp"
+
+namespace bendcap {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path scratch_dir() { return testing_support::scratch_dir("checkpoint_test"); }
+using testing_support::read_all;
+
+/// A checkpoint with awkward values everywhere: nothing may be rounded on the way.
+RunCheckpoint sample() {
+  RunCheckpoint c;
+  c.solver = SolverKind::threed;
+  c.config_toml = "[bending]\nmodulus = 1.0\n";
+  c.step = 1234567;
+  c.dt = 1.0 / 3.0;
+  c.state = Eigen::VectorXd::LinSpaced(30, -1.0, 1.0).array().sin() / 7.0;
+  c.state(3) = std::numeric_limits<double>::denorm_min();
+  c.stepper = {123.456 + 1e-13, 7, Eigen::VectorXd::Constant(30, std::numbers::pi), 98765, 11};
+  c.history = {{"last_velocity", {0.1, 0.2, 0.3}}, {"empty", {}}, {"tracked_angles", {1e-300, -2.5e300}}};
+  c.initial = {4.18879020478639, 12.566370614359172, 0.1 + 0.2, 1.0 / 7.0, 0.5};
+  c.max_volume_change = 3.3e-17;
+  c.timeseries = "t,volume\n0,4.1887902047863905\n0.1,4.18879\n";
+  c.wall_seconds = 12.5;
+  return c;
+}
+
+TEST(Checkpoint, RoundTripIsBitForBit) {
+  const fs::path file = scratch_dir() / "checkpoint.bin";
+  const RunCheckpoint a = sample();
+  write_checkpoint(file, a);
+  const RunCheckpoint b = read_checkpoint(file);
+  EXPECT_EQ(b.solver, a.solver);
+  EXPECT_EQ(b.config_toml, a.config_toml);
+  EXPECT_EQ(b.step, a.step);
+  EXPECT_EQ(b.dt, a.dt);
+  EXPECT_EQ(b.state, a.state);
+  EXPECT_EQ(b.stepper.rho, a.stepper.rho);
+  EXPECT_EQ(b.stepper.steps_since_estimate, a.stepper.steps_since_estimate);
+  EXPECT_EQ(b.stepper.direction, a.stepper.direction);
+  EXPECT_EQ(b.stepper.evaluations, a.stepper.evaluations);
+  EXPECT_EQ(b.stepper.stages, a.stepper.stages);
+  EXPECT_EQ(b.history, a.history);
+  EXPECT_EQ(b.initial.volume, a.initial.volume);
+  EXPECT_EQ(b.initial.a, a.initial.a);
+  EXPECT_EQ(b.initial.D, a.initial.D);
+  EXPECT_EQ(b.max_volume_change, a.max_volume_change);
+  EXPECT_EQ(b.timeseries, a.timeseries);
+  EXPECT_EQ(b.wall_seconds, a.wall_seconds);
+  EXPECT_FALSE(fs::exists(file.string() + ".tmp"));
+}
+
+TEST(Checkpoint, HeaderIsHumanReadable) {
+  const fs::path file = scratch_dir() / "checkpoint.bin";
+  write_checkpoint(file, sample());
+  const std::string text = read_all(file);
+  EXPECT_TRUE(text.starts_with("bendcap-checkpoint 1\n"));
+  for (const char* line : {"\nsolver: threed\n", "\nstep: 1234567\n", "\nstate_size: 30\n", "\nstate_fnv1a64: ",
+                           "\nbyte_order: ", "\npayload: "}) {
+    EXPECT_NE(text.find(line), std::string::npos) << line;
+  }
+}
+
+/// The message of the CheckpointError that reading `file` throws ("" if none).
+std::string read_error(const fs::path& file) {
+  try {
+    read_checkpoint(file);
+  } catch (const CheckpointError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Checkpoint, TruncatedDamagedOrForeignFilesAreRejectedNamingTheFile) {
+  const fs::path dir = scratch_dir();
+  write_checkpoint(dir / "good.bin", sample());
+  const std::string bytes = read_all(dir / "good.bin");
+
+  write_file_atomic(dir / "truncated.bin", bytes.substr(0, bytes.size() - 1));
+  EXPECT_NE(read_error(dir / "truncated.bin").find("truncated.bin: truncated or damaged"), std::string::npos);
+  std::string flipped = bytes;
+  flipped[flipped.size() - 5] ^= 0x10;
+  write_file_atomic(dir / "flipped.bin", flipped);
+  EXPECT_NE(read_error(dir / "flipped.bin").find("checksum mismatch"), std::string::npos);
+  write_file_atomic(dir / "config.toml", "[bending]\nmodulus = 1.0\n");
+  EXPECT_NE(read_error(dir / "config.toml").find("not a bendcap checkpoint"), std::string::npos);
+  write_file_atomic(dir / "header_only.bin", bytes.substr(0, 40));
+  EXPECT_NE(read_error(dir / "header_only.bin").find("header_only.bin: damaged"), std::string::npos);
+  EXPECT_NE(read_error(dir / "missing.bin").find("missing.bin: no such checkpoint file"), std::string::npos);
+  EXPECT_NE(read_error(dir).find("is a directory"), std::string::npos);
+}
+
+TEST(RestartConflicts, NameEveryKeyThatMayNotChange) {
+  const RunParams a = parse_config("[bending]\nmodulus = 1.0\n", "a.toml", {}, SolverKind::threed);
+  RunParams b = a;
+  EXPECT_TRUE(restart_conflicts(a, b).empty());
+  b.time.t_end = 10.0;
+  b.time.volume_change_limit = 0.2;
+  b.output.every = 0.5;
+  b.output.checkpoint_every = 1.0;
+  b.output.vtk = false;
+  EXPECT_TRUE(restart_conflicts(a, b).empty()) << "only t_end, volume_change_limit and output.* changed";
+  b.discretization.level = 2;
+  b.time.dt = 1e-4;
+  const std::vector<std::string> c = restart_conflicts(a, b);
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_EQ(c[0], "discretization.level (checkpoint 3, now 2)");
+  EXPECT_EQ(c[1], "time.dt (checkpoint 5e-04, now 1e-04)");
+}
+
+TEST(StateChecks, NonFiniteEntriesAreFoundInThisOptimisedBuild) {
+  // The numbers come from a volatile so that the compiler cannot see them at compile time.
+  volatile double zero = 0.0;
+  Eigen::VectorXd v = Eigen::VectorXd::Ones(10);
+  EXPECT_EQ(first_non_finite(v), -1);
+  v(7) = zero / zero;  // NaN
+  EXPECT_EQ(first_non_finite(v), 7);
+  v(2) = 1.0 / zero;  // +inf
+  EXPECT_EQ(first_non_finite(v), 2);
+  v(2) = 1.0, v(7) = -1.0 / zero;
+  EXPECT_EQ(first_non_finite(v), 7);
+}
+
+TEST(StateChecks, VolumeBeyondTheLimitOrNanFails) {
+  EXPECT_EQ(volume_trouble(1.04, 1.0, 0.05), "");
+  EXPECT_NE(volume_trouble(1.06, 1.0, 0.05).find("runaway volume change"), std::string::npos);
+  EXPECT_NE(volume_trouble(0.94, 1.0, 0.05), "");
+  EXPECT_NE(volume_trouble(std::nan(""), 1.0, 0.05), "");
+}
+
+TEST(CsvWriterContinuation, ReplacesTheFileWithTheRowsToContinueFromAndAppends) {
+  const fs::path file = scratch_dir() / "timeseries.csv";
+  std::string written;
+  {
+    CsvWriter csv(file, {"t", "D"});
+    csv.row(std::vector<double>{0.0, 0.5});
+    written = csv.contents();
+    csv.row(std::vector<double>{0.25, 0.25});  // a row after the checkpoint: must disappear
+  }
+  EXPECT_EQ(written, "t,D\n0,0.5\n");
+  CsvWriter again(file, {"t", "D"}, written);
+  again.row(std::vector<double>{0.25, 0.375});
+  EXPECT_EQ(read_all(file), "t,D\n0,0.5\n0.25,0.375\n");
+  EXPECT_EQ(again.contents(), read_all(file));
+  EXPECT_THROW(CsvWriter(file, {"t", "volume"}, written), OutputError);
+}
+
+}  // namespace
+}  // namespace bendcap

@@ -1,0 +1,156 @@
+// Tests of common/time_loop on a toy model: restart bit for bit (with an integrator state and a
+// model history that both matter), interruption after a whole step, and the last good state of a
+// failed check.
+
+#include "common/time_loop.hpp"
+
+#include <gtest/gtest.h>
+
+#include <csignal>
+
+#include "common/config.hpp"
+#include "common/tests/scratch_files.hpp"
+
+namespace bendcap {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path scratch_dir() { return testing_support::scratch_dir("time_loop_test"); }
+using testing_support::read_all;
+
+/// dy/dt = -diag(1, 30, 900) y + 1e-3 m, a stiff decay whose velocity also depends on a
+/// remembered value m (the last velocity's first entry), as the 3D model's GMRES warm start
+/// makes its velocity depend on its history. Optional hooks: a signal after `interrupt_after`
+/// evaluations, a failed geometry check once y(0) < `trouble_below`.
+class ToyModel {
+ public:
+  Eigen::VectorXd initial_state() const { return Eigen::Vector3d(1.0, -0.5, 0.25); }
+  Eigen::VectorXd velocity(const Eigen::VectorXd& y) const {
+    if (++evaluations_ == interrupt_after) request_interrupt(SIGTERM);
+    Eigen::VectorXd u = -(Eigen::Vector3d(1.0, 30.0, 900.0).array() * y.array()).matrix();
+    u.array() += 1e-3 * memory_;
+    memory_ = u(0);
+    return u;
+  }
+  std::vector<std::string> timeseries_columns() const { return {"t", "volume", "area", "a", "b", "D"}; }
+  std::vector<double> timeseries_row(double t, const Eigen::VectorXd& y) const {
+    const ShapeDiagnostics d = diagnostics(y);
+    return {t, d.volume, d.area, d.a, d.b, d.D};
+  }
+  ShapeDiagnostics diagnostics(const Eigen::VectorXd& y) const { return {1.0, 2.0, y(0), y(1), y(2)}; }
+  void write_snapshot(const fs::path& dir, double t, const Eigen::VectorXd& y) const {
+    write_csv(dir / ("toy_t" + std::to_string(t) + ".csv"), {"y0", "y1", "y2"}, {{y(0), y(1), y(2)}});
+  }
+  ModelHistory save_history() const { return {{"memory", {memory_}}}; }
+  void restore_history(const ModelHistory& h) { memory_ = h.at("memory").at(0); }
+  std::string state_trouble(const Eigen::VectorXd& y) const { return y(0) < trouble_below ? "toy trouble" : ""; }
+  std::string solver_trouble() const { return ""; }
+
+  long interrupt_after = -1;
+  double trouble_below = -1.0;
+
+ private:
+  mutable double memory_ = 0.0;
+  mutable long evaluations_ = 0;
+};
+
+RunParams toy_params(IntegratorKind integrator, long steps) {
+  RunParams p = parse_config("[bending]\nmodulus = 1.0\n", "toy.toml", {}, SolverKind::axisym);
+  p.time.integrator = integrator;
+  p.time.dt = 1.0 / 64.0;  // exact in binary: any t_end = k dt keeps the step
+  p.time.t_end = double(steps) / 64.0;
+  p.output.every = p.time.dt;
+  p.output.snapshots = {};
+  return p;
+}
+
+TimeLoopReport run(const ToyModel& model, const RunParams& p, const fs::path& dir, const RunCheckpoint* resume = nullptr) {
+  install_interrupt_handlers();  // clears an earlier request
+  fs::create_directories(dir);
+  return run_time_loop(model, p, TimeLoopSetup{dir, true, SolverKind::axisym, to_toml(p), resume});
+}
+
+class TimeLoopRestart : public ::testing::TestWithParam<IntegratorKind> {};
+
+TEST_P(TimeLoopRestart, TwoNStepsEqualNStepsRestartNSteps) {
+  const fs::path dir = scratch_dir();
+  const long n = 30;  // past the rkc spectral-radius refresh (25 steps), so that it matters
+  const TimeLoopReport straight = run(ToyModel(), toy_params(GetParam(), 2 * n), dir / "straight");
+  run(ToyModel(), toy_params(GetParam(), n), dir / "split");
+  const RunCheckpoint c = read_checkpoint(dir / "split" / "checkpoint.bin");
+  EXPECT_EQ(c.step, n);
+  ToyModel resumed;
+  resumed.restore_history(c.history);
+  const TimeLoopReport split = run(resumed, toy_params(GetParam(), 2 * n), dir / "split", &c);
+  EXPECT_EQ(split.status, RunStatus::complete);
+  EXPECT_EQ(split.first_step, n);
+  EXPECT_EQ(split.final_state, straight.final_state);  // ==: bit for bit
+  EXPECT_EQ(split.evaluations, straight.evaluations);
+  EXPECT_EQ(read_all(dir / "split" / "timeseries.csv"), read_all(dir / "straight" / "timeseries.csv"));
+
+  // Without the model's history the continuation differs: the test can tell.
+  const TimeLoopReport forgetful = run(ToyModel(), toy_params(GetParam(), 2 * n), dir / "forgetful", &c);
+  EXPECT_NE(forgetful.final_state, straight.final_state);
+}
+
+INSTANTIATE_TEST_SUITE_P(Integrators, TimeLoopRestart,
+                         ::testing::Values(IntegratorKind::euler, IntegratorKind::rk4, IntegratorKind::rkc),
+                         [](const auto& test) { return std::string(name_of(test.param)); });
+
+TEST(TimeLoopInterrupt, StopsAfterTheWholeStepAndCheckpointsIt) {
+  const fs::path dir = scratch_dir();
+  ToyModel model;
+  model.interrupt_after = 10;  // the 10th evaluation: inside step 3 of rk4 (4 evaluations a step)
+  const TimeLoopReport r = run(model, toy_params(IntegratorKind::rk4, 100), dir);
+  EXPECT_EQ(r.status, RunStatus::interrupted);
+  EXPECT_EQ(r.signal, SIGTERM);
+  EXPECT_EQ(r.last_step, 3);
+  EXPECT_EQ(r.checkpoint, dir / "checkpoint.bin");
+  EXPECT_EQ(read_checkpoint(r.checkpoint).step, 3);
+  const std::string rows = read_all(dir / "timeseries.csv");
+  EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), 1 + 4) << "header and the rows of steps 0..3";
+}
+
+TEST(TimeLoopTrouble, AFailedCheckKeepsTheLastGoodStateAndSaysWhere) {
+  const fs::path dir = scratch_dir();
+  ToyModel model;
+  model.trouble_below = 0.9;  // y0 = exp(-t) passes 0.9 at t = 0.105: during step 7 (dt = 1/64)
+  const TimeLoopReport r = run(model, toy_params(IntegratorKind::rk4, 100), dir);
+  EXPECT_EQ(r.status, RunStatus::failed);
+  EXPECT_EQ(r.last_step, 6);
+  EXPECT_NE(r.trouble.find("step 7 (t = 0.109375) failed the check: toy trouble"), std::string::npos) << r.trouble;
+  EXPECT_NE(r.trouble.find((dir / "last_good_checkpoint.bin").string()), std::string::npos) << r.trouble;
+  EXPECT_NE(r.trouble.find("likely cure"), std::string::npos) << r.trouble;
+  const RunCheckpoint good = read_checkpoint(dir / "last_good_checkpoint.bin");
+  EXPECT_EQ(good.step, 6);
+  EXPECT_EQ(good.state, r.final_state);
+  EXPECT_GE(good.state(0), 0.9);
+  EXPECT_EQ(std::count(good.timeseries.begin(), good.timeseries.end(), '\n'), 1 + 7) << "rows of steps 0..6";
+  EXPECT_FALSE(fs::is_empty(dir / "last_good"));
+}
+
+TEST(TimeLoopTrouble, VolumeBeyondTheConfiguredLimitFails) {
+  const fs::path dir = scratch_dir();
+  RunParams p = toy_params(IntegratorKind::euler, 10);
+  class Shrinking : public ToyModel {
+   public:
+    ShapeDiagnostics diagnostics(const Eigen::VectorXd& y) const { return {y(0), 2.0, y(0), y(1), y(2)}; }
+  };
+  p.time.volume_change_limit = 0.05;  // V = y0 = exp(-t) loses 5 % at t = 0.051: step 4
+  const TimeLoopReport r = run_time_loop(Shrinking(), p, TimeLoopSetup{dir, true, SolverKind::axisym, to_toml(p)});
+  EXPECT_EQ(r.status, RunStatus::failed);
+  EXPECT_NE(r.trouble.find("step 4 "), std::string::npos) << r.trouble;
+  EXPECT_NE(r.trouble.find("runaway volume change"), std::string::npos) << r.trouble;
+}
+
+TEST(ProgressLine, ShowsTheStepSizeDAndTheTimeLeft) {
+  const std::string line = progress_line(0.5, 1.0, 500, 1000, 1e-3, 7, 0.123456, 3725.0);
+  EXPECT_NE(line.find("step 500 / 1000"), std::string::npos) << line;
+  EXPECT_NE(line.find("dt = 0.001 (7 stages)"), std::string::npos) << line;
+  EXPECT_NE(line.find("D = 0.12346"), std::string::npos) << line;
+  EXPECT_NE(line.find("ETA 1 h 2 min"), std::string::npos) << line;
+}
+
+}  // namespace
+}  // namespace bendcap

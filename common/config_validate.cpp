@@ -1,0 +1,130 @@
+// Range and combination checks of a resolved configuration: config.hpp's validate(), and the
+// checks parse_config applies before it locates the first problem in its sources.
+
+#include "common/config.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/config_problem.hpp"
+
+namespace bendcap {
+namespace config_detail {
+namespace {
+
+/// Collects the first failed requirement.
+class Checker {
+ public:
+  /// Records Problem{key, what, got, expected} unless `ok`, if nothing failed before.
+  /// Callers write `ok` so that NaN fails it.
+  void require(bool ok, std::string_view key, const std::string& got, std::string_view what,
+               std::string_view expected) {
+    if (ok || first_) return;
+    first_ = Problem{.key = std::string(key), .what = std::string(what), .got = got,
+                     .expected = std::string(expected)};
+  }
+  /// The common case: a value out of its range.
+  template <class T>
+  void in_range(bool ok, std::string_view key, const T& value, std::string_view expected) {
+    require(ok, key, toml_text(value), "out of range", expected);
+  }
+  const std::optional<Problem>& first() const { return first_; }
+
+ private:
+  std::optional<Problem> first_;
+};
+
+}  // namespace
+
+std::optional<Problem> first_problem(const RunParams& p, SolverKind solver) {
+  const auto positive = [](double v) { return std::isfinite(v) && v > 0; };
+  const auto non_negative = [](double v) { return std::isfinite(v) && v >= 0; };
+  const auto finite = [](double v) { return std::isfinite(v); };
+  const auto all = [](std::span<const double> v, auto pred) { return std::all_of(v.begin(), v.end(), pred); };
+  const bool axisym = solver == SolverKind::axisym;
+  Checker c;
+
+  c.in_range(positive(p.fluid.viscosity), "fluid.viscosity", p.fluid.viscosity, "a number > 0");
+  c.in_range(positive(p.fluid.viscosity_ratio), "fluid.viscosity_ratio", p.fluid.viscosity_ratio,
+             "a number > 0");
+
+  c.in_range(all(p.shape.axes, positive), "shape.axes", p.shape.axes, "3 numbers > 0");
+  c.in_range(positive(p.shape.equivalent_radius), "shape.equivalent_radius",
+             p.shape.equivalent_radius, "a number > 0");
+  c.in_range(all(p.shape.rotation, finite), "shape.rotation", p.shape.rotation, "3 finite angles");
+
+  c.in_range(non_negative(p.membrane.elastic_modulus), "membrane.elastic_modulus",
+             p.membrane.elastic_modulus, "a number >= 0");
+  c.in_range(finite(p.membrane.skalak_c) && p.membrane.skalak_c > -0.5, "membrane.skalak_c",
+             p.membrane.skalak_c, "a number > -0.5");
+  c.in_range(non_negative(p.membrane.surface_tension), "membrane.surface_tension",
+             p.membrane.surface_tension, "a number >= 0");
+
+  c.in_range(non_negative(p.bending.modulus), "bending.modulus", p.bending.modulus, "a number >= 0");
+  c.in_range(p.bending.poisson_ratio > -1 && p.bending.poisson_ratio <= 0.5, "bending.poisson_ratio",
+             p.bending.poisson_ratio, "a number in (-1, 0.5]");
+
+  c.in_range(non_negative(p.flow.rate), "flow.rate", p.flow.rate, "a number >= 0");
+
+  const DiscretizationParams& d = p.discretization;
+  c.in_range(d.level >= 0 && d.level <= 5, "discretization.level", d.level, "an integer in 0..5");
+  c.in_range(d.elements >= 8 && d.elements <= 4096, "discretization.elements", d.elements,
+             "an integer in 8..4096");
+  const int max_points = axisym ? 20 : 8;
+  c.in_range(d.quadrature_points >= 1 && d.quadrature_points <= max_points,
+             "discretization.quadrature_points", d.quadrature_points,
+             "an integer in 1.." + std::to_string(max_points) + " for " +
+                 std::string(name_of(solver)));
+  c.in_range(non_negative(d.filter), "discretization.filter", d.filter, "a number >= 0");
+
+  c.in_range(positive(p.time.dt), "time.dt", p.time.dt, "a number > 0");
+  c.in_range(non_negative(p.time.t_end), "time.t_end", p.time.t_end, "a number >= 0");
+  c.in_range(positive(p.time.volume_change_limit), "time.volume_change_limit", p.time.volume_change_limit,
+             "a number > 0");
+
+  c.in_range(positive(p.output.every), "output.every", p.output.every, "a number > 0");
+  c.in_range(all(p.output.snapshots, non_negative), "output.snapshots", p.output.snapshots,
+             "times >= 0");
+  c.in_range(non_negative(p.output.checkpoint_every), "output.checkpoint_every", p.output.checkpoint_every,
+             "a number >= 0 (0: checkpoint only at the end and on an interruption)");
+
+  // Combinations.
+  const FlowKind flow = p.flow.kind;
+  if (axisym) {
+    c.require(flow != FlowKind::simple_shear && flow != FlowKind::planar_extension, "flow.kind",
+              toml_text(flow), std::string(name_of(flow)) + " needs the 3D solver",
+              "quiescent or uniaxial_extension with axisym");
+    c.require(p.shape.kind != ShapeKind::spheroid || p.shape.axes[1] == p.shape.axes[2], "shape.axes",
+              toml_text(p.shape.axes), "axisym needs axes[1] == axes[2] (symmetry about x)", "");
+    c.require(all(p.shape.rotation, [](double a) { return a == 0; }), "shape.rotation",
+              toml_text(p.shape.rotation), "axisym takes no rotation",
+              "[0.0, 0.0, 0.0]: the axis of symmetry is x");
+    c.require(p.discretization.symmetry == SymmetryKind::none, "discretization.symmetry",
+              toml_text(p.discretization.symmetry), "symmetry is a 3D option", "none with axisym");
+  } else {
+    // Every shape and flow here is symmetric about z = 0 unless the shape is turned about x or y.
+    c.require(p.discretization.symmetry == SymmetryKind::none ||
+                  (p.shape.rotation[0] == 0 && p.shape.rotation[1] == 0),
+              "shape.rotation", toml_text(p.shape.rotation),
+              "symmetry z0 needs a shape symmetric about z = 0", "rotation about z only: [0.0, 0.0, angle]");
+    c.require(p.bending.law == BendingLawKind::cartesian, "bending.law", toml_text(p.bending.law),
+              std::string(name_of(p.bending.law)) + " is an axisym law", "cartesian with threed");
+    c.require(p.bending.reference != BendingReference::initial, "bending.reference",
+              toml_text(p.bending.reference), "initial is axisym only", "flat or sphere with threed");
+  }
+  const bool driven = flow != FlowKind::quiescent && p.flow.rate > 0;
+  const bool restored = (p.membrane.law != MembraneLawKind::none && p.membrane.elastic_modulus > 0) ||
+                        p.bending.modulus > 0 || p.membrane.surface_tension > 0;
+  c.require(driven || restored, "flow.kind", toml_text(flow), "nothing drives or restores the capsule",
+            "a flow with rate > 0, or a restoring force: membrane.elastic_modulus > 0 (with a "
+            "membrane.law), bending.modulus > 0 or membrane.surface_tension > 0");
+  return c.first();
+}
+
+}  // namespace config_detail
+
+void validate(const RunParams& p, SolverKind solver) {
+  if (const auto problem = config_detail::first_problem(p, solver)) throw ConfigError(problem->message());
+}
+
+}  // namespace bendcap

@@ -71,5 +71,18 @@ expect 2 "time.dt (checkpoint 0.0009765625, now 5e-04)" --restart "${cp[0]}" --s
 expect 2 "would make the step" --restart "${cp[0]}" --set time.t_end=0.003 --out "$work/r9"
 expect 2 "beyond time.t_end" --restart "${cp[0]}" --set time.t_end=0.0009765625 --out "$work/r10"
 expect 2 "is not empty (use --overwrite)" --restart "${cp[0]}" --out "$work/full"
+
+# --overwrite removes the outputs of the earlier run that this one would not replace.
+touch "$work/good/snapshots/meridian_t9.0000.csv" "$work/good/snapshots/trace_z0_t9.0000.csv" "$work/good/notes.txt"
+mkdir -p "$work/good/last_good" && touch "$work/good/last_good_checkpoint.bin"
+if "$bin" "$case_file" "${tiny[@]}" --set time.dt=0.0009765625 --set time.t_end=0.0009765625 --out "$work/good" \
+     --overwrite --quiet && [ ! -e "$work/good/snapshots/meridian_t9.0000.csv" ] && [ ! -e "$work/good/snapshots/trace_z0_t9.0000.csv" ] &&
+   [ ! -e "$work/good/last_good" ] && [ ! -e "$work/good/last_good_checkpoint.bin" ] && [ -e "$work/good/notes.txt" ] &&
+   grep -q '"status": "complete"' "$work/good/summary.json"; then
+  passed=$((passed + 1))
+else
+  failed=$((failed + 1))
+  echo "FAIL: --overwrite left stale outputs or removed a file of the user's: $(ls -R "$work/good")"
+fi
 echo "$(basename "$bin") bad invocations: $passed passed, $failed failed"
 [ $failed -eq 0 ]

@@ -87,9 +87,28 @@ TEST(CommandLine, HelpListsEveryOptionAndPointsToTheReadme) {
   EXPECT_FALSE(p.line.has_value());
   EXPECT_EQ(p.exit_code, 0);
   for (const char* word : {"bendcap-axisym", "Axisymmetric capsule solver", "CONFIG", "--set", "--out",
-                           "--overwrite", "--quiet", "--dry-run", "--version", "--help", "README.md"}) {
+                           "--overwrite", "--quiet", "--dry-run", "--version", "--help", "--restart", "README.md"}) {
     EXPECT_NE(p.out.find(word), std::string::npos) << word << " missing from\n" << p.out;
   }
+}
+
+TEST(CommandLine, RestartNeedsNoConfigButTakesOne) {
+  const Parsed p = parse({"--restart", "runs/a/checkpoint.bin", "--set", "time.t_end=2", "--out", "runs/a"});
+  ASSERT_TRUE(p.line.has_value()) << p.err;
+  EXPECT_EQ(p.line->restart, "runs/a/checkpoint.bin");
+  EXPECT_TRUE(p.line->config.empty());
+  EXPECT_EQ(p.line->overrides, (std::vector<std::string>{"time.t_end=2"}));
+  const Parsed q = parse({"case.toml", "--restart", "c.bin", "--out", "o"});
+  ASSERT_TRUE(q.line.has_value()) << q.err;
+  EXPECT_EQ(q.line->config, "case.toml");
+  EXPECT_EQ(q.line->restart, "c.bin");
+}
+
+TEST(CommandLine, NeitherConfigNorRestartIsAUsageError) {
+  const Parsed p = parse({"--out", "o"});
+  EXPECT_FALSE(p.line.has_value());
+  EXPECT_EQ(p.exit_code, 2);
+  EXPECT_NE(p.err.find("CONFIG is required (unless --restart)"), std::string::npos) << p.err;
 }
 
 TEST(Version, IsBendcapAndADottedVersion) {

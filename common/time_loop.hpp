@@ -133,8 +133,10 @@ TimeLoopReport run_time_loop(const Model& model, const RunParams& params, const 
   // A checkpoint of the state after `step` steps.
   auto checkpoint = [&](long step, const Eigen::VectorXd& s, TimeStepper::State st, ModelHistory history,
                         std::string rows, double max_change) {
-    return RunCheckpoint{setup.solver, setup.config_toml, step, report.dt, s, std::move(st), std::move(history),
-                         report.initial, max_change, std::move(rows), wall()};
+    return RunCheckpoint{.solver = setup.solver, .config_toml = setup.config_toml, .step = step, .dt = report.dt,
+                         .state = s, .stepper = std::move(st), .history = std::move(history),
+                         .initial = report.initial, .max_volume_change = max_change, .timeseries = std::move(rows),
+                         .wall_seconds = wall()};
   };
   auto write_final_checkpoint = [&](long step) {
     report.checkpoint = out_dir / "checkpoint.bin";

@@ -45,9 +45,12 @@ class ToyModel {
   ModelHistory save_history() const { return {{"memory", {memory_}}}; }
   void restore_history(const ModelHistory& h) { memory_ = h.at("memory").at(0); }
   std::string state_trouble(const Eigen::VectorXd& y) const { return y(0) < trouble_below ? "toy trouble" : ""; }
-  std::string solver_trouble() const { return ""; }
+  std::string solver_trouble() const {
+    return fail_solve_at >= 0 && evaluations_ == fail_solve_at ? "linear solve failed: toy" : "";
+  }
 
   long interrupt_after = -1;
+  long fail_solve_at = -1;  ///< the evaluation whose solve fails
   double trouble_below = -1.0;
 
  private:
@@ -128,6 +131,18 @@ TEST(TimeLoopTrouble, AFailedCheckKeepsTheLastGoodStateAndSaysWhere) {
   EXPECT_GE(good.state(0), 0.9);
   EXPECT_EQ(std::count(good.timeseries.begin(), good.timeseries.end(), '\n'), 1 + 7) << "rows of steps 0..6";
   EXPECT_FALSE(fs::is_empty(dir / "last_good"));
+}
+
+TEST(TimeLoopTrouble, AFailedSolveInAnyStageFailsTheStep) {
+  const fs::path dir = scratch_dir();
+  ToyModel model;
+  model.fail_solve_at = 6;  // the second stage of step 2 of rk4: the step's last stage solves fine
+  const TimeLoopReport r = run(model, toy_params(IntegratorKind::rk4, 100), dir);
+  EXPECT_EQ(r.status, RunStatus::failed);
+  EXPECT_EQ(r.last_step, 1);
+  EXPECT_NE(r.trouble.find("step 2 (t = 0.03125) failed the check: linear solve failed: toy"), std::string::npos)
+      << r.trouble;
+  EXPECT_EQ(read_checkpoint(dir / "last_good_checkpoint.bin").step, 1);
 }
 
 TEST(TimeLoopTrouble, VolumeBeyondTheConfiguredLimitFails) {

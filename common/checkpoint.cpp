@@ -52,7 +52,7 @@ class PayloadWriter {
     out_.append(name);
     raw(kind);
     raw(count);
-    out_.append(static_cast<const char*>(data), size);
+    if (size > 0) out_.append(static_cast<const char*>(data), size);  // data may be null when empty
   }
   std::string out_;
 };
@@ -84,7 +84,10 @@ struct PayloadReader {
       } else if (kind == 1 && count <= bytes.size() / sizeof(double)) {
         std::vector<double>& v = arrays[name];
         v.resize(count);
-        std::memcpy(v.data(), take(count * sizeof(double)).data(), count * sizeof(double));
+        const std::string_view data = take(count * sizeof(double));
+        // An empty vector's data() may be null, and memcpy from or to null is undefined even
+        // for 0 bytes (found by UBSan).
+        if (count > 0) std::memcpy(v.data(), data.data(), data.size());
       } else {
         throw CheckpointError(file + ": damaged checkpoint (entry '" + name + "' is malformed)");
       }

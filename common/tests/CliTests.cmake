@@ -29,9 +29,10 @@ bendcap_cli_test(AxisymCli.BadInvocations bad_invocations_test.sh bendcap-axisym
                  -- --set discretization.elements=16)
 
 if(TARGET bendcap-3d)
-  # 3D: level 1 (32 elements); lambda = 5 so that the GMRES warm start carries over the restart.
+  # 3D: level 0 or 1 (8 or 32 elements); lambda = 5 so that the GMRES warm start carries over the
+  # restart (rkc at level 0: its power iterations make it the costliest, above all under --sanitize).
   bendcap_cli_test(ThreedCli.RestartIsBitForBitRkc restart_test.sh bendcap-3d ${_threed_case} 3
-                   -- --set discretization.level=1 --set time.integrator=rkc --set fluid.viscosity_ratio=5)
+                   -- --set discretization.level=0 --set time.integrator=rkc --set fluid.viscosity_ratio=5)
   bendcap_cli_test(ThreedCli.RestartIsBitForBitEuler restart_test.sh bendcap-3d ${_threed_case} 3
                    -- --set discretization.level=1 --set time.integrator=euler --set fluid.viscosity_ratio=5)
   bendcap_cli_test(ThreedCli.SigintWritesACheckpointAndExits130 interrupt_test.sh bendcap-3d ${_threed_case} INT

@@ -2,6 +2,7 @@
 
 #include <bit>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -33,11 +34,14 @@ std::string hex(std::uint64_t v) {
   return buf;
 }
 
+/// The kind byte of a payload entry.
+enum EntryKind : std::uint8_t { kTextEntry = 0, kDoublesEntry = 1 };
+
 /// The payload: named text and double-array entries, in a fixed order.
 class PayloadWriter {
  public:
-  void text(std::string_view name, std::string_view value) { entry(name, 0, value.size(), value.data(), value.size()); }
-  void numbers(std::string_view name, const double* v, std::size_t n) { entry(name, 1, n, v, n * sizeof(double)); }
+  void text(std::string_view name, std::string_view value) { entry(name, kTextEntry, value.size(), value.data(), value.size()); }
+  void numbers(std::string_view name, const double* v, std::size_t n) { entry(name, kDoublesEntry, n, v, n * sizeof(double)); }
   void numbers(std::string_view name, const std::vector<double>& v) { numbers(name, v.data(), v.size()); }
   void number(std::string_view name, double v) { numbers(name, &v, 1); }
   const std::string& bytes() const { return out_; }
@@ -57,7 +61,7 @@ class PayloadWriter {
   std::string out_;
 };
 
-/// Reads the entries of a payload into maps by name; a malformed payload throws `fail`.
+/// Reads the entries of a payload into maps by name; a malformed payload is a CheckpointError.
 struct PayloadReader {
   std::map<std::string, std::string> texts;
   std::map<std::string, std::vector<double>> arrays;
@@ -79,9 +83,9 @@ struct PayloadReader {
       const std::string name(take(scalar(std::uint32_t{})));
       const auto kind = scalar(std::uint8_t{});
       const auto count = scalar(std::uint64_t{});
-      if (kind == 0) {
+      if (kind == kTextEntry) {
         texts[name] = std::string(take(count));
-      } else if (kind == 1 && count <= bytes.size() / sizeof(double)) {
+      } else if (kind == kDoublesEntry && count <= bytes.size() / sizeof(double)) {
         std::vector<double>& v = arrays[name];
         v.resize(count);
         const std::string_view data = take(count * sizeof(double));

@@ -13,6 +13,7 @@ option(BENDCAP_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(BENDCAP_BUILD_BENCHMARKS "Build the benchmark binaries" ON)
 
 include(cmake/Warnings.cmake)
+include(cmake/Sanitizers.cmake)
 include(cmake/Dependencies.cmake)
 
 if(BENDCAP_BUILD_TESTS)
@@ -24,3 +25,7 @@ add_subdirectory(common)
 add_subdirectory(axisym)
 add_subdirectory(threed)
 add_subdirectory(validation)
+
+if(BENDCAP_BUILD_TESTS)
+  include(common/tests/CliTests.cmake)
+endif()

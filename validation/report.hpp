@@ -1,0 +1,47 @@
+#pragma once
+// The harness's outputs in OUT/: results.json (every metric with value, tolerance and verdict,
+// runs with commands and wall times, versions), figures/figures.json (the figure data, drawn by
+// validation/scripts/plot_figures.py into figures/*.png), report.md and report.html (the PNGs
+// embedded as base64, so the file is self-contained).
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "validation/check_result.hpp"
+
+namespace bendcap::validation {
+
+/// The harness run as a whole.
+struct ReportInfo {
+  std::string version;                  ///< bendcap version
+  std::string command;                  ///< the bendcap-validate command line
+  std::vector<std::string> selectors;   ///< the --suite arguments
+  std::string started_utc;
+  double wall_seconds = 0;
+  int jobs = 1;
+  std::string host;
+};
+
+/// results.json.
+void write_results_json(const std::filesystem::path& file, const ReportInfo& info, const std::vector<CheckResult>& results);
+
+/// figures/figures.json: [{file, caption, panels: [{title, xlabel, ylabel, log_y, equal_aspect,
+/// series: [{label, x, y, style, color}]}]}].
+void write_figure_data(const std::filesystem::path& file, const std::vector<CheckResult>& results);
+
+/// Runs `python script figures.json` to draw the PNGs next to it. Returns "" on success, else the
+/// reason (the report is then written without figures and says so).
+std::string render_figures(const std::string& python, const std::filesystem::path& script,
+                           const std::filesystem::path& figure_data);
+
+/// report.md (figures linked as files) and report.html (figures embedded).
+void write_markdown(const std::filesystem::path& file, const ReportInfo& info, const std::vector<CheckResult>& results,
+                    const std::string& figure_problem);
+void write_html(const std::filesystem::path& file, const ReportInfo& info, const std::vector<CheckResult>& results,
+                const std::filesystem::path& figure_dir, const std::string& figure_problem);
+
+/// Base64 of a file's bytes ("" if it cannot be read).
+std::string base64_file(const std::filesystem::path& file);
+
+}  // namespace bendcap::validation

@@ -1,0 +1,63 @@
+#pragma once
+// What a finished solver run left in its output directory, read back for the checks:
+// timeseries.csv (columns by name), the shape snapshots (axisym: snapshots/meridian_tT.csv with
+// columns x, sigma; 3D: snapshots/trace_z0_tT.csv with columns x, y), the resolved config.toml
+// and a few fields of summary.json.
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <toml++/toml.h>
+
+namespace bendcap::validation {
+
+/// A CSV table: columns by header name. Lines starting with '#' are comments.
+struct Table {
+  std::vector<std::string> header;
+  std::map<std::string, std::vector<double>> columns;
+  std::vector<std::string> comments;    ///< the '#' lines, without the '#'
+  const std::vector<double>& column(const std::string& name) const;   ///< throws naming the column
+  bool has(const std::string& name) const { return columns.count(name) > 0; }
+  size_t rows() const { return columns.empty() ? 0 : columns.begin()->second.size(); }
+};
+
+/// Reads a CSV file with a header line (numbers only below it). Throws std::runtime_error.
+Table read_csv(const std::filesystem::path& file);
+
+/// A closed outline in the (x, y)-plane: the 3D z = 0 trace, or the axisym meridian mirrored
+/// about the x-axis (sigma, then -sigma back), so that both draw the same curve.
+struct Outline {
+  double t = 0;
+  std::vector<double> x, y;
+};
+
+/// One run's results.
+struct RunData {
+  std::filesystem::path dir;
+  std::string solver;                   ///< "axisym" or "3d"
+  Table series;                         ///< timeseries.csv
+  toml::table config;                   ///< config.toml, the resolved configuration
+  std::string version;                  ///< from summary.json
+  double solver_wall_seconds = 0;       ///< from summary.json
+  double max_volume_change = 0;         ///< from summary.json
+
+  /// The snapshot written nearest to time t (within 0.006), if any.
+  std::optional<Outline> outline_at(double t) const;
+  /// config value section.key as a number, else fallback.
+  double param(const std::string& section, const std::string& key, double fallback) const;
+  std::string param_text(const std::string& section, const std::string& key) const;
+  /// "axisym, 48 elements" or "3D, level 2": for legends.
+  std::string resolution() const;
+  double t_end() const;                 ///< the last time in timeseries.csv
+};
+
+/// Loads a run directory. Throws std::runtime_error naming the missing or malformed file.
+RunData load_run(const std::filesystem::path& dir, const std::string& solver);
+
+/// Linear interpolation of column y against column x at xq (clamped to the ends).
+double interpolate(const std::vector<double>& x, const std::vector<double>& y, double xq);
+
+}  // namespace bendcap::validation

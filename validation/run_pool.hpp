@@ -1,0 +1,45 @@
+#pragma once
+// Runs the solver binaries as subprocesses through their documented command line
+//   bendcap-axisym|bendcap-3d CASE [--set k=v]... --out DIR --quiet --overwrite
+// with at most `jobs` at a time. Identical runs (same solver, case and overrides) requested by
+// several checks are run once. stdout and stderr of each run go to DIR/solver.log.
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "validation/suite.hpp"
+
+namespace bendcap::validation {
+
+/// A finished (or failed) solver run.
+struct RunOutcome {
+  std::filesystem::path dir;          ///< its output directory
+  std::string command;                ///< the command line, shell-quoted
+  int exit_code = -1;                 ///< the solver's exit status (-1: could not start, killed)
+  double wall_seconds = 0;            ///< measured by the harness
+  std::string log_tail;               ///< the last lines of solver.log (for failures)
+};
+
+/// Where the binaries are and how they run.
+struct RunnerOptions {
+  std::filesystem::path bin_dir;      ///< holds bendcap-axisym and bendcap-3d
+  std::filesystem::path runs_dir;     ///< OUT/runs: one subdirectory per run
+  int jobs = 1;                       ///< concurrent solver processes
+  bool verbose = true;                ///< print one line per run started and finished
+};
+
+/// The distinct runs of the checks, each with the directory name it will get
+/// ("CHECK-LABEL" of the first check that needs it).
+std::vector<std::pair<RunSpec, std::string>> distinct_runs(const std::vector<Check>& checks);
+
+/// Runs them all; the map is keyed by RunSpec::key(). Sets OMP_NUM_THREADS=1 for the children
+/// unless it is set already.
+std::map<std::string, RunOutcome> run_all(const std::vector<std::pair<RunSpec, std::string>>& runs,
+                                          const RunnerOptions& opt);
+
+/// The command line of one run (for the report and golden headers).
+std::string command_line(const RunSpec& run, const std::filesystem::path& bin_dir, const std::filesystem::path& out);
+
+}  // namespace bendcap::validation

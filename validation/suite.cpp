@@ -1,0 +1,188 @@
+#include "validation/suite.hpp"
+
+#include <algorithm>
+#include <set>
+#include <sstream>
+
+namespace bendcap::validation {
+namespace fs = std::filesystem;
+
+std::string RunSpec::key() const {
+  std::string k = solver + "|" + case_file.string();
+  for (const std::string& s : sets) k += "|" + s;
+  return k;
+}
+
+double Check::number(const std::string& key, double fallback) const {
+  if (const auto v = options[key].value<double>()) return *v;
+  return fallback;
+}
+
+std::vector<double> Check::numbers(const std::string& key) const {
+  std::vector<double> out;
+  if (const toml::array* a = options[key].as_array())
+    for (const toml::node& n : *a)
+      if (const auto v = n.value<double>()) out.push_back(*v);
+  return out;
+}
+
+std::string Check::text(const std::string& key, const std::string& fallback) const {
+  return options[key].value_or(fallback);
+}
+
+namespace {
+
+[[noreturn]] void fail(const fs::path& file, const std::string& what) {
+  throw UsageError(file.string() + ": " + what);
+}
+
+// Replaces ${name} by vars[name]; an unknown name is an error.
+std::string substitute(const std::string& s, const std::map<std::string, std::string>& vars, const fs::path& file) {
+  std::string out;
+  for (size_t i = 0; i < s.size();) {
+    if (s.compare(i, 2, "${") == 0) {
+      const size_t end = s.find('}', i);
+      if (end == std::string::npos) fail(file, "unterminated ${ in \"" + s + "\"");
+      const std::string name = s.substr(i + 2, end - i - 2);
+      const auto it = vars.find(name);
+      if (it == vars.end()) fail(file, "unknown variable ${" + name + "} in \"" + s + "\" (define it under [vars])");
+      out += it->second;
+      i = end + 1;
+    } else {
+      out += s[i++];
+    }
+  }
+  return out;
+}
+
+std::string node_text(const toml::node& n) {
+  if (const auto s = n.value_exact<std::string>()) return *s;
+  std::ostringstream os;
+  os << toml::toml_formatter(n);  // integers and floats as TOML writes them
+  return os.str();
+}
+
+RunSpec read_run(const toml::table& t, const SuiteContext& ctx, const std::map<std::string, std::string>& vars,
+                 const fs::path& file, const std::string& check) {
+  RunSpec r;
+  r.label = t["label"].value_or(std::string());
+  r.solver = t["solver"].value_or(std::string());
+  const std::string case_name = t["case"].value_or(std::string());
+  if (r.label.empty() || case_name.empty()) fail(file, "check " + check + ": every run needs label and case");
+  if (r.solver != "axisym" && r.solver != "3d")
+    fail(file, "check " + check + ", run " + r.label + ": solver must be \"axisym\" or \"3d\" (got \"" + r.solver + "\")");
+  r.case_file = ctx.data_dir / "cases" / case_name;
+  if (!fs::is_regular_file(r.case_file))
+    fail(file, "check " + check + ", run " + r.label + ": case file " + r.case_file.string() + " does not exist");
+  if (const toml::array* sets = t["set"].as_array())
+    for (const toml::node& s : *sets) r.sets.push_back(substitute(s.value_or(std::string()), vars, file));
+  return r;
+}
+
+const std::set<std::string> kKinds = {"pair", "rate", "reference", "steady", "golden", "identity"};
+
+}  // namespace
+
+std::vector<std::string> list_suites(const SuiteContext& ctx) {
+  std::vector<std::string> names;
+  const fs::path dir = ctx.data_dir / "suites";
+  if (fs::is_directory(dir))
+    for (const auto& e : fs::directory_iterator(dir))
+      if (e.path().extension() == ".toml") names.push_back(e.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::vector<Check> load_suite(const SuiteContext& ctx, const std::string& name_or_path) {
+  const bool is_path = name_or_path.ends_with(".toml");
+  const fs::path file = is_path ? fs::path(name_or_path) : ctx.data_dir / "suites" / (name_or_path + ".toml");
+  if (!fs::is_regular_file(file)) throw UsageError("no suite file " + file.string());
+  toml::table doc;
+  try {
+    doc = toml::parse_file(file.string());
+  } catch (const toml::parse_error& e) {
+    std::ostringstream os;
+    os << file.string() << ":" << e.source().begin.line << ": " << e.description();
+    throw UsageError(os.str());
+  }
+  std::map<std::string, std::string> vars;
+  if (const toml::table* v = doc["vars"].as_table())
+    for (const auto& [k, n] : *v) vars[std::string(k.str())] = node_text(n);
+  for (const auto& [k, v] : ctx.var_overrides)
+    if (vars.count(k)) vars[k] = v;
+
+  std::vector<Check> checks;
+  const toml::array* list = doc["check"].as_array();
+  if (!list || list->empty()) fail(file, "no [[check]] tables");
+  for (const toml::node& node : *list) {
+    const toml::table* t = node.as_table();
+    if (!t) fail(file, "[[check]] must be a table");
+    Check c;
+    c.suite = file.stem().string();
+    c.options = *t;
+    c.data_dir = ctx.data_dir;
+    c.name = (*t)["name"].value_or(std::string());
+    c.kind = (*t)["kind"].value_or(std::string());
+    c.title = substitute((*t)["title"].value_or(c.name), vars, file);
+    c.description = substitute((*t)["description"].value_or(std::string()), vars, file);
+    if (c.name.empty()) fail(file, "a [[check]] has no name");
+    if (!kKinds.count(c.kind)) fail(file, "check " + c.name + ": unknown kind \"" + c.kind + "\"");
+    if (const toml::array* runs = (*t)["runs"].as_array())
+      for (const toml::node& r : *runs)
+        if (const toml::table* rt = r.as_table()) c.runs.push_back(read_run(*rt, ctx, vars, file, c.name));
+    if (c.runs.empty()) fail(file, "check " + c.name + ": no runs");
+    if (const toml::array* metrics = (*t)["metric"].as_array())
+      for (const toml::node& m : *metrics) {
+        const toml::table* mt = m.as_table();
+        if (!mt) continue;
+        MetricSpec s;
+        s.name = (*mt)["name"].value_or(std::string());
+        s.run = (*mt)["run"].value_or(std::string());
+        const auto tol = (*mt)["tolerance"].value<double>();
+        s.reason = (*mt)["reason"].value_or(std::string());
+        if (s.name.empty() || !tol) fail(file, "check " + c.name + ": every metric needs name and tolerance");
+        if (s.reason.empty()) fail(file, "check " + c.name + ", metric " + s.name + ": give the tolerance's reason");
+        s.tolerance = *tol;
+        if (!s.run.empty() && std::none_of(c.runs.begin(), c.runs.end(), [&](const RunSpec& r) { return r.label == s.run; }))
+          fail(file, "check " + c.name + ", metric " + s.name + ": no run labelled " + s.run);
+        c.metrics.push_back(s);
+      }
+    if (c.metrics.empty()) fail(file, "check " + c.name + ": no [[check.metric]]");
+    checks.push_back(std::move(c));
+  }
+  return checks;
+}
+
+std::vector<Check> select_checks(const SuiteContext& ctx, const std::vector<std::string>& selectors) {
+  std::vector<Check> out;
+  std::set<std::string> seen;
+  const auto add = [&](std::vector<Check> checks) {
+    for (Check& c : checks)
+      if (seen.insert(c.name).second) out.push_back(std::move(c));
+  };
+  const std::vector<std::string> suites = list_suites(ctx);
+  for (const std::string& sel : selectors) {
+    if (sel.ends_with(".toml") || std::count(suites.begin(), suites.end(), sel)) {
+      add(load_suite(ctx, sel));
+      continue;
+    }
+    bool found = false;
+    for (const std::string& s : suites) {
+      std::vector<Check> checks = load_suite(ctx, s);
+      checks.erase(std::remove_if(checks.begin(), checks.end(), [&](const Check& c) { return c.name != sel; }), checks.end());
+      if (!checks.empty()) {
+        add(std::move(checks));
+        found = true;
+        break;
+      }
+    }
+    if (!found) {
+      std::string known;
+      for (const std::string& s : suites) known += (known.empty() ? "" : ", ") + s;
+      throw UsageError("unknown suite or check \"" + sel + "\" (suites: " + known + "; --list shows the checks)");
+    }
+  }
+  return out;
+}
+
+}  // namespace bendcap::validation

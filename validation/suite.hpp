@@ -1,0 +1,87 @@
+#pragma once
+// Validation suites as data: a suite file (data/suites/NAME.toml) lists checks; each check names
+// its kind, the solver runs it needs (a case file from data/cases/ with --set overrides) and the
+// metrics it asserts, each with a tolerance and the reason for that tolerance.
+//
+//   [vars]                        # ${name} in any --set string is replaced by the value
+//   level3d = 2
+//   [[check]]
+//   name = "fig2-spheroid"        # unique over all suites; --suite NAME selects it alone
+//   kind = "pair"                 # pair | rate | reference | steady | golden | identity
+//   title = "..."
+//   runs = [ { label = "axisym", solver = "axisym", case = "axisym/fig2_spheroid.toml", set = [...] }, ... ]
+//   [[check.metric]]
+//   name = "max_rel_diff_a"       # what the kind computes (see checks.hpp)
+//   run = "3d-L2"                 # which run it is about (default: the last one)
+//   tolerance = 0.02              # pass when value <= tolerance
+//   reason = "..."                # why this tolerance (shown in the report)
+// Kind-specific keys (times, theory, window, reference, golden, columns) stay in `options`.
+
+#include <filesystem>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <toml++/toml.h>
+
+namespace bendcap::validation {
+
+/// Bad usage: an unknown suite or check, a missing case file, a malformed suite file. Exit 2.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// One solver run: the binary (axisym | 3d), the case file and overrides, as the CLI takes them.
+struct RunSpec {
+  std::string label;                    ///< short name, unique within the check ("axisym", "3d-L2")
+  std::string solver;                   ///< "axisym" or "3d"
+  std::filesystem::path case_file;      ///< absolute path of the TOML case
+  std::vector<std::string> sets;        ///< "section.key=value" overrides, ${vars} substituted
+  std::string key() const;              ///< identity of the run: identical runs are shared between checks
+};
+
+/// One asserted metric.
+struct MetricSpec {
+  std::string name;       ///< metric computed by the check kind
+  std::string run;        ///< label of the run it concerns ("" = the last run of the check)
+  double tolerance = 0;   ///< pass when the value is <= tolerance
+  std::string reason;     ///< why this tolerance
+};
+
+/// One check of a suite.
+struct Check {
+  std::string name;
+  std::string suite;                    ///< the suite file it came from
+  std::string kind;
+  std::string title;
+  std::string description;
+  std::vector<RunSpec> runs;
+  std::vector<MetricSpec> metrics;
+  toml::table options;                  ///< the whole [[check]] table, for kind-specific keys
+  std::filesystem::path data_dir;       ///< data/ (reference and golden files are relative to it)
+
+  double number(const std::string& key, double fallback) const;
+  std::vector<double> numbers(const std::string& key) const;
+  std::string text(const std::string& key, const std::string& fallback = "") const;
+};
+
+/// Where the harness finds its inputs.
+struct SuiteContext {
+  std::filesystem::path data_dir;                   ///< data/ (cases/, suites/, reference/, golden/)
+  std::map<std::string, std::string> var_overrides; ///< --var NAME=VALUE, replacing [vars] values
+};
+
+/// The suite names available in data/suites/ (file stems), sorted.
+std::vector<std::string> list_suites(const SuiteContext& ctx);
+
+/// Loads a suite file (a name in data/suites/ or a path ending in .toml) and returns its checks.
+/// Throws UsageError naming the file and what is wrong (a missing case file included).
+std::vector<Check> load_suite(const SuiteContext& ctx, const std::string& name_or_path);
+
+/// Resolves each selector (a suite name, a suite file path, or the name of one check in any suite)
+/// to checks, in order, without duplicates. Throws UsageError for an unknown selector.
+std::vector<Check> select_checks(const SuiteContext& ctx, const std::vector<std::string>& selectors);
+
+}  // namespace bendcap::validation

@@ -1,0 +1,55 @@
+#pragma once
+// Closed-form results the analytic checks compare against, as functions of a run's resolved
+// configuration (so that no expected number is typed into a suite file).
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "validation/run_data.hpp"
+
+namespace bendcap::validation {
+
+/// Linear decay rate of the l = 2 shape mode of a drop with surface tension gamma:
+/// s = 40 (lambda + 1) / ((2 lambda + 3)(19 lambda + 16)) gamma / (mu a) (Taylor; Rallison 1984).
+inline double drop_l2_rate(double lambda, double gamma, double mu, double a) {
+  return 40.0 * (lambda + 1.0) / ((2.0 * lambda + 3.0) * (19.0 * lambda + 16.0)) * gamma / (mu * a);
+}
+
+/// Linear decay rate of the l = 2 mode of a capsule with bending alone (m = kappa_B B, flat
+/// reference, E_s = 0): s_2 = 24 (7 lambda + 8) / ((2 lambda + 3)(19 lambda + 16)) kappa_B / (mu a^3),
+/// from Lamb's solution (docs/bending_mode_theory.md, section 0).
+inline double bending_l2_rate(double lambda, double kappa_B, double mu, double a) {
+  return 24.0 * (7.0 * lambda + 8.0) / ((2.0 * lambda + 3.0) * (19.0 * lambda + 16.0)) * kappa_B / (mu * a * a * a);
+}
+
+/// Small-deformation Taylor parameter of a spherical capsule in simple shear with the law (4.5):
+/// D = (25/4) G, G = mu k a / E_s, independent of lambda (Barthes-Biesel & Rallison 1981).
+inline double small_deformation_D(double mu, double k, double a, double E_s) { return 6.25 * mu * k * a / E_s; }
+
+/// The theory value named in a suite file ("drop_l2", "bending_l2" — rates; "bending_plus_tension_l2"
+/// — their sum; "small_deformation_shear" — D), evaluated with the run's parameters.
+inline double theory_value(const std::string& name, const RunData& run) {
+  const double mu = run.param("fluid", "viscosity", 1.0);
+  const double lambda = run.param("fluid", "viscosity_ratio", 1.0);
+  const double a = run.param("shape", "equivalent_radius", 1.0);
+  const double gamma = run.param("membrane", "surface_tension", 0.0);
+  const double kappa_B = run.param("bending", "modulus", 0.0);
+  if (name == "drop_l2") return drop_l2_rate(lambda, gamma, mu, a);
+  if (name == "bending_l2") return bending_l2_rate(lambda, kappa_B, mu, a);
+  if (name == "bending_plus_tension_l2") return drop_l2_rate(lambda, gamma, mu, a) + bending_l2_rate(lambda, kappa_B, mu, a);
+  if (name == "small_deformation_shear")
+    return small_deformation_D(mu, run.param("flow", "rate", 1.0), a, run.param("membrane", "elastic_modulus", 0.0));
+  throw std::runtime_error("unknown theory \"" + name + "\"");
+}
+
+/// The formula in words, for the report.
+inline std::string theory_formula(const std::string& name) {
+  if (name == "drop_l2") return "s = 40(λ+1)/((2λ+3)(19λ+16)) γ/(μa)";
+  if (name == "bending_l2") return "s = 24(7λ+8)/((2λ+3)(19λ+16)) κ_B/(μa³)";
+  if (name == "bending_plus_tension_l2") return "s = [24(7λ+8) κ_B/a² + 40(λ+1) γ]/((2λ+3)(19λ+16)μa)";
+  if (name == "small_deformation_shear") return "D = (25/4) G, G = μka/E_s";
+  return name;
+}
+
+}  // namespace bendcap::validation

@@ -1,0 +1,152 @@
+// bendcap-validate: runs validation suites (data/suites/*.toml) through the solver binaries and
+// writes OUT/report.html, OUT/report.md, OUT/results.json, OUT/figures/ and OUT/runs/ (raw outputs).
+// Exit codes: 0 every check passes, 1 a check fails (or a run fails), 2 bad usage.
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "common/cli.hpp"
+#include "validation/checks.hpp"
+#include "validation/report.hpp"
+
+namespace fs = std::filesystem;
+using namespace bendcap::validation;
+
+namespace {
+
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return buf;
+}
+
+void print_list(const SuiteContext& ctx) {
+  for (const std::string& s : list_suites(ctx)) {
+    std::printf("suite %s:\n", s.c_str());
+    for (const Check& c : load_suite(ctx, s)) std::printf("  %-28s %-9s %s\n", c.name.c_str(), c.kind.c_str(), c.title.c_str());
+  }
+}
+
+void print_summary(const std::vector<CheckResult>& results) {
+  std::printf("\n%-28s %-10s %-22s %12s %12s  %s\n", "check", "run", "metric", "value", "tolerance", "verdict");
+  for (const CheckResult& c : results) {
+    for (const MetricResult& m : c.metrics)
+      std::printf("%-28s %-10s %-22s %12s %12s  %s\n", c.name.c_str(), m.run.c_str(), m.name.c_str(), fmt(m.value, 4).c_str(),
+                  fmt(m.tolerance, 3).c_str(), m.verdict.c_str());
+    if (!c.error.empty()) std::printf("  %s: %s\n", c.name.c_str(), c.error.c_str());
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> selectors, vars;
+  fs::path out = "runs/validation";
+  fs::path bin_dir = fs::path(argv[0]).parent_path();
+  fs::path data_dir = fs::path(BENDCAP_SOURCE_DIR) / "data";
+  fs::path script = fs::path(BENDCAP_SOURCE_DIR) / "validation" / "scripts" / "plot_figures.py";
+  std::string python = "/usr/bin/python3";  // Debian's python3 has python3-matplotlib
+  int jobs = 1;
+  bool list = false, regenerate = false, quiet = false;
+
+  CLI::App app{"Runs bendcap validation suites and writes a report (report.html, report.md, results.json)",
+               "bendcap-validate"};
+  app.add_option("--suite", selectors, "Suite name (data/suites/NAME.toml), suite file, or check name; repeatable (default: quick)")
+      ->type_name("NAME")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  app.add_option("--out", out, "Output directory (default runs/validation)")->type_name("DIR");
+  app.add_option("--jobs", jobs, "Solver runs at a time (default 1)")->check(CLI::Range(1, 64));
+  app.add_option("--var", vars, "Override a suite [vars] value, e.g. --var level3d=3 (repeatable)")
+      ->type_name("NAME=VALUE")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  app.add_flag("--list", list, "List the suites and their checks, run nothing");
+  app.add_flag("--regenerate-golden", regenerate, "Rewrite data/golden/ files of the selected golden checks from this run");
+  app.add_flag("--quiet", quiet, "Print only the summary table");
+  app.add_option("--bin-dir", bin_dir, "Where bendcap-axisym and bendcap-3d are (default: beside this program)");
+  app.add_option("--data-dir", data_dir, "The data/ folder (cases/, suites/, reference/, golden/)");
+  app.add_option("--python", python, "python3 with matplotlib for the figures (default /usr/bin/python3)");
+  app.set_version_flag("--version", bendcap::version_string());
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  if (selectors.empty()) selectors = {"quick"};
+
+  SuiteContext ctx;
+  ctx.data_dir = data_dir;
+  for (const std::string& v : vars) {
+    const size_t eq = v.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      std::cerr << "error: --var expects NAME=VALUE (got \"" << v << "\")\n";
+      return 2;
+    }
+    ctx.var_overrides[v.substr(0, eq)] = v.substr(eq + 1);
+  }
+  std::vector<Check> checks;
+  try {
+    if (list) {
+      print_list(ctx);
+      return 0;
+    }
+    checks = select_checks(ctx, selectors);
+    for (const char* bin : {"bendcap-axisym", "bendcap-3d"})
+      if (!fs::exists(bin_dir / bin)) throw UsageError("no solver binary " + (bin_dir / bin).string() + " (use --bin-dir)");
+  } catch (const UsageError& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return 2;
+  }
+
+  ReportInfo info;
+  info.version = bendcap::version_string();
+  for (int i = 0; i < argc; ++i) info.command += (i ? " " : "") + std::string(argv[i]);
+  info.selectors = selectors;
+  info.started_utc = utc_now();
+  info.jobs = jobs;
+  char host[256] = "";
+  gethostname(host, sizeof host - 1);
+  info.host = host;
+  const auto t0 = std::chrono::steady_clock::now();
+
+  try {
+    fs::create_directories(out / "runs");
+    fs::remove_all(out / "figures");
+    fs::create_directories(out / "figures");
+  } catch (const fs::filesystem_error& e) {
+    std::cerr << "error: cannot prepare output directory " << out << ": " << e.what() << '\n';
+    return 2;
+  }
+  const auto runs = distinct_runs(checks);
+  if (!quiet) std::printf("bendcap-validate: %zu checks, %zu solver runs, %d at a time, into %s\n", checks.size(), runs.size(), jobs, out.c_str());
+  const auto outcomes = run_all(runs, {bin_dir, out / "runs", jobs, !quiet});
+
+  EvalContext ectx{&outcomes, regenerate, info.command};
+  std::vector<CheckResult> results;
+  for (const Check& c : checks) results.push_back(evaluate_check(c, ectx));
+  info.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  try {
+    write_results_json(out / "results.json", info, results);
+    write_figure_data(out / "figures" / "figures.json", results);
+    const std::string figure_problem = render_figures(python, script, out / "figures" / "figures.json");
+    if (!figure_problem.empty()) std::fprintf(stderr, "warning: %s\n", figure_problem.c_str());
+    write_markdown(out / "report.md", info, results, figure_problem);
+    write_html(out / "report.html", info, results, out / "figures", figure_problem);
+  } catch (const std::exception& e) {
+    std::cerr << "error: writing the report: " << e.what() << '\n';
+    return 1;
+  }
+  print_summary(results);
+  int failed = 0;
+  for (const CheckResult& c : results) failed += c.failed() ? 1 : 0;
+  std::printf("\n%s: %zu of %zu checks pass (%.1f s). Report: %s\n", failed ? "FAIL" : "PASS", results.size() - failed,
+              results.size(), info.wall_seconds, (out / "report.html").c_str());
+  return failed ? 1 : 0;
+}

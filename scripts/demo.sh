@@ -1,22 +1,22 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds Release, runs the figure-2(a) relaxation of the 1:2:2 oblate
-# spheroid with the axisymmetric solver, and prints a(t), b(t), D(t) at the paper's times.
+# Installs what is missing, builds Release, and runs the paired figure-2(a) relaxation of the
+# 1:2:2 oblate spheroid under bending alone with both solvers (check fig2-spheroid of the quick
+# validation suite): prints a, b, D of axisym and 3D at t = 0.25, 0.5, 0.75 with their
+# discrepancy, and the path of the report (figures: histories and shapes overlaid).
+# The 3D level is the `level3d` setting in data/suites/quick.toml (DEMO_LEVEL=3 overrides it).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/install_deps.sh"
 "$root/scripts/build.sh"
 
 out="${DEMO_OUT:-$root/runs/demo-fig2-spheroid}"
-case_file="$root/data/cases/axisym/fig2_spheroid.toml"
+level_args=()
+if [ -n "${DEMO_LEVEL:-}" ]; then level_args=(--var "level3d=$DEMO_LEVEL"); fi
 echo
-echo "== bendcap demo: figure 2(a), 1:2:2 oblate spheroid relaxing under bending alone (axisym) =="
-"$root/build/bin/bendcap-axisym" "$case_file" --out "$out" --overwrite
+echo "== bendcap demo: figure 2(a), 1:2:2 oblate spheroid relaxing under bending alone, axisym vs 3D =="
+echo "   (time in mu a_eq^3 / kappa_B; 3D at level ${DEMO_LEVEL:-$(sed -n 's/^level3d *= *\([0-9]*\).*/\1/p' "$root/data/suites/quick.toml")}: about 1-2 min on one core)"
+status=0
+OMP_NUM_THREADS="${OMP_NUM_THREADS:-1}" "$root/build/bin/bendcap-validate" --suite fig2-spheroid --out "$out" --tables "${level_args[@]}" || status=$?
 echo
-echo "  t       a          b          D"
-awk -F, 'NR > 1 { for (i = 1; i <= n; ++i) if ($1 > want[i] - 1e-9 && $1 < want[i] + 1e-9) printf "  %-6.2f  %.6f   %.6f   %.6f\n", $1, $4, $5, $6 }
-         BEGIN { n = split("0 0.25 0.5 0.74", want, " ") }' "$out/timeseries.csv"
-echo
-python="$(command -v /usr/bin/python3 || command -v python3)"  # Debian's python3 has python3-matplotlib
-"$python" "$root/validation/scripts/plot_relaxation.py" "$out" --title "Figure 2(a): 1:2:2 spheroid, bending only (bendcap-axisym)" >/dev/null \
-  && echo "plot:    $out/relaxation.png"
-echo "report:  $out/summary.json, $out/timeseries.csv, $out/snapshots/"
+echo "report:  $out/report.html  (also report.md, results.json; raw runs under $out/runs/)"
+exit "$status"

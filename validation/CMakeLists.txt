@@ -9,3 +9,29 @@ if(BENDCAP_BUILD_BENCHMARKS AND TARGET bendcap_threed)
   add_executable(bendcap-bench bench.cpp)
   target_link_libraries(bendcap-bench PRIVATE bendcap::axisym bendcap::threed bendcap::warnings)
 endif()
+
+if(BENDCAP_BUILD_TESTS)
+  # The quick suite (~2-3 min on one thread): label validation, in the default run.
+  add_test(NAME Validation.QuickSuite
+           COMMAND bendcap-validate --suite quick --out ${PROJECT_BINARY_DIR}/validation/quick --quiet)
+  set_tests_properties(Validation.QuickSuite PROPERTIES LABELS validation TIMEOUT 900 ENVIRONMENT OMP_NUM_THREADS=1)
+  # The full suite (hours today): label slow, excluded by scripts/test.sh.
+  add_test(NAME Validation.FullSuite
+           COMMAND bendcap-validate --suite full --jobs 2 --out ${PROJECT_BINARY_DIR}/validation/full --quiet)
+  set_tests_properties(Validation.FullSuite PROPERTIES LABELS slow TIMEOUT 36000 ENVIRONMENT OMP_NUM_THREADS=1)
+
+  # Harness self-tests: a violated tolerance must fail (exit 1); bad usage exits 2 with a message.
+  add_test(NAME Validation.FailingCheckExitsNonZero
+           COMMAND sh -c "\"$0\" --suite \"$1\" --out \"$2\" --quiet; [ $? -eq 1 ] && grep -q '\"verdict\": \"FAIL\"' \"$2/results.json\""
+                   $<TARGET_FILE:bendcap-validate> ${CMAKE_CURRENT_SOURCE_DIR}/tests/tight_tolerance.toml
+                   ${PROJECT_BINARY_DIR}/validation/selftest-tight)
+  add_test(NAME Validation.MissingCaseFileIsBadUsage
+           COMMAND sh -c "\"$0\" --suite \"$1\" --out \"$2\" 2> \"$2.err\"; [ $? -eq 2 ] && grep -q 'no_such_case.toml does not exist' \"$2.err\""
+                   $<TARGET_FILE:bendcap-validate> ${CMAKE_CURRENT_SOURCE_DIR}/tests/missing_case.toml
+                   ${PROJECT_BINARY_DIR}/validation-selftest-missing)
+  add_test(NAME Validation.UnknownSuiteIsBadUsage
+           COMMAND sh -c "\"$0\" --suite no-such-suite --out \"$1\" 2> \"$1.err\"; [ $? -eq 2 ] && grep -q 'unknown suite or check' \"$1.err\""
+                   $<TARGET_FILE:bendcap-validate> ${PROJECT_BINARY_DIR}/validation-selftest-unknown)
+  set_tests_properties(Validation.FailingCheckExitsNonZero Validation.MissingCaseFileIsBadUsage Validation.UnknownSuiteIsBadUsage
+                       PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1)
+endif()

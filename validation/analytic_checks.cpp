@@ -61,8 +61,10 @@ void evaluate_rate(const Check& check, const Loaded& runs, CheckResult& result) 
     table.rows.push_back({check.runs[i].label, r.resolution(), "[" + fmt(t0, 3) + ", " + fmt(t1, 3) + "]",
                           std::to_string(fit.points), fmt(fit.rate, 7), fmt(s_theory, 7), fmt(err, 3)});
     const auto& t = r.series.column("t");
-    p.series.push_back({r.resolution(), t, r.series.column("D"), i == 0 ? "-" : "--", static_cast<int>(i)});
-    Series th{"theory, s = " + fmt(s_theory, 5) + " (" + r.resolution() + " parameters)", {}, {}, ":", static_cast<int>(i)};
+    p.series.push_back({r.resolution() + ", λ = " + fmt(r.param("fluid", "viscosity_ratio", 1.0), 3), t, r.series.column("D"),
+                        i == 0 ? "-" : "--", static_cast<int>(i)});
+    Series th{"theory: s = " + fmt(s_theory, 5) + " (λ = " + fmt(r.param("fluid", "viscosity_ratio", 1.0), 3) + ")", {}, {}, ":",
+              runs.size() == 1 ? 9 : static_cast<int>(i)};
     const double D0 = r.series.column("D").front();
     for (double tt : t) th.x.push_back(tt), th.y.push_back(D0 * std::exp(-s_theory * tt));
     p.series.push_back(th);

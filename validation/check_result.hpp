@@ -55,6 +55,7 @@ struct RunRecord {
   std::string label, resolution, command, dir, version;
   int exit_code = 0;
   double wall_seconds = 0;
+  double cpu_seconds = 0;
 };
 
 struct CheckResult {

@@ -89,7 +89,7 @@ CheckResult evaluate_check(const Check& check, const EvalContext& ctx) {
   Loaded runs;
   for (const RunSpec& spec : check.runs) {
     const RunOutcome& o = ctx.outcomes->at(spec.key());
-    RunRecord rec{spec.label, "", o.command, o.dir.string(), "", o.exit_code, o.wall_seconds};
+    RunRecord rec{spec.label, "", o.command, o.dir.string(), "", o.exit_code, o.wall_seconds, o.cpu_seconds};
     if (o.exit_code != 0) {
       result.error += "run " + spec.label + " failed (exit code " + std::to_string(o.exit_code) + "):\n" + o.log_tail;
     } else {

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <ctime>
 #include <fstream>
 
@@ -31,6 +32,19 @@ std::string utc_now() {
   return buf;
 }
 
+// " (git abc1234)" of the source tree, or "" when git is not available.
+std::string git_commit(const fs::path& root) {
+  const std::string cmd = "git -C '" + root.string() + "' rev-parse --short HEAD 2>/dev/null";
+  std::string out;
+  if (FILE* p = popen(cmd.c_str(), "r")) {
+    char buf[64];
+    while (std::fgets(buf, sizeof buf, p)) out += buf;
+    pclose(p);
+  }
+  while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
+  return out.empty() ? "" : " (git " + out + ")";
+}
+
 // The solver command with paths relative to the repository (data/..).
 std::string portable_command(const Check& check, const RunSpec& spec) {
   const fs::path root = check.data_dir.parent_path();
@@ -44,7 +58,7 @@ void write_golden(const fs::path& file, const Check& check, const RunData& run, 
                   double every, const EvalContext& ctx) {
   std::string text = "# golden result of check " + check.name + " (suite " + check.suite + ")\n";
   text += "# command: " + portable_command(check, check.runs.front()) + "\n";
-  text += "# version: " + run.version + "\n";
+  text += "# version: " + run.version + git_commit(check.data_dir.parent_path()) + "\n";
   text += "# date: " + utc_now() + "\n";
   text += "# made by: " + ctx.harness_command + "\n";
   text += "# regenerate: build/bin/bendcap-validate --suite " + check.suite + " --regenerate-golden\n";
@@ -78,7 +92,7 @@ void evaluate_golden(const Check& check, const Loaded& runs, const EvalContext& 
   if (!fs::is_regular_file(file))
     throw std::runtime_error("no golden file " + file.string() + " (make it with --regenerate-golden)");
   const Table golden = read_csv(file);
-  for (const std::string& line : golden.comments) result.notes.push_back("golden file:" + line);
+  for (const std::string& line : golden.comments) result.notes.push_back("golden file header:" + line);
   const auto& tg = golden.column("t");
   TextTable table;
   table.caption = "Largest drift from " + fs::relative(file, check.data_dir.parent_path()).string() + " over its " +
@@ -87,10 +101,10 @@ void evaluate_golden(const Check& check, const Loaded& runs, const EvalContext& 
   double worst_all = 0;
   for (const std::string& c : cols) {
     const auto& yg = golden.column(c);
-    double worst = 0, worst_t = tg.front(), g = yg.front(), now = g;
+    double worst = -1, worst_t = 0, g = 0, now = 0;
     for (size_t i = 0; i < tg.size(); ++i) {
       const double v = interpolate(run.series.column("t"), run.series.column(c), tg[i]);
-      if (std::abs(v - yg[i]) >= worst) worst = std::abs(v - yg[i]), worst_t = tg[i], g = yg[i], now = v;
+      if (std::abs(v - yg[i]) > worst) worst = std::abs(v - yg[i]), worst_t = tg[i], g = yg[i], now = v;
     }
     if (tg.back() > run.t_end() + 1e-9) throw std::runtime_error("the run ends before the golden file does");
     worst_all = std::max(worst_all, worst);

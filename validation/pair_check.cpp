@@ -72,10 +72,10 @@ void evaluate_pair(const Check& check, const Loaded& runs, CheckResult& result) 
   if (runs.size() > 2) {
     TextTable study;
     study.caption = "Discrepancy from " + ref.resolution() + " (max over t = comparison times) against resolution";
-    study.header = {"run", "resolution", "max rel. diff a", "max rel. diff b", "max abs. diff D", "wall time [s]"};
+    study.header = {"run", "resolution", "max rel. diff a", "max rel. diff b", "max abs. diff D", "CPU time [s]"};
     for (size_t i = 1; i < runs.size(); ++i)
       study.rows.push_back({check.runs[i].label, legends[i], fmt(disc[i].rel_a, 3), fmt(disc[i].rel_b, 3),
-                            fmt(disc[i].abs_D, 3), fmt(result.runs[i].wall_seconds, 4)});
+                            fmt(disc[i].abs_D, 3), fmt(result.runs[i].cpu_seconds, 4)});
     result.tables.push_back(study);
   }
 

@@ -39,6 +39,7 @@ std::string run_json(const RunRecord& r) {
   JsonObject j;
   j.set("label", r.label).set("resolution", r.resolution).set("command", r.command).set("dir", r.dir);
   j.set("version", r.version).set("exit_code", r.exit_code).set("wall_seconds", r.wall_seconds);
+  j.set("cpu_seconds", r.cpu_seconds);
   return j.dump(0);
 }
 

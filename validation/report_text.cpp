@@ -93,11 +93,11 @@ const std::vector<std::string> kSummaryHeader = {"check", "run", "metric", "valu
 std::vector<std::vector<std::string>> run_rows(const CheckResult& c) {
   std::vector<std::vector<std::string>> rows;
   for (const RunRecord& r : c.runs)
-    rows.push_back({r.label, r.resolution, std::to_string(r.exit_code), fmt(r.wall_seconds, 4), r.command});
+    rows.push_back({r.label, r.resolution, std::to_string(r.exit_code), fmt(r.wall_seconds, 4), fmt(r.cpu_seconds, 4), r.command});
   return rows;
 }
 
-const std::vector<std::string> kRunHeader = {"run", "resolution", "exit", "wall time [s]", "command"};
+const std::vector<std::string> kRunHeader = {"run", "resolution", "exit", "wall time [s]", "CPU time [s]", "command"};
 
 }  // namespace
 

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -111,17 +112,19 @@ std::map<std::string, RunOutcome> run_all(const std::vector<std::pair<RunSpec, s
     }
     if (running.empty()) continue;
     int status = 0;
-    const pid_t pid = waitpid(-1, &status, 0);
+    rusage usage{};
+    const pid_t pid = wait4(-1, &status, 0, &usage);
     if (pid < 0) break;
     const auto it = running.find(pid);
     if (it == running.end()) continue;
     RunOutcome& o = outcomes[it->second.key];
     o.wall_seconds = std::chrono::duration<double>(Clock::now() - it->second.start).count();
+    o.cpu_seconds = usage.ru_utime.tv_sec + 1e-6 * usage.ru_utime.tv_usec + usage.ru_stime.tv_sec + 1e-6 * usage.ru_stime.tv_usec;
     o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     if (o.exit_code != 0) o.log_tail = tail_of(o.dir / "solver.log", 8);
     if (opt.verbose)
-      std::printf("  [%s] %s (%.1f s)\n", o.exit_code == 0 ? "done" : "FAIL", o.dir.filename().string().c_str(),
-                  o.wall_seconds),
+      std::printf("  [%s] %s (%.1f s wall, %.1f s CPU)\n", o.exit_code == 0 ? "done" : "FAIL",
+                  o.dir.filename().string().c_str(), o.wall_seconds, o.cpu_seconds),
           std::fflush(stdout);
     running.erase(it);
   }

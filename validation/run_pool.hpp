@@ -19,6 +19,7 @@ struct RunOutcome {
   std::string command;                ///< the command line, shell-quoted
   int exit_code = -1;                 ///< the solver's exit status (-1: could not start, killed)
   double wall_seconds = 0;            ///< measured by the harness
+  double cpu_seconds = 0;             ///< user + system time of the process (wait4)
   std::string log_tail;               ///< the last lines of solver.log (for failures)
 };
 

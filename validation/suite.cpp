@@ -112,6 +112,12 @@ std::vector<Check> load_suite(const SuiteContext& ctx, const std::string& name_o
     if (vars.count(k)) vars[k] = v;
 
   std::vector<Check> checks;
+  if (const toml::array* inc = doc["include"].as_array())  // include = ["quick"]: those checks first
+    for (const toml::node& n : *inc) {
+      const std::string name = n.value_or(std::string());
+      if (name == file.stem().string()) fail(file, "a suite cannot include itself");
+      for (Check& c : load_suite(ctx, name)) checks.push_back(std::move(c));
+    }
   const toml::array* list = doc["check"].as_array();
   if (!list || list->empty()) fail(file, "no [[check]] tables");
   for (const toml::node& node : *list) {

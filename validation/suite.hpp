@@ -3,7 +3,8 @@
 // its kind, the solver runs it needs (a case file from data/cases/ with --set overrides) and the
 // metrics it asserts, each with a tolerance and the reason for that tolerance.
 //
-//   [vars]                        # ${name} in any --set string is replaced by the value
+//   include = ["quick"]           # optional: the checks of other suites come first
+//   [vars]                        # ${name} in --set strings, titles, descriptions is replaced
 //   level3d = 2
 //   [[check]]
 //   name = "fig2-spheroid"        # unique over all suites; --suite NAME selects it alone

@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -34,6 +35,30 @@ void print_list(const SuiteContext& ctx) {
   }
 }
 
+// The checks' tables as aligned text (--tables).
+void print_tables(const std::vector<CheckResult>& results) {
+  for (const CheckResult& c : results)
+    for (const TextTable& t : c.tables) {
+      std::printf("\n%s: %s\n", c.name.c_str(), t.caption.c_str());
+      std::vector<size_t> width(t.header.size(), 0);
+      const auto cells = [](const std::string& s) {  // UTF-8 aware column width
+        size_t n = 0;
+        for (unsigned char ch : s) n += (ch & 0xC0) != 0x80;
+        return n;
+      };
+      for (size_t i = 0; i < t.header.size(); ++i) width[i] = cells(t.header[i]);
+      for (const auto& r : t.rows)
+        for (size_t i = 0; i < r.size() && i < width.size(); ++i) width[i] = std::max(width[i], cells(r[i]));
+      const auto line = [&](const std::vector<std::string>& r) {
+        for (size_t i = 0; i < r.size() && i < width.size(); ++i)
+          std::printf("  %s%*s", r[i].c_str(), static_cast<int>(width[i] - cells(r[i])), "");
+        std::printf("\n");
+      };
+      line(t.header);
+      for (const auto& r : t.rows) line(r);
+    }
+}
+
 void print_summary(const std::vector<CheckResult>& results) {
   std::printf("\n%-28s %-10s %-22s %12s %12s  %s\n", "check", "run", "metric", "value", "tolerance", "verdict");
   for (const CheckResult& c : results) {
@@ -54,7 +79,7 @@ int main(int argc, char** argv) {
   fs::path script = fs::path(BENDCAP_SOURCE_DIR) / "validation" / "scripts" / "plot_figures.py";
   std::string python = "/usr/bin/python3";  // Debian's python3 has python3-matplotlib
   int jobs = 1;
-  bool list = false, regenerate = false, quiet = false;
+  bool list = false, regenerate = false, quiet = false, tables = false;
 
   CLI::App app{"Runs bendcap validation suites and writes a report (report.html, report.md, results.json)",
                "bendcap-validate"};
@@ -69,6 +94,7 @@ int main(int argc, char** argv) {
   app.add_flag("--list", list, "List the suites and their checks, run nothing");
   app.add_flag("--regenerate-golden", regenerate, "Rewrite data/golden/ files of the selected golden checks from this run");
   app.add_flag("--quiet", quiet, "Print only the summary table");
+  app.add_flag("--tables", tables, "Also print every check's tables (e.g. the figure-2 comparison)");
   app.add_option("--bin-dir", bin_dir, "Where bendcap-axisym and bendcap-3d are (default: beside this program)");
   app.add_option("--data-dir", data_dir, "The data/ folder (cases/, suites/, reference/, golden/)");
   app.add_option("--python", python, "python3 with matplotlib for the figures (default /usr/bin/python3)");
@@ -143,6 +169,7 @@ int main(int argc, char** argv) {
     std::cerr << "error: writing the report: " << e.what() << '\n';
     return 1;
   }
+  if (tables) print_tables(results);
   print_summary(results);
   int failed = 0;
   for (const CheckResult& c : results) failed += c.failed() ? 1 : 0;

@@ -89,9 +89,11 @@ void evaluate_pair(const Check& check, const Loaded& runs, CheckResult& result) 
   Figure shapes;
   shapes.file = check.name + "_shapes.png";
   shapes.caption = "Shapes in the (x, y)-plane: axisym meridian mirrored about the x-axis, 3D z = 0 trace";
+  const auto initial = ref.outline_at(0.0);
   for (double tq : times) {
     Panel p;
     p.title = "t = " + fmt(tq, 3);
+    if (initial) p.series.push_back({"initial shape (t = 0)", initial->x, initial->y, ":", 7});
     p.xlabel = "x  [a_eq]";
     p.ylabel = "y  [a_eq]";
     p.equal_aspect = true;

@@ -76,6 +76,7 @@ RunSpec read_run(const toml::table& t, const SuiteContext& ctx, const std::map<s
     fail(file, "check " + check + ", run " + r.label + ": case file " + r.case_file.string() + " does not exist");
   if (const toml::array* sets = t["set"].as_array())
     for (const toml::node& s : *sets) r.sets.push_back(substitute(s.value_or(std::string()), vars, file));
+  r.sets.insert(r.sets.end(), ctx.set_all.begin(), ctx.set_all.end());
   return r;
 }
 

@@ -72,6 +72,7 @@ struct Check {
 struct SuiteContext {
   std::filesystem::path data_dir;                   ///< data/ (cases/, suites/, reference/, golden/)
   std::map<std::string, std::string> var_overrides; ///< --var NAME=VALUE, replacing [vars] values
+  std::vector<std::string> set_all;                 ///< --set-all k=v: appended to every run's overrides
 };
 
 /// The suite names available in data/suites/ (file stems), sorted.

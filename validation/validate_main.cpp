@@ -72,7 +72,7 @@ void print_summary(const std::vector<CheckResult>& results) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<std::string> selectors, vars;
+  std::vector<std::string> selectors, vars, set_all;
   fs::path out = "runs/validation";
   fs::path bin_dir = fs::path(argv[0]).parent_path();
   fs::path data_dir = fs::path(BENDCAP_SOURCE_DIR) / "data";
@@ -91,6 +91,9 @@ int main(int argc, char** argv) {
   app.add_option("--var", vars, "Override a suite [vars] value, e.g. --var level3d=3 (repeatable)")
       ->type_name("NAME=VALUE")
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  app.add_option("--set-all", set_all, "Append an override to every solver run, e.g. --set-all time.t_end=0.05 (smoke tests)")
+      ->type_name("SECTION.KEY=VALUE")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   app.add_flag("--list", list, "List the suites and their checks, run nothing");
   app.add_flag("--regenerate-golden", regenerate, "Rewrite data/golden/ files of the selected golden checks from this run");
   app.add_flag("--quiet", quiet, "Print only the summary table");
@@ -108,6 +111,7 @@ int main(int argc, char** argv) {
 
   SuiteContext ctx;
   ctx.data_dir = data_dir;
+  ctx.set_all = set_all;
   for (const std::string& v : vars) {
     const size_t eq = v.find('=');
     if (eq == std::string::npos || eq == 0) {

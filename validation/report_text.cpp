@@ -60,7 +60,7 @@ void md_table(std::ostream& os, const std::vector<std::string>& header, const st
 }
 
 void html_table(std::ostream& os, const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows,
-                const std::string& caption = "") {
+                const std::string& caption = "", bool link_first = false) {
   os << "<table>";
   if (!caption.empty()) os << "<caption>" << html_escape(caption) << "</caption>";
   os << "<tr>";
@@ -68,7 +68,12 @@ void html_table(std::ostream& os, const std::vector<std::string>& header, const 
   os << "</tr>\n";
   for (const auto& r : rows) {
     os << "<tr>";
-    for (const std::string& c : r) {
+    for (size_t i = 0; i < r.size(); ++i) {
+      const std::string& c = r[i];
+      if (link_first && i == 0) {
+        os << "<td><a href=\"#" << html_escape(c) << "\">" << html_escape(c) << "</a></td>";
+        continue;
+      }
       const std::string cls = c == "pass" ? " class=\"pass\"" : (c == "FAIL" || c == "error") ? " class=\"fail\"" : "";
       os << "<td" << cls << ">" << html_escape(c) << "</td>";
     }
@@ -81,7 +86,10 @@ std::vector<std::vector<std::string>> summary_rows(const std::vector<CheckResult
   std::vector<std::vector<std::string>> rows;
   for (const CheckResult& c : results)
     for (const MetricResult& m : c.metrics) {
-      std::vector<std::string> r{c.name, m.run, m.name, fmt(m.value, 4), "≤ " + fmt(m.tolerance, 3), m.verdict};
+      std::string run = m.run;
+      for (const RunRecord& rec : c.runs)
+        if (rec.label == m.run && !rec.resolution.empty()) run += " (" + rec.resolution + ")";
+      std::vector<std::string> r{c.name, run, m.name, fmt(m.value, 4), "≤ " + fmt(m.tolerance, 3), m.verdict};
       if (with_reason) r.push_back(m.reason);
       rows.push_back(r);
     }
@@ -167,7 +175,7 @@ void write_html(const fs::path& file, const ReportInfo& info, const std::vector<
      << html_escape(info.host) << "<br>command: <code>" << html_escape(info.command) << "</code></p>\n";
   if (!figure_problem.empty()) os << "<pre>" << html_escape(figure_problem) << "</pre>\n";
   os << "<h2>Summary</h2>\n";
-  html_table(os, kSummaryHeader, summary_rows(results, true));
+  html_table(os, kSummaryHeader, summary_rows(results, true), "", true);
   for (const CheckResult& c : results) {
     os << "<h2 id=\"" << html_escape(c.name) << "\">" << html_escape(c.name) << ": " << html_escape(c.title)
        << " &mdash; <span class=\"" << (c.failed() ? "verdict-fail\">FAIL" : "verdict-pass\">pass") << "</span></h2>\n";

@@ -1,8 +1,11 @@
 # validation/ — the harness bendcap-validate (suites in data/suites/) and the benchmark binary.
-add_executable(bendcap-validate
-  validate_main.cpp suite.cpp run_pool.cpp run_data.cpp checks.cpp pair_check.cpp analytic_checks.cpp
+add_library(bendcap_validation STATIC
+  suite.cpp run_pool.cpp run_data.cpp checks.cpp pair_check.cpp analytic_checks.cpp
   reference_check.cpp golden_check.cpp report_json.cpp report_text.cpp)
-target_link_libraries(bendcap-validate PRIVATE bendcap::common bendcap::warnings)
+add_library(bendcap::validation ALIAS bendcap_validation)
+target_link_libraries(bendcap_validation PUBLIC bendcap::common PRIVATE bendcap::warnings)
+add_executable(bendcap-validate validate_main.cpp)
+target_link_libraries(bendcap-validate PRIVATE bendcap::validation bendcap::warnings)
 target_compile_definitions(bendcap-validate PRIVATE BENDCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 if(BENDCAP_BUILD_BENCHMARKS AND TARGET bendcap_threed)
@@ -11,6 +14,11 @@ if(BENDCAP_BUILD_BENCHMARKS AND TARGET bendcap_threed)
 endif()
 
 if(BENDCAP_BUILD_TESTS)
+  add_executable(bendcap_validation_tests tests/harness_test.cpp)
+  target_link_libraries(bendcap_validation_tests PRIVATE bendcap::validation bendcap::warnings GTest::gtest_main)
+  target_compile_definitions(bendcap_validation_tests PRIVATE BENDCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(bendcap_validation_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
   # The quick suite (~2-3 min on one thread): label validation, in the default run.
   add_test(NAME Validation.QuickSuite
            COMMAND bendcap-validate --suite quick --out ${PROJECT_BINARY_DIR}/validation/quick --quiet)

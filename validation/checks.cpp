@@ -118,6 +118,9 @@ CheckResult evaluate_check(const Check& check, const EvalContext& ctx) {
   for (MetricResult& m : result.metrics) {
     if (m.verdict == "regenerated") continue;
     m.verdict = verdict_of(m.value, m.tolerance);
+    if (result.error.empty() && std::isnan(m.value))
+      result.notes.push_back("metric " + m.name + " (run " + m.run + ") was not computed: kind " + check.kind +
+                             " does not produce it for that run (see validation/checks.hpp)");
   }
   return result;
 }

@@ -1,0 +1,146 @@
+// The harness's own pieces: suite files (variables, includes, errors), CSV reading and time
+// interpolation, metric verdicts, the theory formulas, the decay-rate fit on a synthetic run,
+// base64 for the embedded figures.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "common/output.hpp"
+#include "validation/checks.hpp"
+#include "validation/report.hpp"
+#include "validation/theory.hpp"
+
+namespace bendcap::validation {
+namespace {
+namespace fs = std::filesystem;
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("bendcap_harness_test_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+void write(const fs::path& p, const std::string& text) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p) << text;
+}
+
+SuiteContext repo_context() {
+  SuiteContext ctx;
+  ctx.data_dir = fs::path(BENDCAP_SOURCE_DIR) / "data";
+  return ctx;
+}
+
+TEST(HarnessSuite, ShippedSuitesLoadAndNameUniqueChecks) {
+  const SuiteContext ctx = repo_context();
+  for (const char* s : {"quick", "full"}) {
+    const std::vector<Check> checks = load_suite(ctx, s);
+    EXPECT_FALSE(checks.empty()) << s;
+    for (const Check& c : checks)
+      for (const MetricSpec& m : c.metrics) EXPECT_FALSE(m.reason.empty()) << c.name << " " << m.name;
+  }
+  // full includes quick: selecting both gives each check once
+  const auto both = select_checks(ctx, {"quick", "full"});
+  EXPECT_EQ(both.size(), load_suite(ctx, "full").size());
+}
+
+TEST(HarnessSuite, VariablesAreSubstitutedAndOverridable) {
+  SuiteContext ctx = repo_context();
+  const auto find = [](const std::vector<Check>& cs) {
+    for (const Check& c : cs)
+      if (c.name == "fig2-spheroid") return c.runs.at(1).sets.at(0);
+    return std::string();
+  };
+  EXPECT_EQ(find(select_checks(ctx, {"fig2-spheroid"})).rfind("discretization.level=", 0), 0u);
+  ctx.var_overrides["level3d"] = "3";
+  EXPECT_EQ(find(select_checks(ctx, {"fig2-spheroid"})), "discretization.level=3");
+}
+
+TEST(HarnessSuite, BadSuitesAreUsageErrorsNamingTheProblem) {
+  const SuiteContext ctx = repo_context();
+  EXPECT_THROW(select_checks(ctx, {"no-such-suite-or-check"}), UsageError);
+  const fs::path d = temp_dir("bad_suite");
+  write(d / "unknown_var.toml",
+        "[[check]]\nname = \"x\"\nkind = \"identity\"\n"
+        "runs = [{ label = \"a\", solver = \"axisym\", case = \"axisym/drop_l2.toml\", set = [\"time.t_end=${nope}\"] }]\n"
+        "[[check.metric]]\nname = \"final_D\"\ntolerance = 1.0\nreason = \"r\"\n");
+  try {
+    load_suite(ctx, (d / "unknown_var.toml").string());
+    FAIL() << "expected a UsageError";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("${nope}"), std::string::npos) << e.what();
+  }
+  write(d / "no_reason.toml",
+        "[[check]]\nname = \"x\"\nkind = \"identity\"\n"
+        "runs = [{ label = \"a\", solver = \"axisym\", case = \"axisym/drop_l2.toml\" }]\n"
+        "[[check.metric]]\nname = \"final_D\"\ntolerance = 1.0\n");
+  EXPECT_THROW(load_suite(ctx, (d / "no_reason.toml").string()), UsageError);
+}
+
+TEST(HarnessData, CsvAndInterpolation) {
+  const fs::path d = temp_dir("csv");
+  write(d / "t.csv", "# source line\nt,D\n0,1\n1,3\n2,7\n");
+  const Table t = read_csv(d / "t.csv");
+  ASSERT_EQ(t.rows(), 3u);
+  EXPECT_EQ(t.comments.at(0), " source line");
+  EXPECT_DOUBLE_EQ(interpolate(t.column("t"), t.column("D"), 1.5), 5.0);
+  EXPECT_DOUBLE_EQ(interpolate(t.column("t"), t.column("D"), -1.0), 1.0);  // clamped
+  EXPECT_THROW(t.column("nope"), std::runtime_error);
+}
+
+TEST(HarnessVerdict, ToleranceIsInclusiveAndNanIsAnError) {
+  EXPECT_EQ(verdict_of(0.01, 0.01), "pass");
+  EXPECT_EQ(verdict_of(0.0100001, 0.01), "FAIL");
+  EXPECT_EQ(verdict_of(std::nan(""), 0.01), "error");
+}
+
+TEST(HarnessTheory, RatesMatchTheirClosedForms) {
+  EXPECT_NEAR(drop_l2_rate(1.0, 1.0, 1.0, 1.0), 16.0 / 35.0, 1e-15);
+  EXPECT_NEAR(bending_l2_rate(1.0, 1.0, 1.0, 1.0), 72.0 / 35.0, 1e-15);
+  EXPECT_NEAR(bending_l2_rate(5.0, 1.0, 1.0, 1.0), 344.0 / 481.0, 1e-15);
+  EXPECT_NEAR(small_deformation_D(1.0, 1.0, 1.0, 200.0), 0.03125, 1e-15);
+}
+
+// A synthetic run directory with D = D0 exp(-s t): the rate check recovers s exactly and a
+// deliberately wrong theory fails.
+TEST(HarnessRate, FitRecoversASyntheticDecayRate) {
+  const fs::path d = temp_dir("rate");
+  const double s = 16.0 / 35.0;  // the drop rate at lambda = 1, gamma = mu = a = 1
+  std::string ts = "t,volume,area,a,b,D\n";
+  for (int i = 0; i <= 20; ++i) {
+    const double t = 0.05 * i;
+    ts += csv_number(t) + ",4.18879,12.566,1,1," + csv_number(1e-3 * std::exp(-s * t)) + "\n";
+  }
+  write(d / "run" / "timeseries.csv", ts);
+  write(d / "run" / "config.toml", "[fluid]\nviscosity = 1.0\nviscosity_ratio = 1.0\n[membrane]\nsurface_tension = 1.0\n");
+  write(d / "run" / "summary.json", "{\"version\": \"test\", \"wall_seconds\": 0.0, \"max_volume_change\": 0.0}\n");
+  Check c;
+  c.name = "synthetic";
+  c.kind = "rate";
+  c.options.insert("theory", "drop_l2");
+  c.runs.push_back({"r", "axisym", d / "case.toml", {}});
+  c.metrics.push_back({"rel_error_rate", "", 1e-5, "synthetic"});
+  const std::map<std::string, RunOutcome> outcomes{{c.runs[0].key(), RunOutcome{d / "run", "cmd", 0, 0.0, 0.0, ""}}};
+  const EvalContext ctx{&outcomes, false, ""};
+  CheckResult r = evaluate_check(c, ctx);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_LT(r.metrics.at(0).value, 1e-12);
+  EXPECT_FALSE(r.failed());
+  c.options.insert_or_assign("theory", "bending_l2");  // kappa_B = 0: theory rate 0, error infinite
+  r = evaluate_check(c, ctx);
+  EXPECT_TRUE(r.failed());
+}
+
+TEST(HarnessReport, Base64OfKnownBytes) {
+  const fs::path d = temp_dir("b64");
+  write(d / "x.bin", "Man");
+  EXPECT_EQ(base64_file(d / "x.bin"), "TWFu");
+  write(d / "y.bin", "Ma");
+  EXPECT_EQ(base64_file(d / "y.bin"), "TWE=");
+}
+
+}  // namespace
+}  // namespace bendcap::validation

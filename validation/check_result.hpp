@@ -41,6 +41,7 @@ struct Panel {
   std::string title, xlabel, ylabel;
   bool log_y = false;
   bool equal_aspect = false;
+  bool integer_x = false;     ///< integer ticks on x (levels)
   std::vector<Series> series;
 };
 

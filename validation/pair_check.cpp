@@ -118,6 +118,7 @@ void evaluate_pair(const Check& check, const Loaded& runs, CheckResult& result) 
     p.xlabel = "3D level (8·4^level elements)";
     p.ylabel = "discrepancy";
     p.log_y = true;
+    p.integer_x = true;
     Series sa{"max rel. diff a", {}, {}, "o-", 0}, sb{"max rel. diff b", {}, {}, "s-", 1}, sd{"max abs. diff D", {}, {}, "^-", 2};
     for (size_t i = 1; i < runs.size(); ++i) {
       const double level = runs[i].param("discretization", "level", 0);

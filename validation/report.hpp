@@ -26,7 +26,7 @@ struct ReportInfo {
 /// results.json.
 void write_results_json(const std::filesystem::path& file, const ReportInfo& info, const std::vector<CheckResult>& results);
 
-/// figures/figures.json: [{file, caption, panels: [{title, xlabel, ylabel, log_y, equal_aspect,
+/// figures/figures.json: [{file, caption, panels: [{title, xlabel, ylabel, log_y, equal_aspect, integer_x,
 /// series: [{label, x, y, style, color}]}]}].
 void write_figure_data(const std::filesystem::path& file, const std::vector<CheckResult>& results);
 

@@ -89,7 +89,7 @@ void write_figure_data(const fs::path& file, const std::vector<CheckResult>& res
         }
         JsonObject pj;
         pj.set("title", p.title).set("xlabel", p.xlabel).set("ylabel", p.ylabel);
-        pj.set("log_y", p.log_y).set("equal_aspect", p.equal_aspect).set_raw("series", array_of(series));
+        pj.set("log_y", p.log_y).set("equal_aspect", p.equal_aspect).set("integer_x", p.integer_x).set_raw("series", array_of(series));
         panels.push_back(pj.dump(0));
       }
       JsonObject fj;

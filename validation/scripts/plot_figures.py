@@ -4,7 +4,7 @@
 Usage: plot_figures.py FIGURES_JSON
 
 FIGURES_JSON (written by bendcap-validate) is a list of figures
-  {file, caption, panels: [{title, xlabel, ylabel, log_y, equal_aspect,
+  {file, caption, panels: [{title, xlabel, ylabel, log_y, equal_aspect, integer_x,
                             series: [{label, x, y, style, color}]}]}
 Each figure is drawn as a row of panels (at most 3 per row) into FILE beside FIGURES_JSON.
 Needs matplotlib (Debian: python3-matplotlib; run with /usr/bin/python3).
@@ -32,6 +32,9 @@ def draw_panel(ax, panel, colors):
             ax.plot(x, y, style, linewidth=1.4, markersize=4, **kwargs)
     if panel.get("log_y"):
         ax.set_yscale("log")
+    if panel.get("integer_x"):
+        from matplotlib.ticker import MaxNLocator
+        ax.xaxis.set_major_locator(MaxNLocator(integer=True))
     if panel.get("equal_aspect"):
         ax.set_aspect("equal", adjustable="datalim")
     ax.set_title(panel.get("title", ""), fontsize=10)

@@ -33,8 +33,10 @@ std::vector<double> reached_times(const Check& check, const Loaded& runs, CheckR
 TextTable detail_table(const RunData& ref, const RunData& run, const std::vector<double>& times) {
   TextTable t;
   t.caption = "a, b, D of " + ref.resolution() + " and " + run.resolution() + " at the comparison times";
-  t.header = {"t", "a (" + ref.solver + ")", "a (" + run.solver + ")", "rel. diff a", "b (" + ref.solver + ")",
-              "b (" + run.solver + ")", "rel. diff b", "D (" + ref.solver + ")", "D (" + run.solver + ")", "diff D"};
+  const std::string minus = " (" + run.solver + " − " + ref.solver + ")";
+  t.header = {"t", "a (" + ref.solver + ")", "a (" + run.solver + ")", "rel. diff a" + minus, "b (" + ref.solver + ")",
+              "b (" + run.solver + ")", "rel. diff b" + minus, "D (" + ref.solver + ")", "D (" + run.solver + ")",
+              "diff D" + minus};
   for (double tq : times) {
     const double a0 = at(ref, "a", tq), a1 = at(run, "a", tq), b0 = at(ref, "b", tq), b1 = at(run, "b", tq);
     const double D0 = at(ref, "D", tq), D1 = at(run, "D", tq);

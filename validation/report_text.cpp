@@ -60,8 +60,8 @@ void md_table(std::ostream& os, const std::vector<std::string>& header, const st
 }
 
 void html_table(std::ostream& os, const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows,
-                const std::string& caption = "", bool link_first = false) {
-  os << "<table>";
+                const std::string& caption = "", bool link_first = false, const std::string& table_class = "") {
+  os << (table_class.empty() ? "<table>" : "<table class=\"" + table_class + "\">");
   if (!caption.empty()) os << "<caption>" << html_escape(caption) << "</caption>";
   os << "<tr>";
   for (const std::string& h : header) os << "<th>" << html_escape(h) << "</th>";
@@ -166,7 +166,8 @@ void write_html(const fs::path& file, const ReportInfo& info, const std::vector<
         ".verdict-pass{color:#1a7f1a}.verdict-fail{color:#b00000}"
         "pre{background:#f6f6f6;padding:6px;overflow-x:auto}figure{margin:0.5em 0 1.5em 0}"
         "img{max-width:100%;border:1px solid #ddd}figcaption{font-size:13px;font-style:italic}"
-        "td:last-child{font-size:12px}.cmd td:last-child{font-family:monospace;word-break:break-all}\n"
+        "td:nth-child(4),td:nth-child(5){white-space:nowrap}table.text td:last-child{font-size:12px}"
+        "table.cmd td:last-child{font-size:12px;font-family:monospace;word-break:break-all}\n"
         "</style></head><body>\n";
   const bool failed = failed_count(results) > 0;
   os << "<h1>bendcap validation report</h1>\n<p class=\"" << (failed ? "verdict-fail" : "verdict-pass")
@@ -175,7 +176,7 @@ void write_html(const fs::path& file, const ReportInfo& info, const std::vector<
      << html_escape(info.host) << "<br>command: <code>" << html_escape(info.command) << "</code></p>\n";
   if (!figure_problem.empty()) os << "<pre>" << html_escape(figure_problem) << "</pre>\n";
   os << "<h2>Summary</h2>\n";
-  html_table(os, kSummaryHeader, summary_rows(results, true), "", true);
+  html_table(os, kSummaryHeader, summary_rows(results, true), "", true, "text");
   for (const CheckResult& c : results) {
     os << "<h2 id=\"" << html_escape(c.name) << "\">" << html_escape(c.name) << ": " << html_escape(c.title)
        << " &mdash; <span class=\"" << (c.failed() ? "verdict-fail\">FAIL" : "verdict-pass\">pass") << "</span></h2>\n";
@@ -194,9 +195,7 @@ void write_html(const fs::path& file, const ReportInfo& info, const std::vector<
       for (const std::string& n : c.notes) os << "<li>" << html_escape(n) << "</li>";
       os << "</ul>\n";
     }
-    os << "<div class=\"cmd\">";
-    html_table(os, kRunHeader, run_rows(c), "Solver runs (raw outputs under runs/)");
-    os << "</div>\n";
+    html_table(os, kRunHeader, run_rows(c), "Solver runs (raw outputs under runs/)", false, "cmd");
   }
   os << "</body></html>\n";
   write_file_atomic(file, os.str());

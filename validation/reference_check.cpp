@@ -33,7 +33,7 @@ void evaluate_reference(const Check& check, const Loaded& runs, CheckResult& res
   fig.file = check.name + "_reference.png";
   fig.caption = column + "(t) against the published curve (" + file + ")";
   Panel p;
-  p.title = column + "(t)";
+  p.title = column + "(kt), compared at the digitized points with kt <= " + fmt(x_max, 3);
   p.xlabel = "kt";
   p.ylabel = column + " = (A - B)/(A + B), z = 0 trace";
   for (size_t i = 0; i < runs.size(); ++i) {

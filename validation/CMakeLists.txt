@@ -1,5 +1,45 @@
-# validation/ — benchmarks now; the harness comparing both solvers comes here (issue 4).
+# validation/ — the harness bendcap-validate (suites in data/suites/) and the benchmark binary.
+add_library(bendcap_validation STATIC
+  suite.cpp run_pool.cpp run_data.cpp checks.cpp pair_check.cpp analytic_checks.cpp
+  reference_check.cpp golden_check.cpp report_json.cpp report_text.cpp)
+add_library(bendcap::validation ALIAS bendcap_validation)
+target_link_libraries(bendcap_validation PUBLIC bendcap::common PRIVATE bendcap::warnings)
+add_executable(bendcap-validate validate_main.cpp)
+target_link_libraries(bendcap-validate PRIVATE bendcap::validation bendcap::warnings)
+target_compile_definitions(bendcap-validate PRIVATE BENDCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 if(BENDCAP_BUILD_BENCHMARKS AND TARGET bendcap_threed)
   add_executable(bendcap-bench bench.cpp)
   target_link_libraries(bendcap-bench PRIVATE bendcap::axisym bendcap::threed bendcap::warnings)
+endif()
+
+if(BENDCAP_BUILD_TESTS)
+  add_executable(bendcap_validation_tests tests/harness_test.cpp)
+  target_link_libraries(bendcap_validation_tests PRIVATE bendcap::validation bendcap::warnings GTest::gtest_main)
+  target_compile_definitions(bendcap_validation_tests PRIVATE BENDCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(bendcap_validation_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
+  # The quick suite (~2-3 min on one thread): label validation, in the default run.
+  add_test(NAME Validation.QuickSuite
+           COMMAND bendcap-validate --suite quick --out ${PROJECT_BINARY_DIR}/validation/quick --quiet)
+  set_tests_properties(Validation.QuickSuite PROPERTIES LABELS validation TIMEOUT 900 ENVIRONMENT OMP_NUM_THREADS=1)
+  # The full suite (hours today): label slow, excluded by scripts/test.sh.
+  add_test(NAME Validation.FullSuite
+           COMMAND bendcap-validate --suite full --jobs 2 --out ${PROJECT_BINARY_DIR}/validation/full --quiet)
+  set_tests_properties(Validation.FullSuite PROPERTIES LABELS slow TIMEOUT 36000 ENVIRONMENT OMP_NUM_THREADS=1)
+
+  # Harness self-tests: a violated tolerance must fail (exit 1); bad usage exits 2 with a message.
+  add_test(NAME Validation.FailingCheckExitsNonZero
+           COMMAND sh -c "\"$0\" --suite \"$1\" --out \"$2\" --quiet; [ $? -eq 1 ] && grep -q '\"verdict\": \"FAIL\"' \"$2/results.json\""
+                   $<TARGET_FILE:bendcap-validate> ${CMAKE_CURRENT_SOURCE_DIR}/tests/tight_tolerance.toml
+                   ${PROJECT_BINARY_DIR}/validation/selftest-tight)
+  add_test(NAME Validation.MissingCaseFileIsBadUsage
+           COMMAND sh -c "\"$0\" --suite \"$1\" --out \"$2\" 2> \"$2.err\"; [ $? -eq 2 ] && grep -q 'no_such_case.toml does not exist' \"$2.err\""
+                   $<TARGET_FILE:bendcap-validate> ${CMAKE_CURRENT_SOURCE_DIR}/tests/missing_case.toml
+                   ${PROJECT_BINARY_DIR}/validation-selftest-missing)
+  add_test(NAME Validation.UnknownSuiteIsBadUsage
+           COMMAND sh -c "\"$0\" --suite no-such-suite --out \"$1\" 2> \"$1.err\"; [ $? -eq 2 ] && grep -q 'unknown suite or check' \"$1.err\""
+                   $<TARGET_FILE:bendcap-validate> ${PROJECT_BINARY_DIR}/validation-selftest-unknown)
+  set_tests_properties(Validation.FailingCheckExitsNonZero Validation.MissingCaseFileIsBadUsage Validation.UnknownSuiteIsBadUsage
+                       PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1)
 endif()

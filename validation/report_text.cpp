@@ -1,6 +1,7 @@
 // report.md and report.html: the summary table of every metric, then one section per check
 // with its tables, figures, notes and the runs (resolution, wall time, command).
 
+#include <cctype>
 #include <fstream>
 #include <sstream>
 
@@ -82,13 +83,24 @@ void html_table(std::ostream& os, const std::vector<std::string>& header, const 
   os << "</table>\n";
 }
 
+/// Whether `resolution` begins with `label`, ignoring case ("3D, level 3" and "3d"): then the
+/// resolution alone names the run.
+bool starts_with_label(const std::string& resolution, const std::string& label) {
+  if (label.size() > resolution.size()) return false;
+  for (size_t i = 0; i < label.size(); ++i)
+    if (std::tolower(static_cast<unsigned char>(resolution[i])) != std::tolower(static_cast<unsigned char>(label[i])))
+      return false;
+  return true;
+}
+
 std::vector<std::vector<std::string>> summary_rows(const std::vector<CheckResult>& results, bool with_reason) {
   std::vector<std::vector<std::string>> rows;
   for (const CheckResult& c : results)
     for (const MetricResult& m : c.metrics) {
       std::string run = m.run;
       for (const RunRecord& rec : c.runs)
-        if (rec.label == m.run && !rec.resolution.empty()) run += " (" + rec.resolution + ")";
+        if (rec.label == m.run && !rec.resolution.empty())
+          run = starts_with_label(rec.resolution, m.run) ? rec.resolution : m.run + " (" + rec.resolution + ")";
       std::vector<std::string> r{c.name, run, m.name, fmt(m.value, 4), "≤ " + fmt(m.tolerance, 3), m.verdict};
       if (with_reason) r.push_back(m.reason);
       rows.push_back(r);

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Bad invocations of a solver binary, beyond the configuration corpus of data/cases/bad: each
-# must exit with the expected code and a message containing the expected text.
+# Bad invocations of a solver binary: each must exit with the expected code and a message
+# containing the expected text. First the configuration corpus of data/cases/bad (the files of
+# this solver, by their '# solver:' header; config_test.cpp checks the full located message),
+# then command lines, output directories and checkpoints.
 #   bad_invocations_test.sh BINARY CASE_FILE -- --set OVERRIDES...   (overrides: a tiny, fast case)
 set -u
 bin="$1" case_file="$2"
@@ -23,6 +25,19 @@ expect() {
     echo "FAIL: $bin $* -> exit $rc (expected $code), stderr: $(head -3 "$work/err") (expected text: $text)"
   fi
 }
+
+# The configuration corpus: exit 2 and the '# expect:' text, before any computation.
+case "$(basename "$bin")" in
+  bendcap-axisym) solver=axisym ;;
+  *) solver=threed ;;
+esac
+corpus=0
+for bad in "$(dirname "$case_file")/../bad"/*.toml; do
+  grep -q "^# solver: $solver\$" "$bad" || continue
+  corpus=$((corpus + 1))
+  expect 2 "$(sed -n 's/^# expect: //p' "$bad")" "$bad" --out "$work/corpus_$corpus"
+done
+[ $corpus -gt 0 ] || { echo "FAIL: no corpus files for $solver"; exit 1; }
 
 # The configuration file.
 expect 2 "no_such.toml: no such file" "$work/no_such.toml" --out "$work/o1"

@@ -139,6 +139,7 @@ void write_checkpoint(const fs::path& path, const RunCheckpoint& c) {
   p.numbers("state", c.state.data(), static_cast<std::size_t>(c.state.size()));
   p.number("stepper.rho", c.stepper.rho);
   p.number("stepper.steps_since_estimate", static_cast<double>(c.stepper.steps_since_estimate));
+  p.number("stepper.refresh_interval", static_cast<double>(c.stepper.refresh_interval));
   p.numbers("stepper.direction", c.stepper.direction.data(), static_cast<std::size_t>(c.stepper.direction.size()));
   p.number("stepper.evaluations", static_cast<double>(c.stepper.evaluations));
   p.number("stepper.stages", c.stepper.stages);
@@ -223,6 +224,7 @@ RunCheckpoint read_checkpoint(const fs::path& path) {
   c.state = Eigen::Map<const Eigen::VectorXd>(state.data(), static_cast<Eigen::Index>(state.size()));
   c.stepper.rho = r.number("stepper.rho", file);
   c.stepper.steps_since_estimate = static_cast<long>(r.number("stepper.steps_since_estimate", file));
+  c.stepper.refresh_interval = static_cast<long>(r.number("stepper.refresh_interval", file));
   const std::vector<double>& direction = r.numbers("stepper.direction", file);
   c.stepper.direction = Eigen::Map<const Eigen::VectorXd>(direction.data(), static_cast<Eigen::Index>(direction.size()));
   c.stepper.evaluations = static_cast<long>(r.number("stepper.evaluations", file));

@@ -8,7 +8,12 @@
 //           whose Jacobian has a real negative spectrum (bending: rate ~ kappa_B k^3 / mu). Its
 //           s stages are stable for dt rho <= 0.65 s^2, rho the spectral radius, so the cost per
 //           unit time grows like sqrt(rho) instead of rho. rho is estimated by a nonlinear power
-//           method on finite differences of f, refreshed every kRadiusRefresh steps.
+//           method on finite differences of f. The estimate is refreshed after an adaptive number
+//           of steps: halved (down to every step) when the last refresh moved rho by more than
+//           kRadiusDrift, doubled (up to kMaxRadiusRefresh) when it moved rho by less than a fifth
+//           of that; so rho is never stale by much more than kRadiusDrift, which the safety factor
+//           1.2 covers. A capsule whose stiffness grows as it deforms (figure 2: rho triples by
+//           t = 0.75) needs that at large steps; a fixed refresh every 25 steps fails there.
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -31,19 +36,22 @@ class TimeStepper {
   double spectral_radius() const { return rho_; }    ///< rkc: the current estimate of rho
 
   /// Everything the stepper carries from one step to the next: with it a run continues bit for
-  /// bit after a checkpoint (rkc: the spectral radius, the steps since it was estimated and the
-  /// power-method vector; every integrator: the evaluation count and the last stage count).
+  /// bit after a checkpoint (rkc: the spectral radius, the steps since it was estimated, the
+  /// refresh interval and the power-method vector; every integrator: the evaluation count and the
+  /// last stage count).
   struct State {
     double rho = 0.0;
-    long steps_since_estimate = kRadiusRefresh;
+    long steps_since_estimate = kMaxRadiusRefresh;
+    long refresh_interval = 1;
     Eigen::VectorXd direction;
     long evaluations = 0;
     int stages = 1;
   };
-  State state() const { return {rho_, steps_since_estimate_, direction_, evaluations_, stages_}; }
+  State state() const { return {rho_, steps_since_estimate_, refresh_interval_, direction_, evaluations_, stages_}; }
   void restore(const State& s) {
     rho_ = s.rho;
     steps_since_estimate_ = s.steps_since_estimate;
+    refresh_interval_ = s.refresh_interval;
     direction_ = s.direction;
     evaluations_ = s.evaluations;
     stages_ = s.stages;
@@ -60,12 +68,14 @@ class TimeStepper {
   template <class Rhs>
   void advance_rkc(Eigen::VectorXd& y, double t, double dt, Rhs& rhs);
 
-  static constexpr int kRadiusRefresh = 25;  // steps between spectral-radius estimates
+  static constexpr long kMaxRadiusRefresh = 25;  // the most steps between spectral-radius estimates
+  static constexpr double kRadiusDrift = 0.1;    // relative change of rho that halves the interval
   IntegratorKind kind_;
   long evaluations_ = 0;
   int stages_ = 1;
   double rho_ = 0.0;
-  long steps_since_estimate_ = kRadiusRefresh;
+  long steps_since_estimate_ = kMaxRadiusRefresh;
+  long refresh_interval_ = 1;  // steps between estimates, adapted to how fast rho changes
   Eigen::VectorXd direction_;  // power-method vector, kept between estimates
 };
 
@@ -121,14 +131,23 @@ void TimeStepper::estimate_spectral_radius(const Eigen::VectorXd& y, const Eigen
     if (it + 1 >= min_iterations && std::abs(norm - previous) < 1e-3 * norm) break;
     previous = norm;
   }
-  rho_ = 1.2 * estimate;  // safety factor (SSV98)
+  const double rho = 1.2 * estimate;  // safety factor (SSV98)
+  if (rho_ > 0.0) {
+    const double drift = std::abs(rho / rho_ - 1.0);
+    if (drift > kRadiusDrift)
+      refresh_interval_ = std::max(1L, refresh_interval_ / 2);
+    else if (drift < 0.2 * kRadiusDrift)
+      refresh_interval_ = std::min(kMaxRadiusRefresh, 2 * refresh_interval_);
+  }
+  rho_ = rho;
   steps_since_estimate_ = 0;
 }
 
 template <class Rhs>
 void TimeStepper::advance_rkc(Eigen::VectorXd& y, double t, double dt, Rhs& rhs) {
   const Eigen::VectorXd f0 = eval(rhs, t, y);
-  if (steps_since_estimate_++ >= kRadiusRefresh) estimate_spectral_radius(y, f0, t, rhs);
+  if (steps_since_estimate_ >= refresh_interval_) estimate_spectral_radius(y, f0, t, rhs);
+  ++steps_since_estimate_;
   // Stages: dt rho <= beta(s) ~ 0.653 s^2 for the damping eps = 2/13 (SSV98, eq. 2.8).
   const int s = std::max(2, 1 + static_cast<int>(std::ceil(std::sqrt(1.0 + 1.54 * dt * rho_))));
   stages_ = s;

@@ -31,7 +31,7 @@ RunCheckpoint sample() {
   c.dt = 1.0 / 3.0;
   c.state = Eigen::VectorXd::LinSpaced(30, -1.0, 1.0).array().sin() / 7.0;
   c.state(3) = std::numeric_limits<double>::denorm_min();
-  c.stepper = {123.456 + 1e-13, 7, Eigen::VectorXd::Constant(30, std::numbers::pi), 98765, 11};
+  c.stepper = {123.456 + 1e-13, 7, 13, Eigen::VectorXd::Constant(30, std::numbers::pi), 98765, 11};
   c.history = {{"last_velocity", {0.1, 0.2, 0.3}}, {"empty", {}}, {"tracked_angles", {1e-300, -2.5e300}}};
   c.initial = {4.18879020478639, 12.566370614359172, 0.1 + 0.2, 1.0 / 7.0, 0.5};
   c.max_volume_change = 3.3e-17;
@@ -52,6 +52,7 @@ TEST(Checkpoint, RoundTripIsBitForBit) {
   EXPECT_EQ(b.state, a.state);
   EXPECT_EQ(b.stepper.rho, a.stepper.rho);
   EXPECT_EQ(b.stepper.steps_since_estimate, a.stepper.steps_since_estimate);
+  EXPECT_EQ(b.stepper.refresh_interval, a.stepper.refresh_interval);
   EXPECT_EQ(b.stepper.direction, a.stepper.direction);
   EXPECT_EQ(b.stepper.evaluations, a.stepper.evaluations);
   EXPECT_EQ(b.stepper.stages, a.stepper.stages);

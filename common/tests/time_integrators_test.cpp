@@ -50,5 +50,24 @@ TEST(TimeIntegrators, RkcIsStableOnAStiffSpectrum) {
   EXPECT_GT(z.cwiseAbs().maxCoeff(), 1e6);
 }
 
+// The same spectrum stiffening 21-fold over the run (rates (1 + 20 t) 1 .. 1e4, as a capsule's
+// radius grows while it deforms): rho from the start, or refreshed every 25 steps, would be 6x
+// too small by step 25 and the stiff modes would blow up; the adaptive refresh follows it.
+TEST(TimeIntegrators, RkcFollowsAGrowingSpectralRadius) {
+  const int n = 50;
+  Eigen::VectorXd rates(n);
+  for (int i = 0; i < n; ++i) rates(i) = std::pow(1e4, double(i) / (n - 1));
+  auto rhs = [&](double t, const Eigen::VectorXd& v) { return Eigen::VectorXd(-(1.0 + 20.0 * t) * rates.cwiseProduct(v)); };
+  const double dt = 0.01;
+  Eigen::VectorXd y = Eigen::VectorXd::Ones(n);
+  TimeStepper rkc(IntegratorKind::rkc);
+  for (int s = 0; s < 100; ++s) rkc.advance(y, s * dt, dt, rhs);
+  // y_0(t) = exp(-(t + 10 t^2)); second order at dt = 0.01 with the slow rate up to 21.
+  EXPECT_NEAR(y(0) / std::exp(-11.0), 1.0, 0.02);
+  EXPECT_LT(y.tail(n - 1).cwiseAbs().maxCoeff(), 1e-3);
+  EXPECT_NEAR(rkc.spectral_radius(), 1.2 * 2.1e5, 0.15 * 1.2 * 2.1e5);
+  EXPECT_LT(rkc.evaluations(), 100 * 60);
+}
+
 }  // namespace
 }  // namespace bendcap

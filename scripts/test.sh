@@ -3,8 +3,9 @@
 # Long validation runs carry the ctest label "slow" and are excluded here; run them with
 #   ./scripts/test.sh --all        (everything)
 # With --sanitize: builds RelWithDebInfo with AddressSanitizer and UndefinedBehaviorSanitizer
-# (cmake -DBENDCAP_SANITIZE=ON) into build-sanitize/ and runs the default (non-slow) tests there;
-# any report fails the test that produced it.
+# (cmake -DBENDCAP_SANITIZE=ON) into build-sanitize/ and runs the unit tests there (labels slow and
+# validation excluded: the validation suite reruns the same code paths for minutes); any report
+# fails the test that produced it.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/install_deps.sh"
@@ -18,5 +19,9 @@ if [ "$mode" = "--sanitize" ]; then
 fi
 "$root/scripts/build.sh"
 ctest_args=(--test-dir "${BUILD_DIR:-$root/build}" --output-on-failure -j "$(nproc 2>/dev/null || echo 2)")
-if [ "$mode" != "--all" ]; then ctest_args+=(-LE slow); fi
+case "$mode" in
+  --all) ;;
+  --sanitize) ctest_args+=(-LE "slow|validation") ;;
+  *) ctest_args+=(-LE slow) ;;
+esac
 ctest "${ctest_args[@]}"

@@ -13,7 +13,7 @@
 //   void write_snapshot(const std::filesystem::path& dir, double t, const Eigen::VectorXd& state) const;
 //   ModelHistory save_history() const;                                  // mutable history, for checkpoints
 //   std::string state_trouble(const Eigen::VectorXd& state) const;     // "" or a degenerate-geometry diagnosis
-//   std::string solver_trouble() const;                                 // "" or why the last velocity solve failed
+//   std::string solver_trouble() const;                                 // "" or why the last velocity evaluation failed
 //
 // Checks after every step, in this order (the first that fails stops the run, status failed):
 // a non-finite state; a failed linear solve in any evaluation of the step; degenerate geometry;
@@ -163,11 +163,12 @@ TimeLoopReport run_time_loop(const Model& model, const RunParams& params, const 
       if (solver_trouble.empty()) solver_trouble = model.solver_trouble();
       return u;
     });
+    // A failed or refused evaluation first: it explains a non-finite state that follows from it.
     std::string trouble;
-    if (const Eigen::Index i = first_non_finite(state); i >= 0) {
-      trouble = "non-finite state: entry " + std::to_string(i) + " of the state vector is " + std::to_string(state[i]);
-    } else if (!solver_trouble.empty()) {
+    if (!solver_trouble.empty()) {
       trouble = solver_trouble;
+    } else if (const Eigen::Index i = first_non_finite(state); i >= 0) {
+      trouble = "non-finite state: entry " + std::to_string(i) + " of the state vector is " + std::to_string(state[i]);
     } else {
       trouble = model.state_trouble(state);
       if (trouble.empty()) {

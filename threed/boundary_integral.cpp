@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -150,11 +151,19 @@ void LayerPotentials::update(const Eigen::Matrix3Xd& nodes) {
   nodes_ = nodes;
   const int E = mesh_->element_count(), Q = integral_->regular_rule().size();
   regular_.resize(static_cast<size_t>(E) * Q);
+  const long budget = kMaxPointsPerTarget * target_count();
+  std::atomic<long> points{0};  // correction points built; past the budget the other elements are skipped
 #pragma omp parallel for schedule(dynamic, 4)
   for (int e = 0; e < E; ++e) {
     write_rule_points(element_nodes(*mesh_, nodes_, e), integral_->regular_rule(), kWholeElement, regular_, e * Q);
-    build_correction(e, corrections_[e]);
+    if (points.load(std::memory_order_relaxed) > budget) {
+      corrections_[e] = ElementCorrection{};
+      continue;
+    }
+    build_correction(e, corrections_[e], budget);
+    points.fetch_add(corrections_[e].points.size(), std::memory_order_relaxed);
   }
+  within_budget_ = points.load() <= budget;
   slot_count_ = 0;
   for (ElementCorrection& c : corrections_) {
     c.first_slot = slot_count_;
@@ -162,7 +171,7 @@ void LayerPotentials::update(const Eigen::Matrix3Xd& nodes) {
   }
 }
 
-void LayerPotentials::build_correction(int e, ElementCorrection& c) const {
+void LayerPotentials::build_correction(int e, ElementCorrection& c, long max_points) const {
   const TriangleRule& rule = integral_->regular_rule();
   const int Q = rule.size();
   const Eigen::Matrix<double, 3, 6> X = element_nodes(*mesh_, nodes_, e);
@@ -228,6 +237,7 @@ void LayerPotentials::build_correction(int e, ElementCorrection& c) const {
       if (pieces[p].first_point < 0) {
         pieces[p].first_point = c.points.size();
         add_rule_points(X, rule, pieces[p].uv, c.points);
+        if (c.points.size() > max_points) return;  // over the budget: the state is rejected
       }
       leaf_users.emplace_back(p, slot);
     }

@@ -54,6 +54,13 @@ class LayerPotentials {
   /// of the last state (a time loop updates one LayerPotentials instead of building new ones).
   void update(const Eigen::Matrix3Xd& nodes);
 
+  /// Whether the near-singular quadrature of this state stayed within kMaxPointsPerTarget points a
+  /// target (~670 on a smooth level-3 mesh). A distorted state (a bad intermediate stage of an
+  /// unstable run) can need unbounded subdivision; it is then left unfinished and the integrals
+  /// must not be used.
+  bool within_budget() const { return within_budget_; }
+  static constexpr long kMaxPointsPerTarget = 5000;
+
   /// S_t = int G(x_t, x) f(x) dS(x) at the targets [3 x T]; density f [3 x n] at all nodes.
   Eigen::Matrix3Xd single_layer(const Eigen::Matrix3Xd& density) const;
   /// (A u)_t at the targets [3 x T]; u [3 x n] at all nodes.
@@ -79,8 +86,9 @@ class LayerPotentials {
     std::vector<int> users;                   ///< slots
     int first_slot = 0;                       ///< offset of this element's slots in the slot array
   };
-  /// Fills c (emptied first) for element e and the current nodes.
-  void build_correction(int e, ElementCorrection& c) const;
+  /// Fills c (emptied first) for element e and the current nodes; stops, unfinished, once it
+  /// holds more than max_points points.
+  void build_correction(int e, ElementCorrection& c, long max_points) const;
 
   /// out_t = sum over all regular points + sum_e (accurate - regular points of e), for the field
   /// `nodal` [3 x n] interpolated to the points; with subtract_target_value the kernel acts on
@@ -96,6 +104,7 @@ class LayerPotentials {
   QuadraturePoints regular_;  // element-major: point q of element e at e * Q + q
   std::vector<ElementCorrection> corrections_;
   int slot_count_ = 0;
+  bool within_budget_ = true;
 };
 
 /// The mesh and the quadrature rules of the boundary integrals; LayerPotentials does the work.

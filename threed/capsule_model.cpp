@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 
 #include "common/imposed_flow.hpp"
@@ -71,6 +72,12 @@ Eigen::Matrix3Xd CapsuleModel::expand(const Eigen::Matrix3Xd& at_targets) const 
   return u;
 }
 
+CapsuleEvaluation CapsuleModel::refused(CapsuleEvaluation& out, std::string why) const {
+  evaluation_trouble_ = std::move(why);
+  out.velocity = Eigen::Matrix3Xd::Constant(3, mesh_.node_count(), std::numeric_limits<double>::quiet_NaN());
+  return out;
+}
+
 CapsuleEvaluation CapsuleModel::evaluate(const Eigen::VectorXd& state) const {
   const Eigen::Matrix3Xd nodes = as_nodes(state);
   const int T = static_cast<int>(targets_.size());
@@ -82,6 +89,12 @@ CapsuleEvaluation CapsuleModel::evaluate(const Eigen::VectorXd& state) const {
     seconds = std::chrono::duration<double>(now - tick).count();
     tick = now;
   };
+  // A stage of an unstable step can hand over a non-finite or folded state: refuse it rather than
+  // integrate over it (the time loop reports why, with the last good state).
+  evaluation_trouble_.clear();
+  if (!state.allFinite()) return refused(out, "velocity evaluation refused: a stage state is not finite");
+  if (const std::string folded = state_trouble(state); !folded.empty())
+    return refused(out, "velocity evaluation refused at a stage state: " + folded);
   out.loads = membrane_loads(mesh_, nodes, reference_, membrane_, bending_);
   lap(out.timings.loads);
   const double mu = params_.fluid.viscosity, lambda = params_.fluid.viscosity_ratio;
@@ -93,6 +106,10 @@ CapsuleEvaluation CapsuleModel::evaluate(const Eigen::VectorXd& state) const {
     layers_.emplace(integral_.at(nodes, targets_));
   const LayerPotentials& layers = *layers_;
   lap(out.timings.quadrature);
+  if (!layers.within_budget())
+    return refused(out, "velocity evaluation refused: the state needs more than " +
+                            std::to_string(LayerPotentials::kMaxPointsPerTarget) +
+                            " near-singular quadrature points a node (a distorted mesh)");
   const Eigen::Matrix3Xd S = layers.single_layer(out.loads.df);
   lap(out.timings.single_layer);
   if (lambda == 1.0) {
@@ -240,6 +257,7 @@ std::string CapsuleModel::state_trouble(const Eigen::VectorXd& state) const {
 }
 
 std::string CapsuleModel::solver_trouble() const {
+  if (!evaluation_trouble_.empty()) return evaluation_trouble_;
   if (last_solve_.converged) return "";
   const bool gmres = params_.discretization.linear_solver == LinearSolverKind::gmres;
   return std::string("linear solve failed: ") + (gmres ? "GMRES" : "successive substitution") +

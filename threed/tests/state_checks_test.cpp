@@ -1,7 +1,9 @@
 // The 3D model's checks and history for the time loop: a folded element is diagnosed, the
-// initial mesh passes; the history (GMRES warm start, last solve, tracked angles) round-trips.
+// initial mesh passes, folded or non-finite stage states are refused; the history (GMRES warm start, last solve, tracked angles) round-trips.
 
 #include <gtest/gtest.h>
+
+#include <limits>
 
 #include "threed/capsule_model.hpp"
 
@@ -40,6 +42,24 @@ TEST(ThreedStateChecks, AShrunkenElementIsDegenerateAndAUniformScalingIsNot) {
   const Eigen::Vector3d centre = y.segment<3>(3 * e[0]);
   for (int k : e) y.segment<3>(3 * k) = centre + 1e-3 * (y.segment<3>(3 * k) - centre);  // area ~ 1e-6
   EXPECT_NE(model.state_trouble(y).find("degenerate element"), std::string::npos);
+}
+
+// A stage of an unstable step may hand the model a folded or non-finite state: the evaluation is
+// refused (NaN velocities, the reason in solver_trouble) instead of integrating over it (whose
+// polar rules need a non-degenerate metric); the next good state clears it.
+TEST(ThreedStateChecks, FoldedOrNonFiniteStageStatesAreRefused) {
+  const CapsuleModel model(spheroid_params(1.0));
+  Eigen::VectorXd folded = model.initial_state();
+  folded.segment<3>(0) *= -0.5;
+  EXPECT_FALSE(model.velocity(folded).allFinite());
+  EXPECT_NE(model.solver_trouble().find("refused at a stage state: degenerate element"), std::string::npos)
+      << model.solver_trouble();
+  Eigen::VectorXd not_finite = model.initial_state();
+  not_finite(4) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(model.velocity(not_finite).allFinite());
+  EXPECT_NE(model.solver_trouble().find("not finite"), std::string::npos) << model.solver_trouble();
+  EXPECT_TRUE(model.velocity(model.initial_state()).allFinite());
+  EXPECT_EQ(model.solver_trouble(), "");
 }
 
 TEST(ThreedStateChecks, TheHistoryRoundTripsAndTheRowsDependOnIt) {

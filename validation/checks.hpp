@@ -17,6 +17,12 @@
 //             columns x, y), at the curve's points with x <= `x_max`:  max_abs_diff
 //   golden    `columns` of timeseries.csv against data/golden/`golden` at its rows:  max_abs_drift
 //             (with regenerate_golden the file is rewritten and the verdict is "regenerated")
+//   family    runs differing in one group (`parameter`: kappa_hat, G, lambda; the paper's figures):
+//             `columns` against time overlaid, z = 0 traces at `times`, final values against the
+//             parameter (family_check.cpp):
+//               final_drift                      |c(t_end) - c(t_end - drift_window)|, first column
+//               monotone_violation               largest step of the final first column against
+//                                                `order` ("decreasing" | "increasing") over the runs
 //   identity  nothing but the metrics every kind has:
 //               max_volume_change                |V(t)/V(0) - 1| max over the run (summary.json)
 //               final_D                          D at the end of the run
@@ -47,6 +53,7 @@ void evaluate_rate(const Check& check, const Loaded& runs, CheckResult& result);
 void evaluate_steady(const Check& check, const Loaded& runs, CheckResult& result);
 void evaluate_reference(const Check& check, const Loaded& runs, CheckResult& result);
 void evaluate_golden(const Check& check, const Loaded& runs, const EvalContext& ctx, CheckResult& result);
+void evaluate_family(const Check& check, const Loaded& runs, CheckResult& result);
 
 /// Sets the value of every metric spec named `name` about run `label` (or the default run).
 void set_metric(const Check& check, CheckResult& result, const std::string& name, const std::string& label, double value);

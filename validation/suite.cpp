@@ -30,6 +30,14 @@ std::string Check::text(const std::string& key, const std::string& fallback) con
   return options[key].value_or(fallback);
 }
 
+std::vector<std::string> Check::texts(const std::string& key) const {
+  std::vector<std::string> out;
+  if (const toml::array* a = options[key].as_array())
+    for (const toml::node& n : *a)
+      if (const auto v = n.value<std::string>()) out.push_back(*v);
+  return out;
+}
+
 namespace {
 
 [[noreturn]] void fail(const fs::path& file, const std::string& what) {
@@ -80,7 +88,7 @@ RunSpec read_run(const toml::table& t, const SuiteContext& ctx, const std::map<s
   return r;
 }
 
-const std::set<std::string> kKinds = {"pair", "rate", "reference", "steady", "golden", "identity"};
+const std::set<std::string> kKinds = {"pair", "rate", "reference", "steady", "golden", "family", "identity"};
 
 }  // namespace
 
@@ -120,7 +128,8 @@ std::vector<Check> load_suite(const SuiteContext& ctx, const std::string& name_o
       for (Check& c : load_suite(ctx, name)) checks.push_back(std::move(c));
     }
   const toml::array* list = doc["check"].as_array();
-  if (!list || list->empty()) fail(file, "no [[check]] tables");
+  if ((!list || list->empty()) && checks.empty()) fail(file, "no [[check]] tables (and no include)");
+  if (!list) return checks;  // a suite made of included suites only
   for (const toml::node& node : *list) {
     const toml::table* t = node.as_table();
     if (!t) fail(file, "[[check]] must be a table");

@@ -66,6 +66,7 @@ struct Check {
   double number(const std::string& key, double fallback) const;
   std::vector<double> numbers(const std::string& key) const;
   std::string text(const std::string& key, const std::string& fallback = "") const;
+  std::vector<std::string> texts(const std::string& key) const;  ///< an array of strings
 };
 
 /// Where the harness finds its inputs.

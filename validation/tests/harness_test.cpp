@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <tuple>
 
 #include "common/output.hpp"
 #include "validation/checks.hpp"
@@ -36,7 +37,7 @@ SuiteContext repo_context() {
 
 TEST(HarnessSuite, ShippedSuitesLoadAndNameUniqueChecks) {
   const SuiteContext ctx = repo_context();
-  for (const char* s : {"quick", "full"}) {
+  for (const char* s : {"quick", "full", "paper-fig3", "paper-fig4"}) {
     const std::vector<Check> checks = load_suite(ctx, s);
     EXPECT_FALSE(checks.empty()) << s;
     for (const Check& c : checks)
@@ -131,6 +132,45 @@ TEST(HarnessRate, FitRecoversASyntheticDecayRate) {
   EXPECT_FALSE(r.failed());
   c.options.insert_or_assign("theory", "bending_l2");  // kappa_B = 0: theory rate 0, error infinite
   r = evaluate_check(c, ctx);
+  EXPECT_TRUE(r.failed());
+}
+
+// Two synthetic shear runs, D_xy settling to 0.30 (kappa_hat = 0) and 0.25 (kappa_hat = 0.01): the
+// family check finds them stationary and ordered; listed the other way round they violate the
+// expected decrease by 0.05.
+TEST(HarnessFamily, StationarityAndOrderOfTheFinalValues) {
+  const fs::path d = temp_dir("family");
+  Check c;
+  c.name = "synthetic";
+  c.kind = "family";
+  c.data_dir = d;
+  toml::array columns;
+  columns.push_back("D_xy");
+  c.options.insert("columns", columns);
+  std::map<std::string, RunOutcome> outcomes;
+  for (const auto& [label, D_end, kappa_B] : {std::tuple{"k0", 0.30, 0.0}, std::tuple{"k0.01", 0.25, 0.2}}) {
+    std::string ts = "t,volume,area,a,b,D,D_xy,theta_xy\n";
+    for (int i = 0; i <= 40; ++i) {
+      const double t = 0.1 * i;
+      ts += csv_number(t) + ",4.18879,12.566,1,1,0," + csv_number(D_end * (1.0 - std::exp(-4.0 * t))) + ",30\n";
+    }
+    write(d / label / "timeseries.csv", ts);
+    write(d / label / "config.toml", "[membrane]\nelastic_modulus = 20.0\n[bending]\nmodulus = " + csv_number(kappa_B) + "\n");
+    write(d / label / "summary.json", "{\"version\": \"test\", \"wall_seconds\": 0.0, \"max_volume_change\": 0.0}\n");
+    c.runs.push_back({label, "3d", d / (std::string(label) + ".toml"), {}});
+    outcomes.emplace(c.runs.back().key(), RunOutcome{d / label, "cmd", 0, 0.0, 0.0, ""});
+  }
+  c.metrics.push_back({"final_drift", "k0", 1e-3, "synthetic"});
+  c.metrics.push_back({"monotone_violation", "", 0.0, "synthetic"});
+  const EvalContext ctx{&outcomes, false, ""};
+  CheckResult r = evaluate_check(c, ctx);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_LT(r.metrics.at(0).value, 1e-3);  // 0.3 (e^-12 - e^-16) over the last unit of t
+  EXPECT_EQ(r.metrics.at(1).value, 0.0);
+  EXPECT_FALSE(r.failed());
+  std::swap(c.runs[0], c.runs[1]);
+  r = evaluate_check(c, ctx);
+  EXPECT_NEAR(r.metrics.at(1).value, 0.05 * (1.0 - std::exp(-16.0)), 1e-12);
   EXPECT_TRUE(r.failed());
 }
 

@@ -94,6 +94,10 @@ class JsonObject {
   std::vector<Entry> entries_;
 };
 
+/// s with the five XML special characters (& < > " ') escaped: for XML and HTML text and
+/// attribute values.
+std::string xml_escape(std::string_view s);
+
 /// A string as a JSON string literal (quoted and escaped).
 std::string json_string(std::string_view s);
 /// A number as JSON text: the shortest text that reads back exactly, with ".0" added to

@@ -35,21 +35,6 @@ void check_finite(const std::string& what, const double* values, std::size_t cou
   }
 }
 
-/// s with the five XML special characters escaped, for an attribute value.
-std::string xml_escape(std::string_view s) {
-  std::string out;
-  for (const char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 /// Throws std::invalid_argument (naming the field) unless every field fits the mesh.
 void validate_fields(const TriangleMesh& mesh, const std::vector<NodeField>& fields) {

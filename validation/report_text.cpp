@@ -12,19 +12,6 @@ namespace bendcap::validation {
 namespace fs = std::filesystem;
 namespace {
 
-std::string html_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
-    }
-  }
-  return o;
-}
 
 std::string md_cell(std::string s) {
   for (size_t i = 0; (i = s.find('|', i)) != std::string::npos; i += 2) s.replace(i, 1, "\\|");
@@ -63,20 +50,20 @@ void md_table(std::ostream& os, const std::vector<std::string>& header, const st
 void html_table(std::ostream& os, const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows,
                 const std::string& caption = "", bool link_first = false, const std::string& table_class = "") {
   os << (table_class.empty() ? "<table>" : "<table class=\"" + table_class + "\">");
-  if (!caption.empty()) os << "<caption>" << html_escape(caption) << "</caption>";
+  if (!caption.empty()) os << "<caption>" << xml_escape(caption) << "</caption>";
   os << "<tr>";
-  for (const std::string& h : header) os << "<th>" << html_escape(h) << "</th>";
+  for (const std::string& h : header) os << "<th>" << xml_escape(h) << "</th>";
   os << "</tr>\n";
   for (const auto& r : rows) {
     os << "<tr>";
     for (size_t i = 0; i < r.size(); ++i) {
       const std::string& c = r[i];
       if (link_first && i == 0) {
-        os << "<td><a href=\"#" << html_escape(c) << "\">" << html_escape(c) << "</a></td>";
+        os << "<td><a href=\"#" << xml_escape(c) << "\">" << xml_escape(c) << "</a></td>";
         continue;
       }
       const std::string cls = c == "pass" ? " class=\"pass\"" : (c == "FAIL" || c == "error") ? " class=\"fail\"" : "";
-      os << "<td" << cls << ">" << html_escape(c) << "</td>";
+      os << "<td" << cls << ">" << xml_escape(c) << "</td>";
     }
     os << "</tr>\n";
   }
@@ -183,28 +170,28 @@ void write_html(const fs::path& file, const ReportInfo& info, const std::vector<
         "</style></head><body>\n";
   const bool failed = failed_count(results) > 0;
   os << "<h1>bendcap validation report</h1>\n<p class=\"" << (failed ? "verdict-fail" : "verdict-pass")
-     << "\"><b>" << html_escape(headline(info, results)) << "</b></p>\n";
-  os << "<p>version " << html_escape(info.version) << " &middot; started " << html_escape(info.started_utc) << " on "
-     << html_escape(info.host) << "<br>command: <code>" << html_escape(info.command) << "</code></p>\n";
-  if (!figure_problem.empty()) os << "<pre>" << html_escape(figure_problem) << "</pre>\n";
+     << "\"><b>" << xml_escape(headline(info, results)) << "</b></p>\n";
+  os << "<p>version " << xml_escape(info.version) << " &middot; started " << xml_escape(info.started_utc) << " on "
+     << xml_escape(info.host) << "<br>command: <code>" << xml_escape(info.command) << "</code></p>\n";
+  if (!figure_problem.empty()) os << "<pre>" << xml_escape(figure_problem) << "</pre>\n";
   os << "<h2>Summary</h2>\n";
   html_table(os, kSummaryHeader, summary_rows(results, true), "", true, "text");
   for (const CheckResult& c : results) {
-    os << "<h2 id=\"" << html_escape(c.name) << "\">" << html_escape(c.name) << ": " << html_escape(c.title)
+    os << "<h2 id=\"" << xml_escape(c.name) << "\">" << xml_escape(c.name) << ": " << xml_escape(c.title)
        << " &mdash; <span class=\"" << (c.failed() ? "verdict-fail\">FAIL" : "verdict-pass\">pass") << "</span></h2>\n";
-    if (!c.description.empty()) os << "<p>" << html_escape(c.description) << "</p>\n";
-    if (!c.error.empty()) os << "<pre>" << html_escape(c.error) << "</pre>\n";
+    if (!c.description.empty()) os << "<p>" << xml_escape(c.description) << "</p>\n";
+    if (!c.error.empty()) os << "<pre>" << xml_escape(c.error) << "</pre>\n";
     for (const TextTable& t : c.tables) html_table(os, t.header, t.rows, t.caption);
     for (const Figure& f : c.figures) {
       const std::string b64 = base64_file(figure_dir / f.file);
       os << "<figure>";
-      if (!b64.empty()) os << "<img alt=\"" << html_escape(f.caption) << "\" src=\"data:image/png;base64," << b64 << "\">";
-      else os << "<p>(figure " << html_escape(f.file) << " missing)</p>";
-      os << "<figcaption>" << html_escape(f.caption) << "</figcaption></figure>\n";
+      if (!b64.empty()) os << "<img alt=\"" << xml_escape(f.caption) << "\" src=\"data:image/png;base64," << b64 << "\">";
+      else os << "<p>(figure " << xml_escape(f.file) << " missing)</p>";
+      os << "<figcaption>" << xml_escape(f.caption) << "</figcaption></figure>\n";
     }
     if (!c.notes.empty()) {
       os << "<ul>";
-      for (const std::string& n : c.notes) os << "<li>" << html_escape(n) << "</li>";
+      for (const std::string& n : c.notes) os << "<li>" << xml_escape(n) << "</li>";
       os << "</ul>\n";
     }
     html_table(os, kRunHeader, run_rows(c), "Solver runs (raw outputs under runs/)", false, "cmd");

@@ -193,5 +193,10 @@ TEST(Json, NestsObjectsAndReindentsRawText) {
             "}");
 }
 
+TEST(XmlEscape, TheFiveSpecialCharacters) {
+  EXPECT_EQ(xml_escape("a<b & \"c\" 'd'>"), "a&lt;b &amp; &quot;c&quot; &apos;d&apos;&gt;");
+  EXPECT_EQ(xml_escape("plain"), "plain");
+}
+
 }  // namespace
 }  // namespace bendcap

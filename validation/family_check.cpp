@@ -1,11 +1,13 @@
 // A family of runs that differ in one physical group (the paper's figures 3-8: capsules in shear
 // at several bending moduli): the `columns` of timeseries.csv against time overlaid, the z = 0
-// traces at the `times` (default: the end of the runs), and the final values of the columns
+// traces at the `times` (default: each run at its own end), and the final values of the columns
 // against the family's `parameter`.
 //
 // Metrics:
 //   final_drift         per run: |c(t_end) - c(t_end - drift_window)| of the first column, whether
 //                       the run has become stationary
+// The "final" values of the table and panels are means over the last drift_window (theta_xy
+// jumps by a few degrees between mesh nodes of the trace).
 //   monotone_violation  the largest step of the first column's final value against the expected
 //                       `order` ("decreasing" or "increasing") over the runs in the listed order
 //                       (reported for the last run)
@@ -28,6 +30,34 @@ double parameter_of(const RunData& r, const std::string& parameter) {
                                r.param("shape", "equivalent_radius", 1.0) / r.param("membrane", "elastic_modulus", 0.0);
   if (parameter == "lambda") return r.param("fluid", "viscosity_ratio", 1.0);
   throw std::runtime_error("family check: unknown parameter '" + parameter + "' (kappa_hat, G or lambda)");
+}
+
+/// theta_xy is undefined while the z = 0 trace is a circle (a sphere at t = 0): leaves out the
+/// points whose D_xy is below 1e-3, where the direction of the longest radius is noise.
+void drop_undefined_angles(const std::vector<double>& D_xy, Series& s) {
+  Series kept{s.label, {}, {}, s.style, s.color};
+  for (size_t k = 0; k < s.x.size(); ++k)
+    if (D_xy[k] >= 1e-3) kept.x.push_back(s.x[k]), kept.y.push_back(s.y[k]);
+  s = std::move(kept);
+}
+
+/// The mean of column c over t in [t_end - window, t_end] (trapezoidal in t).
+double final_mean(const RunData& r, const std::string& c, double window) {
+  const auto& t = r.series.column("t");
+  const auto& y = r.series.column(c);
+  const double t0 = t.back() - window;
+  double integral = 0.0, length = 0.0;
+  for (size_t k = 1; k < t.size(); ++k) {
+    if (t[k] <= t0) continue;
+    const double a = std::max(t[k - 1], t0), ya = interpolate(t, y, a);
+    integral += 0.5 * (ya + y[k]) * (t[k] - a);
+    length += t[k] - a;
+  }
+  return length > 0.0 ? integral / length : y.back();
+}
+
+std::string axis_label(const std::string& column) {
+  return column == "D_xy" ? "D_xy = (A - B)/(A + B)" : column == "theta_xy" ? "theta_xy  [degrees]" : column;
 }
 
 std::string symbol_of(const std::string& parameter) {
@@ -66,12 +96,12 @@ void evaluate_family(const Check& check, const Loaded& runs, CheckResult& result
   set_metric(check, result, "monotone_violation", check.runs.back().label, violation);
 
   TextTable finals;
-  finals.caption = "Values at the end of each run (t = " + time_label + " at the last row)";
+  finals.caption = "Values at the end of each run: means over its last " + fmt(window, 3) + " of " + time_label;
   finals.header = {"run", symbol_of(parameter), "t end"};
   for (const std::string& c : columns) finals.header.push_back(c);
   for (size_t i = 0; i < runs.size(); ++i) {
     std::vector<std::string> row = {check.runs[i].label, fmt(values[i], 4), fmt(runs[i].t_end(), 4)};
-    for (const std::string& c : columns) row.push_back(fmt(runs[i].series.column(c).back(), 5));
+    for (const std::string& c : columns) row.push_back(fmt(final_mean(runs[i], c, window), 5));
     finals.rows.push_back(row);
   }
   result.tables.push_back(finals);
@@ -83,9 +113,12 @@ void evaluate_family(const Check& check, const Loaded& runs, CheckResult& result
     Panel p;
     p.title = c + "(" + time_label + ")";
     p.xlabel = time_label;
-    p.ylabel = c;
-    for (size_t i = 0; i < runs.size(); ++i)
-      p.series.push_back({legends[i], runs[i].series.column("t"), runs[i].series.column(c), "-", static_cast<int>(i)});
+    p.ylabel = axis_label(c);
+    for (size_t i = 0; i < runs.size(); ++i) {
+      Series s{legends[i], runs[i].series.column("t"), runs[i].series.column(c), "-", static_cast<int>(i)};
+      if (c == "theta_xy" && runs[i].series.has("D_xy")) drop_undefined_angles(runs[i].series.column("D_xy"), s);
+      p.series.push_back(std::move(s));
+    }
     histories.panels.push_back(p);
   }
   result.figures.push_back(histories);
@@ -93,25 +126,24 @@ void evaluate_family(const Check& check, const Loaded& runs, CheckResult& result
   Figure traces;
   traces.file = check.name + "_traces.png";
   traces.caption = "z = 0 traces in the (x, y)-plane";
+  // One panel per time of `times`, or (none given) one with each run at its own end.
   std::vector<double> times = check.numbers("times");
-  if (times.empty()) {
-    double t_end = 1e300;
-    for (const RunData& r : runs) t_end = std::min(t_end, r.t_end());
-    times = {t_end};
-  }
+  const bool at_ends = times.empty();
+  if (at_ends) times = {0.0};
   for (double tq : times) {
     Panel p;
-    p.title = time_label + " = " + fmt(tq, 3);
+    p.title = at_ends ? "at the end of each run" : time_label + " = " + fmt(tq, 3);
     p.xlabel = "x  [a_eq]";
     p.ylabel = "y  [a_eq]";
     p.equal_aspect = true;
     for (size_t i = 0; i < runs.size(); ++i) {
-      const auto o = runs[i].outline_at(tq);
+      const double t = at_ends ? runs[i].t_end() : tq;
+      const auto o = runs[i].outline_at(t);
       if (!o) {
-        result.notes.push_back(legends[i] + ": no snapshot at " + time_label + " = " + fmt(tq, 3) + " (set output.snapshots)");
+        result.notes.push_back(legends[i] + ": no snapshot at " + time_label + " = " + fmt(t, 3) + " (set output.snapshots)");
         continue;
       }
-      p.series.push_back({legends[i], o->x, o->y, "-", static_cast<int>(i)});
+      p.series.push_back({legends[i] + (at_ends ? ", " + time_label + " = " + fmt(t, 3) : ""), o->x, o->y, "-", static_cast<int>(i)});
     }
     traces.panels.push_back(p);
   }
@@ -122,11 +154,11 @@ void evaluate_family(const Check& check, const Loaded& runs, CheckResult& result
   against.caption = "Final values against " + symbol_of(parameter);
   for (const std::string& c : columns) {
     Panel p;
-    p.title = c + " at the end";
+    p.title = c + " at the end (mean over the last " + fmt(window, 3) + " of " + time_label + ")";
     p.xlabel = symbol_of(parameter);
-    p.ylabel = c;
+    p.ylabel = axis_label(c);
     Series s{c, values, {}, "o-", 0};
-    for (const RunData& r : runs) s.y.push_back(r.series.column(c).back());
+    for (const RunData& r : runs) s.y.push_back(final_mean(r, c, window));
     p.series.push_back(s);
     against.panels.push_back(p);
   }

@@ -6,11 +6,11 @@
 // Metrics:
 //   final_drift         per run: |c(t_end) - c(t_end - drift_window)| of the first column, whether
 //                       the run has become stationary
-// The "final" values of the table and panels are means over the last drift_window (theta_xy
-// jumps by a few degrees between mesh nodes of the trace).
 //   monotone_violation  the largest step of the first column's final value against the expected
 //                       `order` ("decreasing" or "increasing") over the runs in the listed order
 //                       (reported for the last run)
+// A run's "final" values (metrics, table, panels) are means over its last drift_window: theta_xy
+// jumps by a few degrees as the longest radius of the trace moves from node to node.
 
 #include <algorithm>
 #include <cmath>
@@ -90,7 +90,7 @@ void evaluate_family(const Check& check, const Loaded& runs, CheckResult& result
     const auto& c = runs[i].series.column(columns.front());
     set_metric(check, result, "final_drift", check.runs[i].label, std::abs(c.back() - interpolate(t, c, t.back() - window)));
     if (i == 0) continue;
-    const double step = c.back() - runs[i - 1].series.column(columns.front()).back();
+    const double step = final_mean(runs[i], columns.front(), window) - final_mean(runs[i - 1], columns.front(), window);
     violation = std::max(violation, order == "decreasing" ? step : -step);
   }
   set_metric(check, result, "monotone_violation", check.runs.back().label, violation);

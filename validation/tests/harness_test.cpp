@@ -170,7 +170,7 @@ TEST(HarnessFamily, StationarityAndOrderOfTheFinalValues) {
   EXPECT_FALSE(r.failed());
   std::swap(c.runs[0], c.runs[1]);
   r = evaluate_check(c, ctx);
-  EXPECT_NEAR(r.metrics.at(1).value, 0.05 * (1.0 - std::exp(-16.0)), 1e-12);
+  EXPECT_NEAR(r.metrics.at(1).value, 0.05, 1e-6);  // final means: within 0.05 e^-12 of the plateaus
   EXPECT_TRUE(r.failed());
 }
 

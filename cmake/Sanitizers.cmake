@@ -9,5 +9,10 @@ if(BENDCAP_SANITIZE)
   set(_bendcap_sanitize_flags -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_compile_options(bendcap_sanitize INTERFACE ${_bendcap_sanitize_flags})
   target_link_options(bendcap_sanitize INTERFACE -fsanitize=address,undefined)
+  # With ASan, GCC 12 reports the avx512fintrin.h false positive of cmake/Warnings.cmake as
+  # -Wuninitialized (a don't-care lane of _mm512_undefined); the optimised build keeps the warning.
+  if(BENDCAP_NATIVE)
+    target_compile_options(bendcap_sanitize INTERFACE $<$<CXX_COMPILER_ID:GNU>:-Wno-uninitialized>)
+  endif()
 endif()
 target_link_libraries(bendcap_warnings INTERFACE bendcap_sanitize)

@@ -16,7 +16,7 @@ if [ -n "${DEMO_LEVEL:-}" ]; then level_args=(--var "level3d=$DEMO_LEVEL"); fi
 echo
 echo "== bendcap demo: figure 2(a), 1:2:2 oblate spheroid relaxing under bending alone, axisym vs 3D =="
 threads="${OMP_NUM_THREADS:-$(nproc 2>/dev/null || echo 1)}"
-echo "   (time in mu a_eq^3 / kappa_B; 3D at level ${DEMO_LEVEL:-$(sed -n 's/^level3d *= *\([0-9]*\).*/\1/p' "$root/data/suites/quick.toml")}, $threads threads: about 1.5 min on 2 cores)"
+echo "   (time in mu a_eq^3 / kappa_B; 3D at level ${DEMO_LEVEL:-$(sed -n 's/^level3d *= *\([0-9]*\).*/\1/p' "$root/data/suites/quick.toml")}, $threads threads: about 30 s on 2 cores)"
 status=0
 OMP_NUM_THREADS="$threads" "$root/build/bin/bendcap-validate" --suite fig2-spheroid --out "$out" --tables "${level_args[@]}" || status=$?
 echo

@@ -67,7 +67,7 @@ class CapsuleModel {
   /// spacing, or two non-neighbouring marker intervals crossing.
   std::string state_trouble(const Eigen::VectorXd& state) const;
   /// Always "": the dense system of eq. (2.2) is solved by LU, whose failure shows in the state.
-  std::string solver_trouble() const { return ""; }
+  std::string evaluation_trouble() const { return ""; }
   /// Neighbouring markers this much closer than at t = 0 no longer resolve the meridian.
   static constexpr double kMinSpacingRatio = 1e-4;
 };

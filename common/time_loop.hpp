@@ -13,11 +13,12 @@
 //   void write_snapshot(const std::filesystem::path& dir, double t, const Eigen::VectorXd& state) const;
 //   ModelHistory save_history() const;                                  // mutable history, for checkpoints
 //   std::string state_trouble(const Eigen::VectorXd& state) const;     // "" or a degenerate-geometry diagnosis
-//   std::string solver_trouble() const;                                 // "" or why the last velocity evaluation failed
+//   std::string evaluation_trouble() const;                             // "" or why the last velocity evaluation failed
 //
 // Checks after every step, in this order (the first that fails stops the run, status failed):
-// a non-finite state; a failed linear solve in any evaluation of the step; degenerate geometry;
-// a volume change beyond time.volume_change_limit. The last good state (before the failed step)
+// a failed or refused velocity evaluation in any stage of the step (a linear solve that did not
+// converge, a stage state the model refuses); a non-finite state; degenerate geometry; a volume
+// change beyond time.volume_change_limit. The last good state (before the failed step)
 // is then written as DIR/last_good_checkpoint.bin with its shape in DIR/last_good/.
 
 #include <Eigen/Core>
@@ -156,17 +157,17 @@ TimeLoopReport run_time_loop(const Model& model, const RunParams& params, const 
     const std::size_t good_rows = series->contents().size();
     const double good_max_change = report.max_volume_change;
 
-    std::string solver_trouble;  // the first failed solve of the step
+    std::string evaluation_trouble;  // the first failed evaluation of the step
     const double t = (step - 1) * report.dt;
     stepper.advance(state, t, report.dt, [&](double, const Eigen::VectorXd& y) {
       Eigen::VectorXd u = model.velocity(y);
-      if (solver_trouble.empty()) solver_trouble = model.solver_trouble();
+      if (evaluation_trouble.empty()) evaluation_trouble = model.evaluation_trouble();
       return u;
     });
     // A failed or refused evaluation first: it explains a non-finite state that follows from it.
     std::string trouble;
-    if (!solver_trouble.empty()) {
-      trouble = solver_trouble;
+    if (!evaluation_trouble.empty()) {
+      trouble = evaluation_trouble;
     } else if (const Eigen::Index i = first_non_finite(state); i >= 0) {
       trouble = "non-finite state: entry " + std::to_string(i) + " of the state vector is " + std::to_string(state[i]);
     } else {

@@ -72,8 +72,9 @@ Eigen::Matrix3Xd CapsuleModel::expand(const Eigen::Matrix3Xd& at_targets) const 
   return u;
 }
 
-CapsuleEvaluation CapsuleModel::refused(CapsuleEvaluation& out, std::string why) const {
-  evaluation_trouble_ = std::move(why);
+CapsuleEvaluation CapsuleModel::refused(std::string why) const {
+  refusal_ = std::move(why);
+  CapsuleEvaluation out;
   out.velocity = Eigen::Matrix3Xd::Constant(3, mesh_.node_count(), std::numeric_limits<double>::quiet_NaN());
   return out;
 }
@@ -91,10 +92,10 @@ CapsuleEvaluation CapsuleModel::evaluate(const Eigen::VectorXd& state) const {
   };
   // A stage of an unstable step can hand over a non-finite or folded state: refuse it rather than
   // integrate over it (the time loop reports why, with the last good state).
-  evaluation_trouble_.clear();
-  if (!state.allFinite()) return refused(out, "velocity evaluation refused: a stage state is not finite");
+  refusal_.clear();
+  if (!state.allFinite()) return refused("velocity evaluation refused: a stage state is not finite");
   if (const std::string folded = state_trouble(state); !folded.empty())
-    return refused(out, "velocity evaluation refused at a stage state: " + folded);
+    return refused("velocity evaluation refused at a stage state: " + folded);
   out.loads = membrane_loads(mesh_, nodes, reference_, membrane_, bending_);
   lap(out.timings.loads);
   const double mu = params_.fluid.viscosity, lambda = params_.fluid.viscosity_ratio;
@@ -107,9 +108,9 @@ CapsuleEvaluation CapsuleModel::evaluate(const Eigen::VectorXd& state) const {
   const LayerPotentials& layers = *layers_;
   lap(out.timings.quadrature);
   if (!layers.within_budget())
-    return refused(out, "velocity evaluation refused: the state needs more than " +
-                            std::to_string(LayerPotentials::kMaxPointsPerTarget) +
-                            " near-singular quadrature points a node (a distorted mesh)");
+    return refused("velocity evaluation refused: the state needs more than " +
+                   std::to_string(LayerPotentials::kMaxPointsPerTarget) +
+                   " near-singular quadrature points a node (a distorted mesh)");
   const Eigen::Matrix3Xd S = layers.single_layer(out.loads.df);
   lap(out.timings.single_layer);
   if (lambda == 1.0) {
@@ -256,8 +257,8 @@ std::string CapsuleModel::state_trouble(const Eigen::VectorXd& state) const {
   return "";
 }
 
-std::string CapsuleModel::solver_trouble() const {
-  if (!evaluation_trouble_.empty()) return evaluation_trouble_;
+std::string CapsuleModel::evaluation_trouble() const {
+  if (!refusal_.empty()) return refusal_;
   if (last_solve_.converged) return "";
   const bool gmres = params_.discretization.linear_solver == LinearSolverKind::gmres;
   return std::string("linear solve failed: ") + (gmres ? "GMRES" : "successive substitution") +

@@ -87,9 +87,9 @@ class CapsuleModel {
   mutable std::optional<LayerPotentials> layers_;  // the quadrature of the last state, rebuilt in place
   mutable Eigen::VectorXd last_velocity_;   // GMRES initial guess for the next solve
   mutable SolveReport last_solve_{0, 0.0, true};
-  mutable std::string evaluation_trouble_;  // why the last evaluation was refused, or empty
-  /// Marks `out` refused: NaN velocities, evaluation_trouble_ = why.
-  CapsuleEvaluation refused(CapsuleEvaluation& out, std::string why) const;
+  mutable std::string refusal_;  // why the last evaluation was refused, or empty
+  /// A refused evaluation: NaN velocities; records why in refusal_.
+  CapsuleEvaluation refused(std::string why) const;
 
  public:
   // For the time loop's checkpoints and checks (common/time_loop.hpp).
@@ -105,7 +105,7 @@ class CapsuleModel {
   /// "" or why the last evaluation failed: it was refused (a non-finite or folded stage state, or
   /// one whose quadrature exceeds LayerPotentials::within_budget) or its solve of eq. (2.2) did
   /// not converge (lambda != 1).
-  std::string solver_trouble() const;
+  std::string evaluation_trouble() const;
   /// An area element this much smaller than at t = 0 marks a degenerate element: the membranes
   /// here resist area change, so such a compression only happens in an element that is folding.
   static constexpr double kMinAreaRatio = 1e-4;

@@ -18,7 +18,7 @@ CapsuleModel spheroid_model() {
 TEST(AxisymStateChecks, TheInitialMeridianPasses) {
   const CapsuleModel model = spheroid_model();
   EXPECT_EQ(model.state_trouble(model.initial_state()), "");
-  EXPECT_EQ(model.solver_trouble(), "");
+  EXPECT_EQ(model.evaluation_trouble(), "");
 }
 
 TEST(AxisymStateChecks, AMarkerAcrossTheAxisIsDiagnosed) {

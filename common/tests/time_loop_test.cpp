@@ -45,7 +45,7 @@ class ToyModel {
   ModelHistory save_history() const { return {{"memory", {memory_}}}; }
   void restore_history(const ModelHistory& h) { memory_ = h.at("memory").at(0); }
   std::string state_trouble(const Eigen::VectorXd& y) const { return y(0) < trouble_below ? "toy trouble" : ""; }
-  std::string solver_trouble() const {
+  std::string evaluation_trouble() const {
     return fail_solve_at >= 0 && evaluations_ == fail_solve_at ? "linear solve failed: toy" : "";
   }
 

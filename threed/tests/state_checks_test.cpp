@@ -21,7 +21,7 @@ RunParams spheroid_params(double lambda) {
 TEST(ThreedStateChecks, TheInitialMeshPasses) {
   const CapsuleModel model(spheroid_params(1.0));
   EXPECT_EQ(model.state_trouble(model.initial_state()), "");
-  EXPECT_EQ(model.solver_trouble(), "");
+  EXPECT_EQ(model.evaluation_trouble(), "");
 }
 
 TEST(ThreedStateChecks, ANodePushedThroughTheSurfaceIsADegenerateElement) {
@@ -45,21 +45,21 @@ TEST(ThreedStateChecks, AShrunkenElementIsDegenerateAndAUniformScalingIsNot) {
 }
 
 // A stage of an unstable step may hand the model a folded or non-finite state: the evaluation is
-// refused (NaN velocities, the reason in solver_trouble) instead of integrating over it (whose
+// refused (NaN velocities, the reason in evaluation_trouble) instead of integrating over it (whose
 // polar rules need a non-degenerate metric); the next good state clears it.
 TEST(ThreedStateChecks, FoldedOrNonFiniteStageStatesAreRefused) {
   const CapsuleModel model(spheroid_params(1.0));
   Eigen::VectorXd folded = model.initial_state();
   folded.segment<3>(0) *= -0.5;
   EXPECT_FALSE(model.velocity(folded).allFinite());
-  EXPECT_NE(model.solver_trouble().find("refused at a stage state: degenerate element"), std::string::npos)
-      << model.solver_trouble();
+  EXPECT_NE(model.evaluation_trouble().find("refused at a stage state: degenerate element"), std::string::npos)
+      << model.evaluation_trouble();
   Eigen::VectorXd not_finite = model.initial_state();
   not_finite(4) = std::numeric_limits<double>::quiet_NaN();
   EXPECT_FALSE(model.velocity(not_finite).allFinite());
-  EXPECT_NE(model.solver_trouble().find("not finite"), std::string::npos) << model.solver_trouble();
+  EXPECT_NE(model.evaluation_trouble().find("not finite"), std::string::npos) << model.evaluation_trouble();
   EXPECT_TRUE(model.velocity(model.initial_state()).allFinite());
-  EXPECT_EQ(model.solver_trouble(), "");
+  EXPECT_EQ(model.evaluation_trouble(), "");
 }
 
 TEST(ThreedStateChecks, TheHistoryRoundTripsAndTheRowsDependOnIt) {

@@ -56,6 +56,9 @@ constexpr Spelling<IntegratorKind> integrators[] = {
 constexpr Spelling<LinearSolverKind> linear_solvers[] = {
     BENDCAP_SPELL(LinearSolverKind, gmres), BENDCAP_SPELL(LinearSolverKind, successive_substitution)};
 constexpr Spelling<SymmetryKind> symmetries[] = {BENDCAP_SPELL(SymmetryKind, none), BENDCAP_SPELL(SymmetryKind, z0)};
+constexpr Spelling<NodeMotion> node_motions[] = {BENDCAP_SPELL(NodeMotion, material), BENDCAP_SPELL(NodeMotion, normal)};
+constexpr Spelling<BendingOperator> bending_operators[] = {BENDCAP_SPELL(BendingOperator, nodal),
+                                                           BENDCAP_SPELL(BendingOperator, weak)};
 constexpr Spelling<SolverKind> solvers[] = {BENDCAP_SPELL(SolverKind, axisym),
                                             BENDCAP_SPELL(SolverKind, threed)};
 #undef BENDCAP_SPELL
@@ -69,6 +72,8 @@ std::span<const Spelling<FlowKind>> spellings(FlowKind) { return flow_kinds; }
 std::span<const Spelling<IntegratorKind>> spellings(IntegratorKind) { return integrators; }
 std::span<const Spelling<LinearSolverKind>> spellings(LinearSolverKind) { return linear_solvers; }
 std::span<const Spelling<SymmetryKind>> spellings(SymmetryKind) { return symmetries; }
+std::span<const Spelling<NodeMotion>> spellings(NodeMotion) { return node_motions; }
+std::span<const Spelling<BendingOperator>> spellings(BendingOperator) { return bending_operators; }
 std::span<const Spelling<SolverKind>> spellings(SolverKind) { return solvers; }
 
 template <class E>
@@ -246,6 +251,8 @@ const Field fields[] = {
     BENDCAP_FIELD(discretization, filter),
     BENDCAP_FIELD(discretization, linear_solver),
     BENDCAP_FIELD(discretization, symmetry),
+    BENDCAP_FIELD(discretization, node_motion),
+    BENDCAP_FIELD(discretization, bending_operator),
     BENDCAP_FIELD(time, integrator),
     BENDCAP_FIELD(time, dt),
     BENDCAP_FIELD(time, t_end),
@@ -516,6 +523,8 @@ std::string_view name_of(FlowKind v) { return spelling_of(v); }
 std::string_view name_of(IntegratorKind v) { return spelling_of(v); }
 std::string_view name_of(LinearSolverKind v) { return spelling_of(v); }
 std::string_view name_of(SymmetryKind v) { return spelling_of(v); }
+std::string_view name_of(NodeMotion v) { return spelling_of(v); }
+std::string_view name_of(BendingOperator v) { return spelling_of(v); }
 std::string_view name_of(SolverKind v) { return spelling_of(v); }
 
 // ---------------------------------------------------------------------------------------------

@@ -52,6 +52,8 @@ std::string_view name_of(FlowKind v);
 std::string_view name_of(IntegratorKind v);
 std::string_view name_of(LinearSolverKind v);
 std::string_view name_of(SymmetryKind v);
+std::string_view name_of(NodeMotion v);
+std::string_view name_of(BendingOperator v);
 std::string_view name_of(SolverKind v);
 
 }  // namespace bendcap

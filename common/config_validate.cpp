@@ -101,12 +101,21 @@ std::optional<Problem> first_problem(const RunParams& p, SolverKind solver) {
               "[0.0, 0.0, 0.0]: the axis of symmetry is x");
     c.require(p.discretization.symmetry == SymmetryKind::none, "discretization.symmetry",
               toml_text(p.discretization.symmetry), "symmetry is a 3D option", "none with axisym");
+    c.require(p.discretization.node_motion == NodeMotion::material, "discretization.node_motion",
+              toml_text(p.discretization.node_motion), "node_motion is a 3D option", "material with axisym");
+    c.require(p.discretization.bending_operator == BendingOperator::nodal, "discretization.bending_operator",
+              toml_text(p.discretization.bending_operator), "bending_operator is a 3D option", "nodal with axisym");
   } else {
     // Every shape and flow here is symmetric about z = 0 unless the shape is turned about x or y.
     c.require(p.discretization.symmetry == SymmetryKind::none ||
                   (p.shape.rotation[0] == 0 && p.shape.rotation[1] == 0),
               "shape.rotation", toml_text(p.shape.rotation),
               "symmetry z0 needs a shape symmetric about z = 0", "rotation about z only: [0.0, 0.0, angle]");
+    c.require(p.discretization.node_motion == NodeMotion::material ||
+                  p.membrane.law == MembraneLawKind::none || p.membrane.elastic_modulus == 0,
+              "discretization.node_motion", toml_text(p.discretization.node_motion),
+              "normal node motion loses the material points the elastic tensions need",
+              "material, or membrane.law = \"none\" / elastic_modulus = 0");
     c.require(p.bending.law == BendingLawKind::cartesian, "bending.law", toml_text(p.bending.law),
               std::string(name_of(p.bending.law)) + " is an axisym law", "cartesian with threed");
     c.require(p.bending.reference != BendingReference::initial, "bending.reference",

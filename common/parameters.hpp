@@ -57,6 +57,8 @@ struct FlowParams {
 
 enum class LinearSolverKind { gmres, successive_substitution };
 enum class SymmetryKind { none, z0 };
+enum class NodeMotion { material, normal };
+enum class BendingOperator { nodal, weak };
 
 struct DiscretizationParams {
   int level = 3;              ///< 3D: octahedron subdivisions, 8 * 4^level six-node elements
@@ -69,6 +71,19 @@ struct DiscretizationParams {
   /// 3D: reflection symmetry about the plane z = 0 (as the paper used): the velocity is computed
   /// at the nodes with z >= 0 only and mirrored; needs a shape and flow symmetric about z = 0.
   SymmetryKind symmetry = SymmetryKind::none;
+  /// 3D: how the nodes move. material: with the fluid velocity (the paper; needed whenever elastic
+  /// tensions are tracked against material points). normal: with its normal component only, for
+  /// membranes without in-plane elasticity (E_s = 0: drops, bending alone), whose loads depend
+  /// on the shape alone; the mesh then does not drift tangentially, and the tangential mesh modes
+  /// that grow under material motion there (docs/bending_stability.md) cannot arise.
+  NodeMotion node_motion = NodeMotion::material;
+  /// 3D: how the last derivative of the bending traction is taken (docs/bending_stability.md).
+  /// nodal: node-wise divergence of q n, as the paper (accurate point by point, but mesh modes
+  /// grow: figure 2 folds at t ~ 1.2 at level 3). weak: kappa_B Delta_s(2 kappa_m) n + B . q with
+  /// the weak Laplace-Beltrami operator (no growing mode about the sphere, long near-sphere runs
+  /// stay bounded; less accurate at the valence-4 vertices, where strongly curved shapes fold
+  /// sooner: figure 2 at t ~ 0.66).
+  BendingOperator bending_operator = BendingOperator::nodal;
 };
 
 enum class IntegratorKind { euler, rk2, rk4, rkc };

@@ -96,7 +96,7 @@ CapsuleEvaluation CapsuleModel::evaluate(const Eigen::VectorXd& state) const {
   if (!state.allFinite()) return refused("velocity evaluation refused: a stage state is not finite");
   if (const std::string folded = state_trouble(state); !folded.empty())
     return refused("velocity evaluation refused at a stage state: " + folded);
-  out.loads = membrane_loads(mesh_, nodes, reference_, membrane_, bending_);
+  out.loads = membrane_loads(mesh_, nodes, reference_, membrane_, bending_, params_.discretization.bending_operator);
   lap(out.timings.loads);
   const double mu = params_.fluid.viscosity, lambda = params_.fluid.viscosity_ratio;
   Eigen::Matrix3Xd u_inf(3, T);
@@ -142,7 +142,13 @@ CapsuleEvaluation CapsuleModel::evaluate(const Eigen::VectorXd& state) const {
 }
 
 Eigen::VectorXd CapsuleModel::velocity(const Eigen::VectorXd& state) const {
-  const Eigen::Matrix3Xd u = evaluate(state).velocity;
+  const CapsuleEvaluation ev = evaluate(state);
+  Eigen::Matrix3Xd u = ev.velocity;
+  // A refused evaluation has NaN velocities and no loads: it passes through.
+  if (params_.discretization.node_motion == NodeMotion::normal && ev.loads.normals.cols() == u.cols()) {
+    // Each node moves with the normal part of the fluid velocity, (n . u) n, n the node normal.
+    for (Eigen::Index i = 0; i < u.cols(); ++i) u.col(i) = ev.loads.normals.col(i).dot(u.col(i)) * ev.loads.normals.col(i);
+  }
   return Eigen::Map<const Eigen::VectorXd>(u.data(), u.size());
 }
 

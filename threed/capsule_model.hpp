@@ -44,6 +44,8 @@ class CapsuleModel {
   const TriangleMesh& mesh() const { return mesh_; }
   Eigen::VectorXd initial_state() const;
   CapsuleEvaluation evaluate(const Eigen::VectorXd& state) const;
+  /// The node velocities as a state derivative: the fluid velocity of evaluate(), or its normal
+  /// part with discretization.node_motion = normal.
   Eigen::VectorXd velocity(const Eigen::VectorXd& state) const;
 
   /// volume and area by quadrature on the curved elements; a = half the x extent, b = largest

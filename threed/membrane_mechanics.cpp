@@ -4,6 +4,7 @@
 
 #include "common/quadrature.hpp"
 #include "threed/surface_geometry.hpp"
+#include "threed/surface_laplacian.hpp"
 
 namespace bendcap::threed {
 namespace {
@@ -113,7 +114,7 @@ MembraneReference membrane_reference(const TriangleMesh& mesh, const Eigen::Matr
 }
 
 MembraneLoads membrane_loads(const TriangleMesh& mesh, const Eigen::Matrix3Xd& nodes, const MembraneReference& ref,
-                             const MembraneLaw& membrane, const BendingLaw& bending) {
+                             const MembraneLaw& membrane, const BendingLaw& bending, BendingOperator op) {
   const int n = mesh.node_count();
   const NodalFrames frames = nodal_frames(mesh, nodes);
   MembraneLoads L;
@@ -130,10 +131,20 @@ MembraneLoads membrane_loads(const TriangleMesh& mesh, const Eigen::Matrix3Xd& n
     L.m[i] = bending.moment_tensor(L.B[i], P, ref.kappa_m);  // (4.6)
   }
 
-  // Transverse shear q = [(P . grad) . m] . P (3.10), from J = (P . grad) m (5.1).
-  const std::vector<Eigen::MatrixXd> J = nodal_surface_gradient(mesh, frames, flatten(L.m));
+  // Transverse shear q = [(P . grad) . m] . P (3.10).
+  const double kappa_B = bending.modulus;
+  const Eigen::RowVectorXd twice_kappa_m = 2.0 * L.kappa_m.transpose();
   L.q.resize(3, n);
-  for (int i = 0; i < n; ++i) L.q.col(i) = projector(L.normals.col(i)) * divergence(J[i]);
+  if (op == BendingOperator::nodal) {
+    // From J = (P . grad) m (5.1), node-wise.
+    const std::vector<Eigen::MatrixXd> J = nodal_surface_gradient(mesh, frames, flatten(L.m));
+    for (int i = 0; i < n; ++i) L.q.col(i) = projector(L.normals.col(i)) * divergence(J[i]);
+  } else {
+    // With m = kappa_B (B - kappa_m^R P) (4.6), kappa_m^R uniform, and Codazzi's identity
+    // [(P . grad) . B] . P = grad_s tr B: q = kappa_B grad_s (2 kappa_m), one node-wise gradient.
+    const std::vector<Eigen::MatrixXd> grad_kappa = nodal_surface_gradient(mesh, frames, twice_kappa_m);
+    for (int i = 0; i < n; ++i) L.q.col(i) = kappa_B * projector(L.normals.col(i)) * grad_kappa[i].col(0);
+  }
 
   // In-plane tensions (4.3) at each node of each element from F^S = [x_xi x_eta 0] [X_xi X_eta n^R]^{-1},
   // averaged over the elements sharing the node.
@@ -160,11 +171,21 @@ MembraneLoads membrane_loads(const TriangleMesh& mesh, const Eigen::Matrix3Xd& n
   for (int i = 0; i < n; ++i) L.tau[i] /= count[i];
 
   // Delta f = -(P . grad) . (tau + q n) (3.9).
-  std::vector<Eigen::Matrix3d> T(n);
-  for (int i = 0; i < n; ++i) T[i] = L.tau[i] + L.q.col(i) * L.normals.col(i).transpose();
-  const std::vector<Eigen::MatrixXd> grad_T = nodal_surface_gradient(mesh, frames, flatten(T));
   L.df.resize(3, n);
-  for (int i = 0; i < n; ++i) L.df.col(i) = -divergence(grad_T[i]);
+  if (op == BendingOperator::nodal) {
+    std::vector<Eigen::Matrix3d> T(n);
+    for (int i = 0; i < n; ++i) T[i] = L.tau[i] + L.q.col(i) * L.normals.col(i).transpose();
+    const std::vector<Eigen::MatrixXd> grad_T = nodal_surface_gradient(mesh, frames, flatten(T));
+    for (int i = 0; i < n; ++i) L.df.col(i) = -divergence(grad_T[i]);
+  } else {
+    // = -(P . grad) . tau - (div_s q) n - B . q with div_s q = kappa_B Delta_s (2 kappa_m) by the
+    // weak Laplace-Beltrami operator, whose symmetry keeps every mode about the sphere from growing.
+    const std::vector<Eigen::MatrixXd> grad_tau = nodal_surface_gradient(mesh, frames, flatten(L.tau));
+    const Eigen::MatrixXd laplacian_kappa =
+        kappa_B == 0.0 ? Eigen::MatrixXd::Zero(1, n) : laplace_beltrami(mesh, nodes, twice_kappa_m);
+    for (int i = 0; i < n; ++i)
+      L.df.col(i) = -divergence(grad_tau[i]) - kappa_B * laplacian_kappa(0, i) * L.normals.col(i) - L.B[i] * L.q.col(i);
+  }
 
   // Principal tensions: the eigenvalues of sym(tau) whose eigenvectors lie in the tangent plane.
   L.principal_tensions.resize(2, n);

@@ -4,11 +4,15 @@
 //  * the Cartesian curvature tensor B = P . grad n from (3.7), solved at each node of each
 //    element with n and x varying quadratically over the element, averaged over the elements
 //    sharing the node and replaced by its symmetric (tangential) part;
-//  * mean curvature 2 kappa_m = tr B (3.6); bending moments m (4.6); the moment gradient
-//    J = (P . grad) m from (5.1), averaged; the transverse shear q = tr(J) . P (3.10);
+//  * mean curvature 2 kappa_m = tr B (3.6); bending moments m (4.6); the transverse shear q (3.10):
+//    nodal operator, q = tr(J) . P from the moment gradient J = (P . grad) m (5.1), averaged;
+//    weak operator, q = kappa_B grad_s (2 kappa_m) (the same for the law (4.6), by Codazzi's identity);
 //  * the surface deformation gradient F^S against the reference shape (4.1), V^2 = F^S F^S^T (4.2),
 //    and the in-plane tensions tau = a P + b V^2 (4.3) from the shared membrane laws;
-//  * the traction jump Delta f = -(P . grad) . (tau + q n) (3.9), by the same nodal surface gradient.
+//  * the traction jump Delta f = -(P . grad) . (tau + q n) (3.9): nodal operator, by the same nodal
+//    surface gradient (as the paper); weak operator, as -(P . grad) . tau - (div_s q) n - B . q with
+//    div_s q = kappa_B Delta_s (2 kappa_m) by the weak Laplace-Beltrami operator of
+//    threed/surface_laplacian.hpp (docs/bending_stability.md compares the two).
 // Every surface gradient uses one rule: at local node l of element e, with the tangents x_xi,
 // x_eta of the quadratic element and the node normal n, grad f = M^{-1} [f_xi; f_eta; 0] with
 // M = [x_xi; x_eta; n] (rows), which is (3.7)/(5.1) for any field f.
@@ -59,7 +63,8 @@ struct MembraneLoads {
 };
 
 MembraneLoads membrane_loads(const TriangleMesh& mesh, const Eigen::Matrix3Xd& nodes, const MembraneReference& ref,
-                             const MembraneLaw& membrane, const BendingLaw& bending);
+                             const MembraneLaw& membrane, const BendingLaw& bending,
+                             BendingOperator op = BendingOperator::nodal);
 
 /// The element-averaged traction jump of eqs. (5.3)-(5.4) [3 x n_elements]:
 ///   mean Delta f = -(1/S_E) closed-int [b . tau + (b . q) n] dl,  b = t x n,

@@ -29,6 +29,25 @@ RunParams drop_params(double lambda, int level) {
   return p;
 }
 
+// node_motion = normal: each node moves with (n . u) n of the fluid velocity u of evaluate().
+TEST(ThreedNodeMotion, NormalMotionKeepsTheNormalPartOfTheFluidVelocity) {
+  RunParams p = drop_params(1.0, 2);
+  p.shape.axes = {1.0, 2.0, 2.0};
+  p.discretization.node_motion = NodeMotion::normal;
+  const CapsuleModel model(p);
+  const CapsuleEvaluation ev = model.evaluate(model.initial_state());
+  const Eigen::VectorXd v = model.velocity(model.initial_state());
+  double tangential = 0.0, normal_gap = 0.0, scale = ev.velocity.colwise().norm().maxCoeff();
+  for (int i = 0; i < model.mesh().node_count(); ++i) {
+    const Eigen::Vector3d n = ev.loads.normals.col(i), vi = v.segment<3>(3 * i);
+    tangential = std::max(tangential, (vi - n.dot(vi) * n).norm());
+    normal_gap = std::max(normal_gap, std::abs(n.dot(vi) - n.dot(ev.velocity.col(i))));
+  }
+  EXPECT_GT(scale, 0.1);  // the oblate drop does move
+  EXPECT_LT(tangential, 1e-12 * scale);
+  EXPECT_LT(normal_gap, 1e-12 * scale);
+}
+
 // Decay rate of D between t = 0 and t_end.
 template <class Model>
 double decay_rate(const Model& model, IntegratorKind integrator, double t_end, int steps) {

@@ -1,0 +1,58 @@
+// The weak Laplace-Beltrami operator on the curved six-node mesh against exact values on the
+// sphere: constants are in its null space, Delta_s x = -2 x / a^2 (the mean-curvature vector) and
+// the surface harmonic Y_2 = x y is an eigenfunction with eigenvalue -l (l + 1) / a^2 = -6 / a^2.
+
+#include "threed/surface_laplacian.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+namespace bendcap::threed {
+namespace {
+
+struct LaplacianErrors {
+  double constant;  ///< max |Delta_s 1|
+  double position;  ///< max |Delta_s x + 2 x / a^2| relative to 2 / a
+  double harmonic;  ///< Y_2 = x y: mass-weighted rms of Delta_s Y + 6 Y / a^2, relative to that of 6 Y / a^2
+};
+
+LaplacianErrors sphere_errors(int level, double a) {
+  const TriangleMesh mesh = unit_sphere_mesh(level);
+  const Eigen::Matrix3Xd nodes = a * mesh.nodes;
+  const int n = mesh.node_count();
+  Eigen::MatrixXd fields(5, n);
+  fields.row(0).setOnes();
+  fields.middleRows(1, 3) = nodes;
+  fields.row(4) = (nodes.row(0).array() * nodes.row(1).array()).matrix();
+  const Eigen::MatrixXd lap = laplace_beltrami(mesh, nodes, fields);
+  // Mass-weighted norm: node weights from the lumped areas would vanish at the vertices of
+  // quadratic triangles, so weigh each node by the area of the elements around it / their count.
+  Eigen::VectorXd w = Eigen::VectorXd::Zero(n);
+  for (int i = 0; i < n; ++i) w(i) = static_cast<double>(mesh.node_elements[i].size());
+  const Eigen::RowVectorXd e = lap.row(4) + 6.0 / (a * a) * fields.row(4);
+  const Eigen::RowVectorXd exact = 6.0 / (a * a) * fields.row(4);
+  return {lap.row(0).cwiseAbs().maxCoeff(), (lap.middleRows(1, 3) + 2.0 / (a * a) * nodes).cwiseAbs().maxCoeff() * a / 2.0,
+          std::sqrt((e.array().square() * w.transpose().array()).sum() / (exact.array().square() * w.transpose().array()).sum())};
+}
+
+TEST(SurfaceLaplacian, ConstantsAreInTheNullSpace) {
+  EXPECT_LT(sphere_errors(2, 1.7).constant, 1e-11);  // partition of unity: S 1 = 0 up to rounding
+}
+
+// Measured: max position error 1.5e-1, 3.9e-2, 9.8e-3 (second order, largest at the valence-4
+// vertices); rms Y_2 error 6.0e-2, 3.0e-2, 1.2e-2 (order 1.0 then 1.3: the L2 projection of the
+// weak Laplacian of a quadratic interpolant converges slowly point by point, while the velocity it
+// drives, an integral of it, converges fast: see threed/tests/bending_stability_test.cpp).
+TEST(SurfaceLaplacian, SphereValuesConverge) {
+  const LaplacianErrors e2 = sphere_errors(2, 1.7), e3 = sphere_errors(3, 1.7), e4 = sphere_errors(4, 1.7);
+  std::printf("    max position error: %.2e %.2e %.2e; rms Y_2 error: %.2e %.2e %.2e (levels 2-4)\n", e2.position,
+              e3.position, e4.position, e2.harmonic, e3.harmonic, e4.harmonic);
+  EXPECT_GT(std::log2(e3.position / e4.position), 1.8);
+  EXPECT_GT(std::log2(e3.harmonic / e4.harmonic), 1.1);
+  EXPECT_LT(e4.harmonic, 0.02);
+}
+
+}  // namespace
+}  // namespace bendcap::threed

@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "common/imposed_flow.hpp"
+#include "threed/plane_loads.hpp"
 #include "threed/plane_trace.hpp"
 #include "threed/successive_substitution.hpp"
 #include "threed/surface_geometry.hpp"
@@ -23,7 +24,8 @@ CapsuleModel::CapsuleModel(const RunParams& params)
       membrane_(MembraneLaw::from_params(params.membrane)),
       bending_(BendingLaw::from_params(params.bending)),
       reference_(membrane_reference(mesh_, mesh_.nodes,
-                                    uniform_reference_curvature(params.bending.reference, params.shape.equivalent_radius))) {
+                                    uniform_reference_curvature(params.bending.reference, params.shape.equivalent_radius))),
+      trace_nodes_(nodes_on_plane_z0(mesh_)) {
   const int n = mesh_.node_count();
   source_.resize(n);
   mirrored_.assign(n, false);
@@ -189,7 +191,11 @@ void CapsuleModel::write_snapshot(const std::filesystem::path& dir, double t, co
   const Eigen::Matrix3Xd nodes = as_nodes(state);
   char stamp[32];
   std::snprintf(stamp, sizeof stamp, "t%.4f", t);
-  write_trace_csv(dir / ("trace_z0_" + std::string(stamp) + ".csv"), z0_trace(mesh_, nodes));
+  const std::vector<Eigen::Vector2d> trace = z0_trace(mesh_, nodes);
+  write_trace_csv(dir / ("trace_z0_" + std::string(stamp) + ".csv"), trace);
+  write_plane_loads_csv(dir / ("loads_z0_" + std::string(stamp) + ".csv"), nodes,
+                        membrane_loads(mesh_, nodes, reference_, membrane_, bending_, params_.discretization.bending_operator),
+                        trace_nodes_, trace_centroid(trace));
   if (!params_.output.vtk) return;
   const CapsuleEvaluation ev = evaluate(state);
   const int n = mesh_.node_count();

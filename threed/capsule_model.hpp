@@ -60,7 +60,9 @@ class CapsuleModel {
   /// last solve (lambda != 1; 0 otherwise). Rows must be requested in time order.
   std::vector<std::string> timeseries_columns() const;
   std::vector<double> timeseries_row(double t, const Eigen::VectorXd& state) const;
-  /// snapshots/trace_z0_t<T>.csv and, with output.vtk, snapshots/capsule_t<T>.vtu.
+  /// snapshots/trace_z0_t<T>.csv, snapshots/loads_z0_t<T>.csv (threed/plane_loads.hpp: tensions
+  /// and transverse shear at the nodes that start on z = 0) and, with output.vtk,
+  /// snapshots/capsule_t<T>.vtu.
   void write_snapshot(const std::filesystem::path& dir, double t, const Eigen::VectorXd& state) const;
 
   static Eigen::Map<const Eigen::Matrix3Xd> as_nodes(const Eigen::VectorXd& state) {
@@ -79,6 +81,7 @@ class CapsuleModel {
   std::vector<int> targets_;
   std::vector<int> source_;
   std::vector<bool> mirrored_;
+  std::vector<int> trace_nodes_;  // nodes that start on z = 0 (the loads_z0 snapshot)
   std::vector<int> plane_nodes_;  // z0 symmetry: nodes on z = 0, whose velocity has no z part
   /// Values at all nodes [3 x n] from values at the targets [3 x T] (mirrored where needed).
   Eigen::Matrix3Xd unfold(const Eigen::Matrix3Xd& at_targets) const;

@@ -1,6 +1,6 @@
 # validation/ — the harness bendcap-validate (suites in data/suites/) and the benchmark binary.
 add_library(bendcap_validation STATIC
-  suite.cpp run_pool.cpp run_data.cpp checks.cpp pair_check.cpp family_check.cpp analytic_checks.cpp
+  suite.cpp run_pool.cpp run_data.cpp checks.cpp pair_check.cpp family_check.cpp profile_check.cpp analytic_checks.cpp
   reference_check.cpp golden_check.cpp report_json.cpp report_text.cpp)
 add_library(bendcap::validation ALIAS bendcap_validation)
 target_link_libraries(bendcap_validation PUBLIC bendcap::common PRIVATE bendcap::warnings)

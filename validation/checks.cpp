@@ -112,6 +112,7 @@ CheckResult evaluate_check(const Check& check, const EvalContext& ctx) {
       else if (check.kind == "reference") evaluate_reference(check, runs, result);
       else if (check.kind == "golden") evaluate_golden(check, runs, ctx, result);
       else if (check.kind == "family") evaluate_family(check, runs, result);
+      else if (check.kind == "profile") evaluate_profile(check, runs, result);
     } catch (const std::exception& e) {
       result.error = std::string("evaluation failed: ") + e.what();
     }

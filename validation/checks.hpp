@@ -23,6 +23,10 @@
 //               final_drift                      |c(t_end) - c(t_end - drift_window)|, first column
 //               monotone_violation               largest step of the final first column against
 //                                                `order` ("decreasing" | "increasing") over the runs
+//   profile   `columns` of a snapshot along the z = 0 trace (default loads_z0_t*.csv) against the
+//             polar angle at the end of each run (profile_check.cpp; the paper's figure 5):
+//               log_magnitude_ratio              |log10(max|c_a| / max|c_b|)| for `ratio` = [c_a, c_b]
+//               min_near_tip                     least first column within tip_window of the tips
 //   identity  nothing but the metrics every kind has:
 //               max_volume_change                |V(t)/V(0) - 1| max over the run (summary.json)
 //               final_D                          D at the end of the run
@@ -54,6 +58,7 @@ void evaluate_steady(const Check& check, const Loaded& runs, CheckResult& result
 void evaluate_reference(const Check& check, const Loaded& runs, CheckResult& result);
 void evaluate_golden(const Check& check, const Loaded& runs, const EvalContext& ctx, CheckResult& result);
 void evaluate_family(const Check& check, const Loaded& runs, CheckResult& result);
+void evaluate_profile(const Check& check, const Loaded& runs, CheckResult& result);
 
 /// Sets the value of every metric spec named `name` about run `label` (or the default run).
 void set_metric(const Check& check, CheckResult& result, const std::string& name, const std::string& label, double value);

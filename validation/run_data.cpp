@@ -55,23 +55,26 @@ double interpolate(const std::vector<double>& x, const std::vector<double>& y, d
   return (1 - w) * y[i - 1] + w * y[i];
 }
 
-std::optional<Outline> RunData::outline_at(double t) const {
-  const std::string prefix = solver == "axisym" ? "meridian_t" : "trace_z0_t";
-  std::optional<fs::path> best;
+std::optional<std::pair<fs::path, double>> RunData::snapshot_near(const std::string& prefix, double t) const {
+  std::optional<std::pair<fs::path, double>> best;
   double best_gap = 0.006;
-  double best_t = 0;
   const fs::path snaps = dir / "snapshots";
   if (!fs::is_directory(snaps)) return std::nullopt;
   for (const auto& e : fs::directory_iterator(snaps)) {
     const std::string name = e.path().filename().string();
     if (!name.starts_with(prefix) || e.path().extension() != ".csv") continue;
     const double ts = std::strtod(name.substr(prefix.size()).c_str(), nullptr);
-    if (std::abs(ts - t) < best_gap) best_gap = std::abs(ts - t), best = e.path(), best_t = ts;
+    if (std::abs(ts - t) < best_gap) best_gap = std::abs(ts - t), best = {e.path(), ts};
   }
-  if (!best) return std::nullopt;
-  const Table s = read_csv(*best);
+  return best;
+}
+
+std::optional<Outline> RunData::outline_at(double t) const {
+  const auto snapshot = snapshot_near(solver == "axisym" ? "meridian_t" : "trace_z0_t", t);
+  if (!snapshot) return std::nullopt;
+  const Table s = read_csv(snapshot->first);
   Outline o;
-  o.t = best_t;
+  o.t = snapshot->second;
   if (solver == "axisym") {  // pole to pole: upper half (x, sigma), then back along (x, -sigma)
     const auto& x = s.column("x");
     const auto& sigma = s.column("sigma");

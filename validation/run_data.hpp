@@ -46,6 +46,8 @@ struct RunData {
 
   /// The snapshot written nearest to time t (within 0.006), if any.
   std::optional<Outline> outline_at(double t) const;
+  /// snapshots/<prefix><T>.csv with T nearest to t (within 0.006), and T, if any.
+  std::optional<std::pair<std::filesystem::path, double>> snapshot_near(const std::string& prefix, double t) const;
   /// config value section.key as a number, else fallback.
   double param(const std::string& section, const std::string& key, double fallback) const;
   std::string param_text(const std::string& section, const std::string& key) const;

@@ -88,7 +88,7 @@ RunSpec read_run(const toml::table& t, const SuiteContext& ctx, const std::map<s
   return r;
 }
 
-const std::set<std::string> kKinds = {"pair", "rate", "reference", "steady", "golden", "family", "identity"};
+const std::set<std::string> kKinds = {"pair", "rate", "reference", "steady", "golden", "family", "profile", "identity"};
 
 }  // namespace
 

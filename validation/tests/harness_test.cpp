@@ -37,7 +37,7 @@ SuiteContext repo_context() {
 
 TEST(HarnessSuite, ShippedSuitesLoadAndNameUniqueChecks) {
   const SuiteContext ctx = repo_context();
-  for (const char* s : {"quick", "full", "paper-fig3", "paper-fig4", "paper-fig6"}) {
+  for (const char* s : {"quick", "full", "paper-fig3", "paper-fig4", "paper-fig5", "paper-fig6"}) {
     const std::vector<Check> checks = load_suite(ctx, s);
     EXPECT_FALSE(checks.empty()) << s;
     for (const Check& c : checks)
@@ -172,6 +172,42 @@ TEST(HarnessFamily, StationarityAndOrderOfTheFinalValues) {
   r = evaluate_check(c, ctx);
   EXPECT_NEAR(r.metrics.at(1).value, 0.05, 1e-6);  // final means: within 0.05 e^-12 of the plateaus
   EXPECT_TRUE(r.failed());
+}
+
+// A synthetic loads snapshot: tau_xy = 0.5 - cos(2 (theta - 30)), q_s = 2 sin(2 theta); the tips at
+// theta_xy = 30 degrees. min_near_tip sees the -0.5 at the tips, log_magnitude_ratio |log10(2 / 1.5)|.
+TEST(HarnessProfile, ExtremesNearTheTipsAndMagnitudeRatio) {
+  const fs::path d = temp_dir("profile");
+  Check c;
+  c.name = "synthetic";
+  c.kind = "profile";
+  c.data_dir = d;
+  toml::array columns, ratio;
+  columns.push_back("tau_xy"), columns.push_back("q_s");
+  ratio.push_back("q_s"), ratio.push_back("tau_xy");
+  c.options.insert("columns", columns);
+  c.options.insert("ratio", ratio);
+  write(d / "run" / "timeseries.csv", "t,volume,area,a,b,D,D_xy,theta_xy\n0,4.18879,12.566,1,1,0,0,30\n3,4.18879,12.566,1,1,0,0.2,30\n");
+  write(d / "run" / "config.toml", "[membrane]\nelastic_modulus = 5.0\n");
+  write(d / "run" / "summary.json", "{\"version\": \"test\", \"wall_seconds\": 0.0, \"max_volume_change\": 0.0}\n");
+  std::string loads = "theta,x,y,tau_xy,tau_z,q_s\n";
+  const double pi = 3.14159265358979323846;
+  for (int k = 0; k < 72; ++k) {
+    const double theta = 5.0 * k, r = theta * pi / 180.0;
+    loads += csv_number(theta) + ",0,0," + csv_number(0.5 - std::cos(2.0 * (r - pi / 6.0))) + ",0," +
+             csv_number(2.0 * std::sin(2.0 * r)) + "\n";
+  }
+  write(d / "run" / "snapshots" / "loads_z0_t3.0000.csv", loads);
+  c.runs.push_back({"run", "3d", d / "run.toml", {}});
+  std::map<std::string, RunOutcome> outcomes;
+  outcomes.emplace(c.runs.back().key(), RunOutcome{d / "run", "cmd", 0, 0.0, 0.0, ""});
+  c.metrics.push_back({"min_near_tip", "run", 0.0, "synthetic"});
+  c.metrics.push_back({"log_magnitude_ratio", "run", 0.5, "synthetic"});
+  CheckResult r = evaluate_check(c, EvalContext{&outcomes, false, ""});
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_NEAR(r.metrics.at(0).value, -0.5, 1e-12);           // tau_xy = 0.5 - cos(2 (theta - 30)) at the tips
+  EXPECT_NEAR(r.metrics.at(1).value, std::log10(2.0 / 1.5), 1e-12);  // max |q_s| = 2, max |tau_xy| = 1.5
+  EXPECT_FALSE(r.failed());
 }
 
 TEST(HarnessReport, Base64OfKnownBytes) {

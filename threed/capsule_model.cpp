@@ -180,9 +180,20 @@ std::vector<double> CapsuleModel::timeseries_row(double t, const Eigen::VectorXd
   const double previous = tracked_angles_.empty() ? 0.0 : tracked_angles_.back().second;
   const double angle = previous + std::remainder(std::atan2(r(1), r(0)) - previous, 2.0 * std::numbers::pi);
   tracked_angles_.emplace_back(t, angle);
-  // Mean angular velocity since the row nearest t/2.
-  const auto& [t_half, angle_half] = tracked_angles_[tracked_angles_.size() / 2];
-  const double frequency = t > t_half ? 2.0 * std::abs(angle - angle_half) / (params_.flow.rate * (t - t_half)) : 0.0;
+  // The last half revolution: the time t* when the point was at angle +- pi, interpolated between
+  // rows. A stationary shape in simple shear is symmetric under x -> -x, so a half revolution takes
+  // T/2 exactly from any starting point: 4 pi / (k T) = 2 pi / (k (t - t*)).
+  double frequency = 0.0;
+  for (size_t j = tracked_angles_.size() - 1; j-- > 0;) {
+    const double swept = std::abs(angle - tracked_angles_[j].second);
+    if (swept < std::numbers::pi) continue;
+    const auto& [t_j, angle_j] = tracked_angles_[j];
+    const auto& [t_k, angle_k] = tracked_angles_[j + 1];
+    const double swept_k = std::abs(angle - angle_k);  // < pi
+    const double t_star = t_k + (t_j - t_k) * (std::numbers::pi - swept_k) / (swept - swept_k);
+    frequency = 2.0 * std::numbers::pi / (params_.flow.rate * (t - t_star));
+    break;
+  }
   return {t,     d.volume, d.area,    d.a, d.b, d.D, m.D_xy, m.theta_xy, angle, frequency, double(last_solve_.iterations),
           last_solve_.residual};
 }

@@ -55,8 +55,8 @@ class CapsuleModel {
   /// timeseries.csv: t,volume,area,a,b,D,D_xy,theta_xy (section 6: the z = 0 trace), then
   /// tt_angle: the unwrapped polar angle [rad] about the trace centroid of the material point that
   /// starts on the x-axis at z = 0; tt_frequency: the reduced tank-treading frequency 4 pi / (k T)
-  /// = 2 <omega> / k from its mean angular velocity <omega> over the second half of the run so far
-  /// (it settles as the run covers several revolutions); gmres_iterations, gmres_residual of the
+  /// from the time T/2 the point took for its last half revolution (0 until it has made one; exact
+  /// once the shape is stationary, by its symmetry under x -> -x); gmres_iterations, gmres_residual of the
   /// last solve (lambda != 1; 0 otherwise). Rows must be requested in time order.
   std::vector<std::string> timeseries_columns() const;
   std::vector<double> timeseries_row(double t, const Eigen::VectorXd& state) const;

@@ -9,7 +9,10 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <numbers>
 #include <sstream>
+
+#include <Eigen/Geometry>
 
 #include "axisym/capsule_model.hpp"
 #include "common/time_integrators.hpp"
@@ -62,6 +65,26 @@ double decay_rate(const Model& model, IntegratorKind integrator, double t_end, i
 // Uniform tension on a sphere: the single layer of n vanishes, so the capsule stays still up to
 // discretisation error, which falls with level (measured max |u|: 9.5e-3, 1.6e-3, 2.7e-4 at
 // levels 1-3, order ~2.6).
+// tt_frequency of a capsule turned rigidly about z at angular velocity omega: its tracked point
+// makes a half revolution in pi / omega, so 4 pi / (k T) = 2 omega / k from then on, 0 before.
+TEST(ThreedTankTreading, FrequencyOfARigidRotationIsTwiceItsAngularVelocityOverTheShearRate) {
+  RunParams p = drop_params(1.0, 1);
+  p.shape.axes = {1.0, 2.0, 2.0};
+  p.flow.rate = 0.5;
+  const CapsuleModel model(p);
+  const Eigen::Matrix3Xd nodes = Eigen::Map<const Eigen::Matrix3Xd>(model.initial_state().data(), 3, model.mesh().node_count());
+  const double omega = 0.8;
+  const std::vector<std::string> columns = model.timeseries_columns();
+  const auto f_column = std::find(columns.begin(), columns.end(), "tt_frequency") - columns.begin();
+  for (int i = 0; i <= 50; ++i) {
+    const double t = 0.1 * i;
+    const Eigen::Matrix3Xd turned = Eigen::AngleAxisd(-omega * t, Eigen::Vector3d::UnitZ()).toRotationMatrix() * nodes;
+    const double f = model.timeseries_row(t, Eigen::Map<const Eigen::VectorXd>(turned.data(), turned.size()))[f_column];
+    if (omega * t < std::numbers::pi - 1e-9) EXPECT_EQ(f, 0.0) << "t = " << t;
+    else EXPECT_NEAR(f, 2.0 * omega / p.flow.rate, 1e-9) << "t = " << t;  // angles linear in t: interpolation exact
+  }
+}
+
 TEST(ThreedIdentities, SphereUnderUniformTensionStaysStillToDiscretisationAccuracy) {
   double previous = 0.0;
   for (int level = 1; level <= 3; ++level) {

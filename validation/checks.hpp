@@ -17,12 +17,16 @@
 //             columns x, y), at the curve's points with x <= `x_max`:  max_abs_diff
 //   golden    `columns` of timeseries.csv against data/golden/`golden` at its rows:  max_abs_drift
 //             (with regenerate_golden the file is rewritten and the verdict is "regenerated")
-//   family    runs differing in one group (`parameter`: kappa_hat, G, lambda; the paper's figures):
+//   family    runs differing in one group (`parameter`: kappa_hat, G, lambda, or a numeric
+//             "section.key" such as discretization.level; the paper's figures):
 //             `columns` against time overlaid, z = 0 traces at `times`, final values against the
 //             parameter (family_check.cpp):
 //               final_drift                      |c(t_end) - c(t_end - drift_window)|, first column
 //               monotone_violation               largest step of the final first column against
 //                                                `order` ("decreasing" | "increasing") over the runs
+//                                                (at the time `order_at`, if given)
+//               max_difference                   max over common times of |c - c_first|, first
+//                                                column (per run after the first)
 //   profile   `columns` of a snapshot along the z = 0 trace (default loads_z0_t*.csv) against the
 //             polar angle at the end of each run (profile_check.cpp; the paper's figure 5):
 //               log_magnitude_ratio              |log10(max|c_a| / max|c_b|)| for `ratio` = [c_a, c_b]

@@ -6,9 +6,13 @@
 // Metrics:
 //   final_drift         per run: |c(t_end) - c(t_end - drift_window)| of the first column, whether
 //                       the run has become stationary
-//   monotone_violation  the largest step of the first column's final value against the expected
-//                       `order` ("decreasing" or "increasing") over the runs in the listed order
-//                       (reported for the last run)
+//   monotone_violation  the largest step of the first column's final value (its value at the time
+//                       `order_at`, if given: runs that end at different times) against the
+//                       expected `order` ("decreasing" or "increasing") over the runs in the listed
+//                       order (reported for the last run)
+//   max_difference      per run after the first: the largest |c(t) - c_first(t)| of the first
+//                       column over the times both runs reach, at this run's rows (a family over
+//                       discretization.level: how far the coarser result is from the finer)
 // A run's "final" values (metrics, table, panels) are means over its last drift_window: theta_xy
 // jumps by a few degrees as the longest radius of the trace moves from node to node.
 
@@ -20,7 +24,8 @@
 namespace bendcap::validation {
 namespace {
 
-/// The family's parameter of a run, from its resolved configuration.
+/// The family's parameter of a run, from its resolved configuration: a derived group or any
+/// numeric "section.key" (e.g. "discretization.level").
 double parameter_of(const RunData& r, const std::string& parameter) {
   if (parameter == "kappa_hat") {  // kappa_hat = kappa_B / (a_eq^2 E_s), section 6 of [Pozrikidis2001]
     const double radius = r.param("shape", "equivalent_radius", 1.0);
@@ -29,7 +34,12 @@ double parameter_of(const RunData& r, const std::string& parameter) {
   if (parameter == "G") return r.param("fluid", "viscosity", 1.0) * r.param("flow", "rate", 1.0) *
                                r.param("shape", "equivalent_radius", 1.0) / r.param("membrane", "elastic_modulus", 0.0);
   if (parameter == "lambda") return r.param("fluid", "viscosity_ratio", 1.0);
-  throw std::runtime_error("family check: unknown parameter '" + parameter + "' (kappa_hat, G or lambda)");
+  if (const size_t dot = parameter.find('.'); dot != std::string::npos) {
+    const double value = r.param(parameter.substr(0, dot), parameter.substr(dot + 1), std::nan(""));
+    if (!std::isnan(value)) return value;
+  }
+  throw std::runtime_error("family check: unknown parameter '" + parameter +
+                           "' (kappa_hat, G, lambda or a numeric section.key of the configuration)");
 }
 
 /// theta_xy is undefined while the z = 0 trace is a circle (a sphere at t = 0): leaves out the
@@ -61,7 +71,9 @@ std::string axis_label(const std::string& column) {
 }
 
 std::string symbol_of(const std::string& parameter) {
-  return parameter == "kappa_hat" ? "κ̂_B" : parameter == "lambda" ? "λ" : parameter;
+  if (parameter == "kappa_hat") return "κ̂_B";
+  if (parameter == "lambda") return "λ";
+  return parameter.substr(parameter.find('.') + 1);  // "discretization.level": "level"
 }
 
 }  // namespace
@@ -83,17 +95,35 @@ void evaluate_family(const Check& check, const Loaded& runs, CheckResult& result
     legends.push_back(symbol_of(parameter) + " = " + fmt(values.back(), 4));
   }
 
-  // Stationarity and the order of the final values.
+  // Stationarity and the order of the final values (or of the values at order_at).
+  const double order_at = check.number("order_at", std::nan(""));
+  const auto ordered_value = [&](const RunData& r) {
+    if (std::isnan(order_at)) return final_mean(r, columns.front(), window);
+    if (order_at > r.t_end() + 1e-9)
+      throw std::runtime_error("family check: order_at = " + fmt(order_at) + " is past the end of a run (" +
+                               fmt(r.t_end()) + ")");
+    return interpolate(r.series.column("t"), r.series.column(columns.front()), order_at);
+  };
   double violation = 0.0;
   for (size_t i = 0; i < runs.size(); ++i) {
     const auto& t = runs[i].series.column("t");
     const auto& c = runs[i].series.column(columns.front());
     set_metric(check, result, "final_drift", check.runs[i].label, std::abs(c.back() - interpolate(t, c, t.back() - window)));
     if (i == 0) continue;
-    const double step = final_mean(runs[i], columns.front(), window) - final_mean(runs[i - 1], columns.front(), window);
+    const double step = ordered_value(runs[i]) - ordered_value(runs[i - 1]);
     violation = std::max(violation, order == "decreasing" ? step : -step);
   }
   set_metric(check, result, "monotone_violation", check.runs.back().label, violation);
+  const auto& t_first = runs[0].series.column("t");
+  const auto& c_first = runs[0].series.column(columns.front());
+  for (size_t i = 1; i < runs.size(); ++i) {
+    const auto& t = runs[i].series.column("t");
+    const auto& c = runs[i].series.column(columns.front());
+    double difference = 0.0;
+    for (size_t k = 0; k < t.size() && t[k] <= t_first.back() + 1e-9; ++k)
+      difference = std::max(difference, std::abs(c[k] - interpolate(t_first, c_first, t[k])));
+    set_metric(check, result, "max_difference", check.runs[i].label, difference);
+  }
 
   TextTable finals;
   finals.caption = "Values at the end of each run: means over its last " + fmt(window, 3) + " of " + time_label;

@@ -37,7 +37,7 @@ SuiteContext repo_context() {
 
 TEST(HarnessSuite, ShippedSuitesLoadAndNameUniqueChecks) {
   const SuiteContext ctx = repo_context();
-  for (const char* s : {"quick", "full", "paper-fig3", "paper-fig4", "paper-fig5", "paper-fig6", "paper-fig8"}) {
+  for (const char* s : {"quick", "full", "paper-fig3", "paper-fig4", "paper-fig5", "paper-fig6", "paper-fig7", "paper-fig8"}) {
     const std::vector<Check> checks = load_suite(ctx, s);
     EXPECT_FALSE(checks.empty()) << s;
     for (const Check& c : checks)
@@ -136,8 +136,8 @@ TEST(HarnessRate, FitRecoversASyntheticDecayRate) {
 }
 
 // Two synthetic shear runs, D_xy settling to 0.30 (kappa_hat = 0) and 0.25 (kappa_hat = 0.01): the
-// family check finds them stationary and ordered; listed the other way round they violate the
-// expected decrease by 0.05.
+// family check finds them stationary and ordered, 0.05 apart at most; listed the other way round
+// they violate the expected decrease by 0.05.
 TEST(HarnessFamily, StationarityAndOrderOfTheFinalValues) {
   const fs::path d = temp_dir("family");
   Check c;
@@ -162,16 +162,23 @@ TEST(HarnessFamily, StationarityAndOrderOfTheFinalValues) {
   }
   c.metrics.push_back({"final_drift", "k0", 1e-3, "synthetic"});
   c.metrics.push_back({"monotone_violation", "", 0.0, "synthetic"});
+  c.metrics.push_back({"max_difference", "k0.01", 0.06, "synthetic"});
   const EvalContext ctx{&outcomes, false, ""};
   CheckResult r = evaluate_check(c, ctx);
   ASSERT_TRUE(r.error.empty()) << r.error;
   EXPECT_LT(r.metrics.at(0).value, 1e-3);  // 0.3 (e^-12 - e^-16) over the last unit of t
   EXPECT_EQ(r.metrics.at(1).value, 0.0);
+  EXPECT_NEAR(r.metrics.at(2).value, 0.05 * (1.0 - std::exp(-16.0)), 1e-12);  // at the last row, t = 4
   EXPECT_FALSE(r.failed());
   std::swap(c.runs[0], c.runs[1]);
   r = evaluate_check(c, ctx);
   EXPECT_NEAR(r.metrics.at(1).value, 0.05, 1e-6);  // final means: within 0.05 e^-12 of the plateaus
   EXPECT_TRUE(r.failed());
+  c.options.insert("order_at", 0.5);  // the values at t = 0.5 instead of the final means
+  r = evaluate_check(c, ctx);
+  EXPECT_NEAR(r.metrics.at(1).value, 0.05 * (1.0 - std::exp(-2.0)), 1e-12);
+  c.options.insert_or_assign("order_at", 5.0);  // past the runs' end (t = 4)
+  EXPECT_FALSE(evaluate_check(c, ctx).error.empty());
 }
 
 // A synthetic loads snapshot: tau_xy = 0.5 - cos(2 (theta - 30)), q_s = 2 sin(2 theta); the tips at

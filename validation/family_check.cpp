@@ -66,8 +66,19 @@ double final_mean(const RunData& r, const std::string& c, double window) {
   return length > 0.0 ? integral / length : y.back();
 }
 
+/// tt_frequency is 0 until the tracked point has made its first half revolution: not yet measured.
+void drop_unmeasured_frequencies(Series& s) {
+  Series kept{s.label, {}, {}, s.style, s.color};
+  for (size_t k = 0; k < s.x.size(); ++k)
+    if (s.y[k] > 0.0) kept.x.push_back(s.x[k]), kept.y.push_back(s.y[k]);
+  s = std::move(kept);
+}
+
 std::string axis_label(const std::string& column) {
-  return column == "D_xy" ? "D_xy = (A - B)/(A + B)" : column == "theta_xy" ? "theta_xy  [degrees]" : column;
+  if (column == "D_xy") return "D_xy = (A - B)/(A + B)";
+  if (column == "theta_xy") return "theta_xy  [degrees]";
+  if (column == "tt_frequency") return "f = 4 pi / (k T)";
+  return column;
 }
 
 std::string symbol_of(const std::string& parameter) {
@@ -147,6 +158,7 @@ void evaluate_family(const Check& check, const Loaded& runs, CheckResult& result
     for (size_t i = 0; i < runs.size(); ++i) {
       Series s{legends[i], runs[i].series.column("t"), runs[i].series.column(c), "-", static_cast<int>(i)};
       if (c == "theta_xy" && runs[i].series.has("D_xy")) drop_undefined_angles(runs[i].series.column("D_xy"), s);
+      if (c == "tt_frequency") drop_unmeasured_frequencies(s);
       p.series.push_back(std::move(s));
     }
     histories.panels.push_back(p);

@@ -42,12 +42,12 @@ double parameter_of(const RunData& r, const std::string& parameter) {
                            "' (kappa_hat, G, lambda or a numeric section.key of the configuration)");
 }
 
-/// theta_xy is undefined while the z = 0 trace is a circle (a sphere at t = 0): leaves out the
-/// points whose D_xy is below 1e-3, where the direction of the longest radius is noise.
-void drop_undefined_angles(const std::vector<double>& D_xy, Series& s) {
+/// The points k of a plotted history with keep(k).
+template <class Keep>
+void keep_points(Series& s, Keep keep) {
   Series kept{s.label, {}, {}, s.style, s.color};
   for (size_t k = 0; k < s.x.size(); ++k)
-    if (D_xy[k] >= 1e-3) kept.x.push_back(s.x[k]), kept.y.push_back(s.y[k]);
+    if (keep(k)) kept.x.push_back(s.x[k]), kept.y.push_back(s.y[k]);
   s = std::move(kept);
 }
 
@@ -64,14 +64,6 @@ double final_mean(const RunData& r, const std::string& c, double window) {
     length += t[k] - a;
   }
   return length > 0.0 ? integral / length : y.back();
-}
-
-/// tt_frequency is 0 until the tracked point has made its first half revolution: not yet measured.
-void drop_unmeasured_frequencies(Series& s) {
-  Series kept{s.label, {}, {}, s.style, s.color};
-  for (size_t k = 0; k < s.x.size(); ++k)
-    if (s.y[k] > 0.0) kept.x.push_back(s.x[k]), kept.y.push_back(s.y[k]);
-  s = std::move(kept);
 }
 
 std::string axis_label(const std::string& column) {
@@ -157,8 +149,12 @@ void evaluate_family(const Check& check, const Loaded& runs, CheckResult& result
     p.ylabel = axis_label(c);
     for (size_t i = 0; i < runs.size(); ++i) {
       Series s{legends[i], runs[i].series.column("t"), runs[i].series.column(c), "-", static_cast<int>(i)};
-      if (c == "theta_xy" && runs[i].series.has("D_xy")) drop_undefined_angles(runs[i].series.column("D_xy"), s);
-      if (c == "tt_frequency") drop_unmeasured_frequencies(s);
+      // theta_xy is undefined while the z = 0 trace is a circle (a sphere at t = 0): D_xy below
+      // 1e-3, where the direction of the longest radius is noise. tt_frequency is 0 until the
+      // tracked point has made its first half revolution: not yet measured.
+      if (c == "theta_xy" && runs[i].series.has("D_xy"))
+        keep_points(s, [&D_xy = runs[i].series.column("D_xy")](size_t k) { return D_xy[k] >= 1e-3; });
+      if (c == "tt_frequency") keep_points(s, [&s](size_t k) { return s.y[k] > 0.0; });
       p.series.push_back(std::move(s));
     }
     histories.panels.push_back(p);

@@ -127,11 +127,15 @@ ShapeDiagnostics CapsuleModel::diagnostics(const Eigen::VectorXd& state) const {
   return d;
 }
 
-std::vector<std::string> CapsuleModel::timeseries_columns() const { return {"t", "volume", "area", "a", "b", "D"}; }
+std::vector<std::string> CapsuleModel::timeseries_columns() const {
+  return {"t", "volume", "area", "a", "b", "D", "dimple"};
+}
 
 std::vector<double> CapsuleModel::timeseries_row(double t, const Eigen::VectorXd& state) const {
   const ShapeDiagnostics d = diagnostics(state);
-  return {t, d.volume, d.area, d.a, d.b, d.D};
+  // The first and last nodes are the poles (theta = 0 and pi, on the axis): the thickness there.
+  const double axial_half_thickness = 0.5 * (state(basis_.nodes() - 1) - state(0));
+  return {t, d.volume, d.area, d.a, d.b, d.D, d.a - axial_half_thickness};
 }
 
 void CapsuleModel::write_snapshot(const std::filesystem::path& dir, double t, const Eigen::VectorXd& state) const {

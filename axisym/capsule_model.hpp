@@ -37,7 +37,9 @@ class CapsuleModel {
   /// Volume and area by Gauss quadrature of the spectral meridian; a, b from its extrema.
   ShapeDiagnostics diagnostics(const Eigen::VectorXd& state) const;
 
-  /// timeseries.csv: the shared columns t,volume,area,a,b,D.
+  /// timeseries.csv: the shared columns t,volume,area,a,b,D, then dimple: a minus half the
+  /// thickness along the axis (> 0 while the shape is dimpled at the axis, as a biconcave disk;
+  /// 0 once its thickness is largest on the axis).
   std::vector<std::string> timeseries_columns() const;
   std::vector<double> timeseries_row(double t, const Eigen::VectorXd& state) const;
   /// snapshots/meridian_t<T>.csv: the markers with every membrane field (see the README).

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -137,6 +138,29 @@ TEST(AxisymGeometry, VolumeAndAreaOfASpheroidAreExact) {
   EXPECT_NEAR(d.area, 2.0 * std::numbers::pi * B * B + std::numbers::pi * A * A / e * std::log((1.0 + e) / (1.0 - e)), 1e-10);
   EXPECT_NEAR(d.a, A, 1e-12);
   EXPECT_NEAR(d.b, B, 1e-12);
+}
+
+// The dimple column: 0 for a spheroid (thickest on the axis); for the biconcave disk (5.5) the
+// largest half-thickness of the profile less its half-thickness on the axis, here from the
+// reference shape sampled densely (the solver's a comes from its spline, refined between nodes).
+TEST(AxisymGeometry, DimpleIsZeroForASpheroidAndTheProfileDepthForTheBiconcaveDisk) {
+  RunParams p;
+  p.shape.kind = ShapeKind::spheroid;
+  p.shape.axes = {1.0, 2.0, 2.0};
+  p.discretization.elements = 48;
+  const auto dimple = [](const CapsuleModel& m) {
+    const std::vector<std::string> c = m.timeseries_columns();
+    return m.timeseries_row(0.0, m.initial_state())[std::find(c.begin(), c.end(), "dimple") - c.begin()];
+  };
+  EXPECT_NEAR(dimple(CapsuleModel(p)), 0.0, 1e-12);
+  p.shape.kind = ShapeKind::biconcave;
+  const ReferenceShape disk(p.shape);
+  // theta in [0, pi/2]: the half x < 0 of the meridian, from the pole on the axis to the rim.
+  double thickest = 0.0;
+  for (int k = 0; k <= 100000; ++k) thickest = std::max(thickest, -disk.meridian(0.5 * std::numbers::pi * k / 100000)(0));
+  const double depth = thickest + disk.meridian(0.0)(0);
+  EXPECT_GT(depth, 0.1);  // the disk is dimpled
+  EXPECT_NEAR(dimple(CapsuleModel(p)), depth, 1e-6);
 }
 
 }  // namespace

@@ -37,7 +37,8 @@ SuiteContext repo_context() {
 
 TEST(HarnessSuite, ShippedSuitesLoadAndNameUniqueChecks) {
   const SuiteContext ctx = repo_context();
-  for (const char* s : {"quick", "full", "paper-fig3", "paper-fig4", "paper-fig5", "paper-fig6", "paper-fig7", "paper-fig8"}) {
+  for (const char* s : {"quick", "full", "paper-fig3", "paper-fig3-level4", "paper-fig4", "paper-fig5", "paper-fig6",
+                        "paper-fig7", "paper-fig8"}) {
     const std::vector<Check> checks = load_suite(ctx, s);
     EXPECT_FALSE(checks.empty()) << s;
     for (const Check& c : checks)

@@ -62,9 +62,6 @@ double decay_rate(const Model& model, IntegratorKind integrator, double t_end, i
   return -std::log(model.diagnostics(y).D / D0) / t_end;
 }
 
-// Uniform tension on a sphere: the single layer of n vanishes, so the capsule stays still up to
-// discretisation error, which falls with level (measured max |u|: 9.5e-3, 1.6e-3, 2.7e-4 at
-// levels 1-3, order ~2.6).
 // tt_frequency of a capsule turned rigidly about z at angular velocity omega: its tracked point
 // makes a half revolution in pi / omega, so 4 pi / (k T) = 2 omega / k from then on, 0 before.
 TEST(ThreedTankTreading, FrequencyOfARigidRotationIsTwiceItsAngularVelocityOverTheShearRate) {
@@ -85,6 +82,9 @@ TEST(ThreedTankTreading, FrequencyOfARigidRotationIsTwiceItsAngularVelocityOverT
   }
 }
 
+// Uniform tension on a sphere: the single layer of n vanishes, so the capsule stays still up to
+// discretisation error, which falls with level (measured max |u|: 9.5e-3, 1.6e-3, 2.7e-4 at
+// levels 1-3, order ~2.6).
 TEST(ThreedIdentities, SphereUnderUniformTensionStaysStillToDiscretisationAccuracy) {
   double previous = 0.0;
   for (int level = 1; level <= 3; ++level) {

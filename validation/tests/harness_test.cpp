@@ -29,6 +29,29 @@ void write(const fs::path& p, const std::string& text) {
   std::ofstream(p) << text;
 }
 
+// A finished synthetic run in dir: its timeseries.csv and config.toml, and a summary.json.
+void write_run(const fs::path& dir, const std::string& timeseries, const std::string& config) {
+  write(dir / "timeseries.csv", timeseries);
+  write(dir / "config.toml", config);
+  write(dir / "summary.json", "{\"version\": \"test\", \"wall_seconds\": 0.0, \"max_volume_change\": 0.0}\n");
+}
+
+RunOutcome finished(const fs::path& dir) { return RunOutcome{dir, "cmd", 0, 0.0, 0.0, ""}; }
+
+// A check of the given kind over synthetic runs under dir; `columns` as its option of that name.
+Check synthetic_check(const std::string& kind, const fs::path& dir, std::initializer_list<const char*> columns = {}) {
+  Check c;
+  c.name = "synthetic";
+  c.kind = kind;
+  c.data_dir = dir;
+  if (columns.size() > 0) {
+    toml::array a;
+    for (const char* name : columns) a.push_back(name);
+    c.options.insert("columns", a);
+  }
+  return c;
+}
+
 SuiteContext repo_context() {
   SuiteContext ctx;
   ctx.data_dir = fs::path(BENDCAP_SOURCE_DIR) / "data";
@@ -116,16 +139,12 @@ TEST(HarnessRate, FitRecoversASyntheticDecayRate) {
     const double t = 0.05 * i;
     ts += csv_number(t) + ",4.18879,12.566,1,1," + csv_number(1e-3 * std::exp(-s * t)) + "\n";
   }
-  write(d / "run" / "timeseries.csv", ts);
-  write(d / "run" / "config.toml", "[fluid]\nviscosity = 1.0\nviscosity_ratio = 1.0\n[membrane]\nsurface_tension = 1.0\n");
-  write(d / "run" / "summary.json", "{\"version\": \"test\", \"wall_seconds\": 0.0, \"max_volume_change\": 0.0}\n");
-  Check c;
-  c.name = "synthetic";
-  c.kind = "rate";
+  write_run(d / "run", ts, "[fluid]\nviscosity = 1.0\nviscosity_ratio = 1.0\n[membrane]\nsurface_tension = 1.0\n");
+  Check c = synthetic_check("rate", d);
   c.options.insert("theory", "drop_l2");
   c.runs.push_back({"r", "axisym", d / "case.toml", {}});
   c.metrics.push_back({"rel_error_rate", "", 1e-5, "synthetic"});
-  const std::map<std::string, RunOutcome> outcomes{{c.runs[0].key(), RunOutcome{d / "run", "cmd", 0, 0.0, 0.0, ""}}};
+  const std::map<std::string, RunOutcome> outcomes{{c.runs[0].key(), finished(d / "run")}};
   const EvalContext ctx{&outcomes, false, ""};
   CheckResult r = evaluate_check(c, ctx);
   ASSERT_TRUE(r.error.empty()) << r.error;
@@ -141,13 +160,7 @@ TEST(HarnessRate, FitRecoversASyntheticDecayRate) {
 // they violate the expected decrease by 0.05.
 TEST(HarnessFamily, StationarityAndOrderOfTheFinalValues) {
   const fs::path d = temp_dir("family");
-  Check c;
-  c.name = "synthetic";
-  c.kind = "family";
-  c.data_dir = d;
-  toml::array columns;
-  columns.push_back("D_xy");
-  c.options.insert("columns", columns);
+  Check c = synthetic_check("family", d, {"D_xy"});
   std::map<std::string, RunOutcome> outcomes;
   for (const auto& [label, D_end, kappa_B] : {std::tuple{"k0", 0.30, 0.0}, std::tuple{"k0.01", 0.25, 0.2}}) {
     std::string ts = "t,volume,area,a,b,D,D_xy,theta_xy\n";
@@ -155,11 +168,9 @@ TEST(HarnessFamily, StationarityAndOrderOfTheFinalValues) {
       const double t = 0.1 * i;
       ts += csv_number(t) + ",4.18879,12.566,1,1,0," + csv_number(D_end * (1.0 - std::exp(-4.0 * t))) + ",30\n";
     }
-    write(d / label / "timeseries.csv", ts);
-    write(d / label / "config.toml", "[membrane]\nelastic_modulus = 20.0\n[bending]\nmodulus = " + csv_number(kappa_B) + "\n");
-    write(d / label / "summary.json", "{\"version\": \"test\", \"wall_seconds\": 0.0, \"max_volume_change\": 0.0}\n");
+    write_run(d / label, ts, "[membrane]\nelastic_modulus = 20.0\n[bending]\nmodulus = " + csv_number(kappa_B) + "\n");
     c.runs.push_back({label, "3d", d / (std::string(label) + ".toml"), {}});
-    outcomes.emplace(c.runs.back().key(), RunOutcome{d / label, "cmd", 0, 0.0, 0.0, ""});
+    outcomes.emplace(c.runs.back().key(), finished(d / label));
   }
   c.metrics.push_back({"final_drift", "k0", 1e-3, "synthetic"});
   c.metrics.push_back({"monotone_violation", "", 0.0, "synthetic"});
@@ -186,18 +197,12 @@ TEST(HarnessFamily, StationarityAndOrderOfTheFinalValues) {
 // theta_xy = 30 degrees. min_near_tip sees the -0.5 at the tips, log_magnitude_ratio |log10(2 / 1.5)|.
 TEST(HarnessProfile, ExtremesNearTheTipsAndMagnitudeRatio) {
   const fs::path d = temp_dir("profile");
-  Check c;
-  c.name = "synthetic";
-  c.kind = "profile";
-  c.data_dir = d;
-  toml::array columns, ratio;
-  columns.push_back("tau_xy"), columns.push_back("q_s");
+  Check c = synthetic_check("profile", d, {"tau_xy", "q_s"});
+  toml::array ratio;
   ratio.push_back("q_s"), ratio.push_back("tau_xy");
-  c.options.insert("columns", columns);
   c.options.insert("ratio", ratio);
-  write(d / "run" / "timeseries.csv", "t,volume,area,a,b,D,D_xy,theta_xy\n0,4.18879,12.566,1,1,0,0,30\n3,4.18879,12.566,1,1,0,0.2,30\n");
-  write(d / "run" / "config.toml", "[membrane]\nelastic_modulus = 5.0\n");
-  write(d / "run" / "summary.json", "{\"version\": \"test\", \"wall_seconds\": 0.0, \"max_volume_change\": 0.0}\n");
+  write_run(d / "run", "t,volume,area,a,b,D,D_xy,theta_xy\n0,4.18879,12.566,1,1,0,0,30\n3,4.18879,12.566,1,1,0,0.2,30\n",
+            "[membrane]\nelastic_modulus = 5.0\n");
   std::string loads = "theta,x,y,tau_xy,tau_z,q_s\n";
   const double pi = 3.14159265358979323846;
   for (int k = 0; k < 72; ++k) {
@@ -208,7 +213,7 @@ TEST(HarnessProfile, ExtremesNearTheTipsAndMagnitudeRatio) {
   write(d / "run" / "snapshots" / "loads_z0_t3.0000.csv", loads);
   c.runs.push_back({"run", "3d", d / "run.toml", {}});
   std::map<std::string, RunOutcome> outcomes;
-  outcomes.emplace(c.runs.back().key(), RunOutcome{d / "run", "cmd", 0, 0.0, 0.0, ""});
+  outcomes.emplace(c.runs.back().key(), finished(d / "run"));
   c.metrics.push_back({"min_near_tip", "run", 0.0, "synthetic"});
   c.metrics.push_back({"log_magnitude_ratio", "run", 0.5, "synthetic"});
   CheckResult r = evaluate_check(c, EvalContext{&outcomes, false, ""});

@@ -10,8 +10,7 @@ namespace {
 
 constexpr int kNearSubdivisions = 4;
 
-Eigen::Vector2d point(const SourcePoints& s, int p) { return {s.x(p), s.sigma(p)}; }
-Eigen::Vector2d normal(const SourcePoints& s, int p) { return {s.n_x(p), s.n_sigma(p)}; }
+RingSourceView view(const SourcePoints& s) { return {s.x.data(), s.sigma.data(), s.n_x.data(), s.n_sigma.data()}; }
 
 }  // namespace
 
@@ -41,14 +40,20 @@ Eigen::VectorXd BoundaryIntegral::single_layer(const Eigen::VectorXd& x, const E
   // Force density per unit theta, f ds/dtheta, at the points of each set.
   auto density = [&](const PointSet& set, const Eigen::VectorXd& s_t) {
     Eigen::MatrixXd g(set.size(), 2);
-    g.col(0) = (set.even * df_x).cwiseProduct(s_t);
-    g.col(1) = (set.odd * df_sigma).cwiseProduct(s_t);
+    g.col(0) = interpolate(set.even, df_x).cwiseProduct(s_t);
+    g.col(1) = interpolate(set.odd, df_sigma).cwiseProduct(s_t);
     return g;
   };
   const Eigen::MatrixXd g_coarse = density(coarse_, coarse.s_t);
   const Eigen::MatrixXd g_fine = density(fine_, fine.s_t);
   const Eigen::MatrixXd g_log_start = density(log_start_, source_points(log_start_, x, sigma).s_t);
   const Eigen::MatrixXd g_log_end = density(log_end_, source_points(log_end_, x, sigma).s_t);
+  // The same with the quadrature weights, for the batch sums.
+  const auto weighted = [](const PointSet& set, const Eigen::MatrixXd& g) -> Eigen::MatrixXd {
+    return Eigen::Map<const Eigen::VectorXd>(set.weight.data(), set.size()).asDiagonal() * g;
+  };
+  const Eigen::MatrixXd wg_coarse = weighted(coarse_, g_coarse), wg_fine = weighted(fine_, g_fine);
+  const int Q = coarse_.per_element, F = fine_.per_element;
 
   Eigen::VectorXd S = Eigen::VectorXd::Zero(2 * n);
 #pragma omp parallel for schedule(dynamic, 4)
@@ -56,31 +61,29 @@ Eigen::VectorXd BoundaryIntegral::single_layer(const Eigen::VectorXd& x, const E
     const Eigen::Vector2d x0(x(i), sigma(i));
     const bool on_axis = (i == 0 || i == N_);
     const double theta_i = i * element_angle_;
-    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    // Every element by its coarse points; the near ones then trade them for their fine points.
+    Eigen::Vector2d sum = ring_single_layer_sum(x0, view(coarse), wg_coarse.col(0).data(), wg_coarse.col(1).data(), 0,
+                                                coarse_.size());
     for (int e = 0; e < N_; ++e) {
       const Treatment how = treatment(i, e, x, sigma);
-      if (how == Treatment::far) {
-        for (int p = e * coarse_.per_element; p < (e + 1) * coarse_.per_element; ++p)
-          sum += coarse_.weight[p] * (ring_single_layer(x0, point(coarse, p)) * g_coarse.row(p).transpose());
-        continue;
-      }
-      const bool subtract_log = (how == Treatment::holds_target) && !on_axis;
-      for (int p = e * fine_.per_element; p < (e + 1) * fine_.per_element; ++p) {
-        Eigen::Matrix2d M = ring_single_layer(x0, point(fine, p));
-        if (subtract_log) M.diagonal().array() -= kRingLogCoefficient * std::log(std::abs(fine_.theta[p] - theta_i));
-        sum += fine_.weight[p] * (M * g_fine.row(p).transpose());
-      }
-      if (!subtract_log) continue;
+      if (how == Treatment::far) continue;
+      sum -= ring_single_layer_sum(x0, view(coarse), wg_coarse.col(0).data(), wg_coarse.col(1).data(), e * Q, (e + 1) * Q);
+      sum += ring_single_layer_sum(x0, view(fine), wg_fine.col(0).data(), wg_fine.col(1).data(), e * F, (e + 1) * F);
+      if (how != Treatment::holds_target || on_axis) continue;
+      // Off the axis the diagonal of M holds kRingLogCoefficient ln|theta - theta_i| + bounded:
+      // subtract the log from the Gauss sum and add its integral back by the log-weighted rule,
       // int_e ln|theta - theta_i| g dtheta = ln(dtheta_e) int_e g dtheta - dtheta_e int_0^1 -ln(t) g dt.
-      Eigen::Vector2d integral_g = Eigen::Vector2d::Zero();
-      for (int p = e * fine_.per_element; p < (e + 1) * fine_.per_element; ++p)
-        integral_g += fine_.weight[p] * g_fine.row(p).transpose();
+      Eigen::Vector2d log_sum = Eigen::Vector2d::Zero(), integral_g = Eigen::Vector2d::Zero();
+      for (int p = e * F; p < (e + 1) * F; ++p) {
+        log_sum += std::log(std::abs(fine_.theta[p] - theta_i)) * wg_fine.row(p).transpose();
+        integral_g += wg_fine.row(p).transpose();
+      }
       const PointSet& log_set = (i == e) ? log_start_ : log_end_;
       const Eigen::MatrixXd& g_log = (i == e) ? g_log_start : g_log_end;
       Eigen::Vector2d log_moment = Eigen::Vector2d::Zero();
       for (int p = e * log_set.per_element; p < (e + 1) * log_set.per_element; ++p)
         log_moment += log_set.weight[p] * g_log.row(p).transpose();
-      sum += kRingLogCoefficient * (std::log(element_angle_) * integral_g - log_moment);
+      sum += kRingLogCoefficient * (std::log(element_angle_) * integral_g - log_moment - log_sum);
     }
     S(i) = sum(0);
     S(n + i) = sum(1);
@@ -92,38 +95,42 @@ Eigen::MatrixXd BoundaryIntegral::double_layer_operator(const Eigen::VectorXd& x
   const int n = N_ + 1;
   const SourcePoints coarse = source_points(coarse_, x, sigma);
   const SourcePoints fine = source_points(fine_, x, sigma);
+  // Quadrature weight times ds/dtheta at the points.
+  const Eigen::VectorXd w_coarse = Eigen::Map<const Eigen::VectorXd>(coarse_.weight.data(), coarse_.size()).cwiseProduct(coarse.s_t);
+  const Eigen::VectorXd w_fine = Eigen::Map<const Eigen::VectorXd>(fine_.weight.data(), fine_.size()).cwiseProduct(fine.s_t);
+  const int Q = coarse_.per_element, F = fine_.per_element;
   // Far field: weights W [2n x 2P] of the coarse points, then A = W * (interpolation to the points).
   const int P = coarse_.size();
   // Row-major: each thread fills whole rows (targets), so threads never share cache lines.
   using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  RowMajor W = RowMajor::Zero(2 * n, 2 * P);
+  RowMajor W(2 * n, 2 * P);
   RowMajor A = RowMajor::Zero(2 * n, 2 * n);
-#pragma omp parallel for schedule(dynamic, 4)
-  for (int i = 0; i < n; ++i) {
-    const Eigen::Vector2d x0(x(i), sigma(i));
-    Eigen::Vector2d translation = Eigen::Vector2d::Zero();  // int D_{a x} dl, for the subtraction of u_x(x_i)
-    for (int e = 0; e < N_; ++e) {
-      if (treatment(i, e, x, sigma) == Treatment::far) {
-        for (int p = e * coarse_.per_element; p < (e + 1) * coarse_.per_element; ++p) {
-          const Eigen::Matrix2d D =
-              (coarse_.weight[p] * coarse.s_t(p)) * ring_double_layer(x0, point(coarse, p), normal(coarse, p));
-          W(i, p) = D(0, 0), W(i, P + p) = D(0, 1), W(n + i, p) = D(1, 0), W(n + i, P + p) = D(1, 1);
-          translation += D.col(0);
-        }
-        continue;
+#pragma omp parallel
+  {
+    Eigen::Matrix<double, Eigen::Dynamic, 4> D_fine(F, 4);  // columns xx, xs, sx, ss
+#pragma omp for schedule(dynamic, 4)
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector2d x0(x(i), sigma(i));
+      // Every element by its coarse points; the near ones then trade them for their fine points.
+      ring_double_layer_row(x0, view(coarse), w_coarse.data(), 0, P, {&W(i, 0), &W(i, P), &W(n + i, 0), &W(n + i, P)});
+      Eigen::Vector2d translation = Eigen::Vector2d::Zero();  // int D_{a x} dl, for the subtraction of u_x(x_i)
+      for (int e = 0; e < N_; ++e) {
+        if (treatment(i, e, x, sigma) == Treatment::far) continue;
+        for (const int row : {i, n + i}) W.row(row).segment(e * Q, Q).setZero(), W.row(row).segment(P + e * Q, Q).setZero();
+        ring_double_layer_row(x0, view(fine), w_fine.data(), e * F, (e + 1) * F,
+                              {D_fine.col(0).data(), D_fine.col(1).data(), D_fine.col(2).data(), D_fine.col(3).data()});
+        const auto even = fine_.even.middleRows(e * F, F), odd = fine_.odd.middleRows(e * F, F);
+        A.row(i).head(n).noalias() += D_fine.col(0).transpose() * even;
+        A.row(i).tail(n).noalias() += D_fine.col(1).transpose() * odd;
+        A.row(n + i).head(n).noalias() += D_fine.col(2).transpose() * even;
+        A.row(n + i).tail(n).noalias() += D_fine.col(3).transpose() * odd;
+        translation += Eigen::Vector2d(D_fine.col(0).sum(), D_fine.col(2).sum());
       }
-      for (int p = e * fine_.per_element; p < (e + 1) * fine_.per_element; ++p) {
-        const Eigen::Matrix2d D = (fine_.weight[p] * fine.s_t(p)) * ring_double_layer(x0, point(fine, p), normal(fine, p));
-        for (int a = 0; a < 2; ++a) {
-          A.row(a * n + i).head(n) += D(a, 0) * fine_.even.row(p);
-          A.row(a * n + i).tail(n) += D(a, 1) * fine_.odd.row(p);
-        }
-        translation += D.col(0);
-      }
+      translation += Eigen::Vector2d(W.row(i).head(P).sum(), W.row(n + i).head(P).sum());
+      // int D_{a x} (u_x - u_x(x_i)) dl - 4 pi delta_{a x} u_x(x_i): the x-translation identity.
+      A(i, i) -= translation(0) + 4.0 * std::numbers::pi;
+      A(n + i, i) -= translation(1);
     }
-    // int D_{a x} (u_x - u_x(x_i)) dl - 4 pi delta_{a x} u_x(x_i): the x-translation identity.
-    A(i, i) -= translation(0) + 4.0 * std::numbers::pi;
-    A(n + i, i) -= translation(1);
   }
   // Columns [0, P) of W act on u_x at the points (even), [P, 2P) on u_sigma (odd).
   A.leftCols(n).noalias() += W.leftCols(P) * coarse_.even;

@@ -1,5 +1,7 @@
 #include "axisym/meridian_quadrature.hpp"
 
+#include <algorithm>
+
 #include "common/quadrature.hpp"
 
 namespace bendcap::axisym {
@@ -48,12 +50,25 @@ PointSet log_points(const MeridianBasis& basis, int points, bool singular_at_sta
   return set;
 }
 
+Eigen::VectorXd interpolate(const Eigen::MatrixXd& matrix, const Eigen::VectorXd& values) {
+  // Blocks of rows, fixed in size, so that the result does not depend on the number of threads.
+  constexpr int kBlock = 256;
+  const int rows = static_cast<int>(matrix.rows()), blocks = (rows + kBlock - 1) / kBlock;
+  Eigen::VectorXd out(rows);
+#pragma omp parallel for schedule(static)
+  for (int b = 0; b < blocks; ++b) {
+    const int first = b * kBlock, count = std::min(kBlock, rows - first);
+    out.segment(first, count).noalias() = matrix.middleRows(first, count) * values;
+  }
+  return out;
+}
+
 SourcePoints source_points(const PointSet& set, const Eigen::VectorXd& x, const Eigen::VectorXd& sigma) {
   SourcePoints s;
-  s.x = set.even * x;
-  s.sigma = set.odd * sigma;
-  const Eigen::VectorXd x_t = set.even_d1 * x;
-  const Eigen::VectorXd sigma_t = set.odd_d1 * sigma;
+  s.x = interpolate(set.even, x);
+  s.sigma = interpolate(set.odd, sigma);
+  const Eigen::VectorXd x_t = interpolate(set.even_d1, x);
+  const Eigen::VectorXd sigma_t = interpolate(set.odd_d1, sigma);
   s.s_t = (x_t.array().square() + sigma_t.array().square()).sqrt();
   s.n_x = -sigma_t.cwiseQuotient(s.s_t);
   s.n_sigma = x_t.cwiseQuotient(s.s_t);

@@ -26,6 +26,11 @@ PointSet gauss_points(const MeridianBasis& basis, int points, int subdivisions);
 /// Log-weighted points; singular at the start (theta_e) of each element, or at its end.
 PointSet log_points(const MeridianBasis& basis, int points, bool singular_at_start);
 
+/// matrix * values for one of a PointSet's interpolation matrices [points x nodes] and node values
+/// [nodes]: the values at the points, the rows shared between the OpenMP threads (the matrices
+/// of the fine points are large and dense: most of an evaluation's serial work otherwise).
+Eigen::VectorXd interpolate(const Eigen::MatrixXd& matrix, const Eigen::VectorXd& values);
+
 /// Positions, normals and the arclength metric at a point set, with a force density carried along.
 struct SourcePoints {
   Eigen::VectorXd x, sigma;    ///< positions

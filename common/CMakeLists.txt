@@ -8,6 +8,9 @@ target_link_libraries(bendcap_common
   PUBLIC Eigen3::Eigen GSL::gsl tomlplusplus::tomlplusplus bendcap_cli11
          bendcap::codegen  # PUBLIC: every target must see the same Eigen vector width (alignment, ODR)
   PRIVATE bendcap::warnings)
+# The batch ring-kernel sums (ring_kernels.cpp) vectorize by `#pragma omp simd`: enable the pragma
+# alone, without the OpenMP runtime.
+target_compile_options(bendcap_common PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-fopenmp-simd>)
 
 if(BENDCAP_BUILD_TESTS)
   file(GLOB BENDCAP_COMMON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*_test.cpp)

@@ -61,11 +61,31 @@ Eigen::Matrix2d ring_single_layer(const Eigen::Vector2d& x0, const Eigen::Vector
 /// Ring double-layer kernel D [2 x 2] for the unit normal n = (n_x, n_sigma) at the source x.
 Eigen::Matrix2d ring_double_layer(const Eigen::Vector2d& x0, const Eigen::Vector2d& x, const Eigen::Vector2d& n);
 
-/// Both kernels from one evaluation of the moments (what a solver with lambda != 1 needs).
-struct RingKernelPair {
-  Eigen::Matrix2d M;
-  Eigen::Matrix2d D;
+/// Source points of a meridian quadrature as a structure of arrays (views of the caller's storage):
+/// positions (x, sigma) and unit normals (n_x, n_sigma; read by the double layer only).
+struct RingSourceView {
+  const double* x;
+  const double* sigma;
+  const double* n_x;
+  const double* n_sigma;
 };
-RingKernelPair ring_kernel_pair(const Eigen::Vector2d& x0, const Eigen::Vector2d& x, const Eigen::Vector2d& n);
+
+/// sum over q in [begin, end) of M(x0, x_q) g_q, g = (g_x, g_sigma) the density at the points with
+/// the quadrature weight included: the single layer of a range of points at one target, vectorized
+/// over the points (the same M as ring_single_layer).
+Eigen::Vector2d ring_single_layer_sum(const Eigen::Vector2d& x0, const RingSourceView& s, const double* g_x,
+                                      const double* g_sigma, int begin, int end);
+
+/// Where ring_double_layer_row writes the entries D_ab of each point.
+struct RingKernelRow {
+  double* xx;
+  double* xs;
+  double* sx;
+  double* ss;
+};
+/// out.ab[q - begin] = weight[q] D_ab(x0, x_q) for q in [begin, end): the double-layer kernel of a range of
+/// points at one target, vectorized over the points (the same D as ring_double_layer).
+void ring_double_layer_row(const Eigen::Vector2d& x0, const RingSourceView& s, const double* weight, int begin, int end,
+                           const RingKernelRow& out);
 
 }  // namespace bendcap

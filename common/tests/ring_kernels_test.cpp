@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include <gsl/gsl_mode.h>
 #include <gsl/gsl_sf_ellint.h>
@@ -67,7 +69,7 @@ TEST_P(RingKernelAgainstQuadrature, EqualsDirectAzimuthalIntegral) {
   EXPECT_LT((D - direct.D).cwiseAbs().maxCoeff(), kRingTol * d_scale) << "D =\n" << D << "\ndirect =\n" << direct.D;
 }
 
-// Pairs span both branches of the moments (k^2 below and above the series threshold 0.2),
+// Pairs span both branches of the moments (k^2 below and above the series threshold 0.1),
 // targets near and on the axis, and sources near the axis.
 INSTANTIATE_TEST_SUITE_P(
     SeparatedPoints, RingKernelAgainstQuadrature,
@@ -125,6 +127,49 @@ TEST(CompleteEllipticIntegrals, AgreeWithGslCarlsonForms) {
   const CompleteEllipticIntegrals half = complete_elliptic_integrals(0.25, 0.75);
   EXPECT_NEAR(half.K, gsl_sf_ellint_Kcomp(0.5, GSL_PREC_DOUBLE), 1e-14);
   EXPECT_NEAR(half.E, gsl_sf_ellint_Ecomp(0.5, GSL_PREC_DOUBLE), 1e-14);
+}
+
+}  // namespace
+}  // namespace bendcap
+
+namespace bendcap {
+namespace {
+
+// The batch sums (vectorized over the points, both branches of the moments computed and one
+// selected) against the one-point kernels, for sources spread over the meridional half-plane and
+// near the target, and for targets off and on the axis. Same formulas, summed in another order:
+// equal to rounding (1e-13 of the largest term).
+TEST(RingKernelBatches, EqualThePointKernels) {
+  constexpr int kPoints = 37;  // not a multiple of the vector width: the remainder loop too
+  std::vector<double> x(kPoints), sigma(kPoints), n_x(kPoints), n_sigma(kPoints), g_x(kPoints), g_sigma(kPoints);
+  for (int q = 0; q < kPoints; ++q) {
+    const double t = (q + 0.5) / kPoints;
+    x[q] = 1.5 * std::cos(std::numbers::pi * t), sigma[q] = 1.2 * std::sin(std::numbers::pi * t) + 1e-3 * q;
+    n_x[q] = std::cos(std::numbers::pi * t), n_sigma[q] = std::sin(std::numbers::pi * t);
+    g_x[q] = std::sin(3.0 * q), g_sigma[q] = std::cos(2.0 * q);
+  }
+  const RingSourceView view{x.data(), sigma.data(), n_x.data(), n_sigma.data()};
+  for (const Vector2d& x0 : {Vector2d(0.2, 0.9), Vector2d(1.4, 0.05), Vector2d(-0.3, 0.0),
+                            Vector2d(x[5] + 1e-4, sigma[5] - 2e-4)}) {  // next to a source: k -> 1
+    Vector2d expected = Vector2d::Zero();
+    double scale = 0.0;
+    std::vector<double> xx(kPoints), xs(kPoints), sx(kPoints), ss(kPoints);
+    ring_double_layer_row(x0, view, g_x.data(), 0, kPoints, {xx.data(), xs.data(), sx.data(), ss.data()});
+    for (int q = 0; q < kPoints; ++q) {
+      const Vector2d source(x[q], sigma[q]);
+      const Vector2d term = ring_single_layer(x0, source) * Vector2d(g_x[q], g_sigma[q]);
+      expected += term;
+      scale = std::max(scale, term.cwiseAbs().maxCoeff());
+      const Matrix2d D = g_x[q] * ring_double_layer(x0, source, Vector2d(n_x[q], n_sigma[q]));
+      const double d_scale = D.cwiseAbs().maxCoeff();
+      EXPECT_NEAR(xx[q], D(0, 0), 1e-13 * d_scale) << "x0 = " << x0.transpose() << ", q = " << q;
+      EXPECT_NEAR(xs[q], D(0, 1), 1e-13 * d_scale);
+      EXPECT_NEAR(sx[q], D(1, 0), 1e-13 * d_scale);
+      EXPECT_NEAR(ss[q], D(1, 1), 1e-13 * d_scale);
+    }
+    const Vector2d sum = ring_single_layer_sum(x0, view, g_x.data(), g_sigma.data(), 0, kPoints);
+    EXPECT_LT((sum - expected).cwiseAbs().maxCoeff(), 1e-13 * kPoints * scale) << "x0 = " << x0.transpose();
+  }
 }
 
 }  // namespace

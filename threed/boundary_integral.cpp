@@ -203,14 +203,16 @@ void LayerPotentials::build_correction(int e, ElementCorrection& c, long max_poi
   // Near-singular: every other target closer than kFarRatio sizes, by recursive subdivision whose
   // pieces are shared between targets. A cheap bound first: corners and centroid lie within
   // `reach` of the centroid, so a target farther than kFarRatio size + reach passes is_far.
-  std::vector<Piece> pieces = {make_piece(X, kWholeElement, 0)};
-  pieces.reserve(256);
+  // Scratch kept between elements and states, one set per thread: no allocation per element.
+  thread_local std::vector<Piece> pieces;
+  thread_local std::vector<int> stack, count, next, all;
+  thread_local std::vector<std::pair<int, int>> leaf_users;  // (piece, slot)
+  pieces.assign(1, make_piece(X, kWholeElement, 0));
+  leaf_users.clear();
   const Eigen::Vector3d centroid = pieces[0].points[3];
   double reach = 0.0;
   for (int k = 0; k < 3; ++k) reach = std::max(reach, (pieces[0].points[k] - centroid).norm());
   const double clear = kFarRatio * pieces[0].size + reach;
-  std::vector<int> stack;
-  std::vector<std::pair<int, int>> leaf_users;  // (piece, slot)
   for (int t = 0; t < target_count(); ++t) {
     const Eigen::Vector3d x0 = nodes_.col(targets_[t]);
     if ((x0 - centroid).squaredNorm() >= clear * clear || is_far(pieces[0], x0)) continue;
@@ -243,12 +245,12 @@ void LayerPotentials::build_correction(int e, ElementCorrection& c, long max_poi
     }
   }
   // One group per leaf piece, with the targets that sum it (sorted by piece: counting sort).
-  std::vector<int> count(pieces.size() + 1, 0);
+  count.assign(pieces.size() + 1, 0);
   for (const auto& [p, slot] : leaf_users) ++count[p + 1];
   for (size_t p = 0; p < pieces.size(); ++p) count[p + 1] += count[p];
   const size_t first = c.users.size();
   c.users.resize(first + leaf_users.size());
-  std::vector<int> next(count.begin(), count.end() - 1);
+  next.assign(count.begin(), count.end() - 1);
   for (const auto& [p, slot] : leaf_users) c.users[first + next[p]++] = slot;
   for (size_t p = 0; p < pieces.size(); ++p) {
     if (count[p + 1] == count[p]) continue;
@@ -256,7 +258,7 @@ void LayerPotentials::build_correction(int e, ElementCorrection& c, long max_poi
     c.first_user.push_back(static_cast<int>(first) + count[p + 1]);
   }
   // Group 0 (the regular rule subtracted) is summed by every slot.
-  std::vector<int> all(c.targets.size());
+  all.resize(c.targets.size());
   for (size_t j = 0; j < all.size(); ++j) all[j] = static_cast<int>(j);
   c.users.insert(c.users.begin(), all.begin(), all.end());
   for (size_t g = 1; g < c.first_user.size(); ++g) c.first_user[g] += static_cast<int>(all.size());

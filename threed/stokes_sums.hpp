@@ -7,27 +7,51 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <memory>
+#include <utility>
 #include <vector>
 
 #include "threed/mesh.hpp"
 
 namespace bendcap::threed {
 
+/// The allocator of the per-state point arrays: resize() leaves the new doubles uninitialized
+/// instead of zeroing them (the arrays are rebuilt for every state, and every entry is written
+/// before it is read; zeroing them was 5 % of a level-3 evaluation).
+template <class T>
+struct UninitializedAllocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = UninitializedAllocator<U>;
+  };
+  UninitializedAllocator() = default;
+  template <class U>
+  UninitializedAllocator(const UninitializedAllocator<U>&) noexcept {}
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    if constexpr (sizeof...(Args) == 0)
+      ::new (static_cast<void*>(p)) U;  // default-initialization: no value written
+    else
+      ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+using PointArray = std::vector<double, UninitializedAllocator<double>>;
+
 /// Quadrature points on the surface, structure of arrays: position, outward unit normal, weight
 /// (rule weight times area element) and the local coordinates (xi, eta) in the point's element.
 struct QuadraturePoints {
-  std::vector<double> x, y, z;
-  std::vector<double> nx, ny, nz;
-  std::vector<double> w;
-  std::vector<double> xi, eta;
+  PointArray x, y, z;
+  PointArray nx, ny, nz;
+  PointArray w;
+  PointArray xi, eta;
 
   int size() const { return static_cast<int>(w.size()); }
   void resize(size_t n) {
-    for (std::vector<double>* v : {&x, &y, &z, &nx, &ny, &nz, &w, &xi, &eta}) v->resize(n);
+    for (PointArray* v : {&x, &y, &z, &nx, &ny, &nz, &w, &xi, &eta}) v->resize(n);
   }
   /// Empties the arrays, keeping their memory for the next state.
   void clear() {
-    for (std::vector<double>* v : {&x, &y, &z, &nx, &ny, &nz, &w, &xi, &eta}) v->clear();
+    for (PointArray* v : {&x, &y, &z, &nx, &ny, &nz, &w, &xi, &eta}) v->clear();
   }
   void push_back(const Eigen::Vector3d& position, const Eigen::Vector3d& normal, double weight, double xi_q,
                  double eta_q) {
@@ -40,7 +64,7 @@ struct QuadraturePoints {
 
 /// A vector field at quadrature points, structure of arrays.
 struct PointField {
-  std::vector<double> x, y, z;
+  PointArray x, y, z;
   void resize(size_t n) { x.resize(n), y.resize(n), z.resize(n); }
 };
 

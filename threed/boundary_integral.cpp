@@ -72,9 +72,13 @@ void write_rule_points(const Eigen::Matrix<double, 3, 6>& X, const TriangleRule&
   double *px = out.x.data() + first, *py = out.y.data() + first, *pz = out.z.data() + first;
   double *pnx = out.nx.data() + first, *pny = out.ny.data() + first, *pnz = out.nz.data() + first;
   double *pw = out.w.data() + first, *pxi = out.xi.data() + first, *peta = out.eta.data() + first;
-#pragma omp simd
+  // The affine map in scalars (read through references in the loop they would block its
+  // vectorization), and `ivdep` rather than `omp simd`: under `omp simd` the shape-function arrays
+  // become per-lane memory and the loop stays scalar.
+  const double xi0 = uv[0](0), eta0 = uv[0](1), xi_u = e1(0), xi_v = e2(0), eta_u = e1(1), eta_v = e2(1);
+#pragma GCC ivdep
   for (int q = 0; q < n; ++q) {
-    const double xi = uv[0](0) + u[q] * e1(0) + v[q] * e2(0), eta = uv[0](1) + u[q] * e1(1) + v[q] * e2(1);
+    const double xi = xi0 + u[q] * xi_u + v[q] * xi_v, eta = eta0 + u[q] * eta_u + v[q] * eta_v;
     double N[6], N_xi[6], N_eta[6];
     shape_function_values(xi, eta, N, N_xi, N_eta);
     double x[3] = {0.0, 0.0, 0.0}, t1[3] = {0.0, 0.0, 0.0}, t2[3] = {0.0, 0.0, 0.0};

@@ -77,7 +77,9 @@ inline void interpolate(const QuadraturePoints& p, int begin, int end, const Eig
     for (int k = 0; k < 6; ++k) V[c][k] = element_values(c, k);
   const double *XI = p.xi.data(), *ETA = p.eta.data();
   double *FX = out.x.data(), *FY = out.y.data(), *FZ = out.z.data();
-#pragma omp simd
+  // Vectorized by the compiler once the shape functions are inlined and scalarized (under
+  // `omp simd` their arrays would become per-lane memory, and the loop would not vectorize).
+#pragma GCC ivdep
   for (int q = begin; q < end; ++q) {
     double N[6], N_xi[6], N_eta[6];  // the derivatives are not used (and not computed once inlined)
     shape_function_values(XI[q], ETA[q], N, N_xi, N_eta);

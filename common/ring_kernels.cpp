@@ -120,7 +120,16 @@ BENDCAP_INLINE HalfAngleMoments half_angle_moments_elliptic(double k2, double kp
   return T;
 }
 
-// The moments for orders = 2 (m = 1, 3) or 3 (also m = 5). Both paths are computed and one is
+// Azimuthal moments J[m][j] = int_0^{2 pi} (1 - cos phi)^j / r^m dphi for m = 1, 3, 5 and
+// j = 0..3, r^2 = xhat^2 + sigma^2 + sigma0^2 - 2 sigma sigma0 cos phi. Powers of (1 - cos phi)
+// rather than cos phi keep the kernels free of cancellation near the ring (k -> 1).
+struct RingMoments {
+  double J1[2];  // m = 1, j = 0..1
+  double J3[3];  // m = 3, j = 0..2
+  double J5[4];  // m = 5, j = 0..3 (zero for orders = 2)
+};
+
+// The moments for orders = 2 (m = 1, 3: the single layer) or 3 (also m = 5: the double layer). Both paths are computed and one is
 // selected, so that the batch loops vectorize (on the axis, k = 0, the unselected elliptic path
 // divides by zero; its result is discarded).
 template <int orders>
@@ -180,10 +189,6 @@ BENDCAP_INLINE Kernel2 double_layer_from(const RingMoments& J, double xhat, doub
 }  // namespace
 
 CompleteEllipticIntegrals complete_elliptic_integrals(double k2, double kp2) { return agm_elliptic_integrals(k2, kp2); }
-
-RingMoments ring_moments(double xhat, double sigma, double sigma0, RingMomentSet set) {
-  return set == RingMomentSet::single_layer ? moments<2>(xhat, sigma, sigma0) : moments<3>(xhat, sigma, sigma0);
-}
 
 Eigen::Matrix2d ring_single_layer(const Eigen::Vector2d& x0, const Eigen::Vector2d& x) {
   const double xhat = x(0) - x0(0);

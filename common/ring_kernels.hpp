@@ -39,22 +39,6 @@ struct CompleteEllipticIntegrals {
 };
 CompleteEllipticIntegrals complete_elliptic_integrals(double k2, double kp2);
 
-/// Azimuthal moments J[m][j] = int_0^{2 pi} (1 - cos phi)^j / r^m dphi for m = 1, 3, 5 and
-/// j = 0..3, r^2 = xhat^2 + sigma^2 + sigma0^2 - 2 sigma sigma0 cos phi. Powers of (1 - cos phi)
-/// rather than cos phi keep the kernels free of cancellation near the ring (k -> 1).
-struct RingMoments {
-  double J1[2];  ///< m = 1, j = 0..1
-  double J3[3];  ///< m = 3, j = 0..2
-  double J5[4];  ///< m = 5, j = 0..3
-};
-
-/// Which moments to compute: the single layer needs m = 1, 3; the double layer also m = 5.
-enum class RingMomentSet { single_layer, all };
-
-/// Moments for the separation xhat = x - x0 and the two distances from the axis (J5 is left
-/// zero for RingMomentSet::single_layer).
-RingMoments ring_moments(double xhat, double sigma, double sigma0, RingMomentSet set);
-
 /// Ring single-layer kernel M [2 x 2], rows = target component (x, sigma), columns = source.
 Eigen::Matrix2d ring_single_layer(const Eigen::Vector2d& x0, const Eigen::Vector2d& x);
 

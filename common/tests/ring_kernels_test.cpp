@@ -169,6 +169,23 @@ TEST(RingKernelBatches, EqualThePointKernels) {
     }
     const Vector2d sum = ring_single_layer_sum(x0, view, g_x.data(), g_sigma.data(), 0, kPoints);
     EXPECT_LT((sum - expected).cwiseAbs().maxCoeff(), 1e-13 * kPoints * scale) << "x0 = " << x0.transpose();
+    // A range that starts inside the arrays (one element's points): the sum over it plus the sum
+    // over the points before it is the whole sum, and the row is written from out[0] on (the same
+    // values, up to how the compiler splits the loop into vectors).
+    constexpr int kBegin = 11;
+    const Vector2d head = ring_single_layer_sum(x0, view, g_x.data(), g_sigma.data(), 0, kBegin);
+    const Vector2d tail = ring_single_layer_sum(x0, view, g_x.data(), g_sigma.data(), kBegin, kPoints);
+    EXPECT_LT((head + tail - expected).cwiseAbs().maxCoeff(), 1e-13 * kPoints * scale);
+    std::vector<double> part_xx(kPoints - kBegin), part_xs(kPoints - kBegin), part_sx(kPoints - kBegin),
+        part_ss(kPoints - kBegin);
+    ring_double_layer_row(x0, view, g_x.data(), kBegin, kPoints,
+                          {part_xx.data(), part_xs.data(), part_sx.data(), part_ss.data()});
+    for (int q = kBegin; q < kPoints; ++q) {
+      EXPECT_NEAR(part_xx[q - kBegin], xx[q], 1e-14 * std::abs(xx[q])) << "q = " << q;
+      EXPECT_NEAR(part_xs[q - kBegin], xs[q], 1e-14 * std::abs(xs[q]));
+      EXPECT_NEAR(part_sx[q - kBegin], sx[q], 1e-14 * std::abs(sx[q]));
+      EXPECT_NEAR(part_ss[q - kBegin], ss[q], 1e-14 * std::abs(ss[q]));
+    }
   }
 }
 

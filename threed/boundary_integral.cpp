@@ -21,6 +21,8 @@ namespace {
 // centred on the element's node nearest to the target gave 2.5e-3 with ~150 points.
 constexpr double kFarRatio = 2.0;
 constexpr int kMaxSplits = 8;
+// The pieces [kLevelBegin[l], kLevelBegin[l + 1]) of the complete subdivision tree have depth l + 1.
+constexpr int kLevelBegin[3] = {1, 5, 21};
 
 /// A triangle in the (xi, eta) plane: a piece of an element's parameter domain.
 using Corners = std::array<Eigen::Vector2d, 3>;
@@ -33,13 +35,17 @@ struct Piece {
   double size = 0.0;                      // the longest chord between corners
   int depth = 0;
   int first_child = -1;  // the four children are consecutive in the piece list
-  int first_point = -1;  // its Q points, consecutive in the element's QuadraturePoints
+  int first_point = -1;  // its points (the piece rule), consecutive in the element's QuadraturePoints
 };
 
 Piece make_piece(const Eigen::Matrix<double, 3, 6>& X, const Corners& uv, int depth) {
   Piece piece{uv, {}, 0.0, depth};
   const auto position = [&X](const Eigen::Vector2d& xi) -> Eigen::Vector3d {
-    return X * shape_functions(xi(0), xi(1)).row(0).transpose();
+    double N[6], N_xi[6], N_eta[6];
+    shape_function_values(xi(0), xi(1), N, N_xi, N_eta);
+    Eigen::Vector3d x = Eigen::Vector3d::Zero();
+    for (int k = 0; k < 6; ++k) x += N[k] * X.col(k);
+    return x;
   };
   for (int k = 0; k < 3; ++k) piece.points[k] = position(uv[k]);
   piece.points[3] = position((uv[0] + uv[1] + uv[2]) / 3.0);
@@ -56,31 +62,45 @@ bool is_far(const Piece& piece, const Eigen::Vector3d& x0) {
   return true;
 }
 
-/// Writes the points of `rule` mapped onto the parameter triangle uv (affinely) of element X into
-/// out from index `first` on: position, unit normal and weight times area element, as
-/// surface_point() does, vectorized over the points.
-void write_rule_points(const Eigen::Matrix<double, 3, 6>& X, const TriangleRule& rule, const Corners& uv,
-                       QuadraturePoints& out, int first) {
+/// Places the points of `rule`, mapped affinely onto the parameter triangle uv, into out from index
+/// `first` on: their local coordinates and parametric weights (rule weight times the map's
+/// Jacobian). Their positions, normals and area elements are map_to_surface's work.
+void place_rule_points(const TriangleRule& rule, const Corners& uv, QuadraturePoints& out, int first) {
   // xi = p0 + (p1 - p0) u + (p2 - p0) v: d xi d eta = |det| du dv.
   const Eigen::Vector2d e1 = uv[1] - uv[0], e2 = uv[2] - uv[0];
   const double jacobian = std::abs(e1(0) * e2(1) - e1(1) * e2(0));
-  const int n = rule.size();
+  const double xi0 = uv[0](0), eta0 = uv[0](1), xi_u = e1(0), xi_v = e2(0), eta_u = e1(1), eta_v = e2(1);
+  for (int q = 0; q < rule.size(); ++q) {
+    const double u = rule.xi[q], v = rule.eta[q];
+    out.xi[first + q] = xi0 + u * xi_u + v * xi_v;
+    out.eta[first + q] = eta0 + u * eta_u + v * eta_v;
+    out.w[first + q] = rule.weights[q] * jacobian;
+  }
+}
+
+/// Appends the points of `rule` on the parameter triangle uv to out (placed, not yet mapped).
+void add_rule_points(const TriangleRule& rule, const Corners& uv, QuadraturePoints& out) {
+  const int first = out.size();
+  out.resize(first + rule.size());
+  place_rule_points(rule, uv, out, first);
+}
+
+/// Completes the placed points [begin, end) of out on element X: position, unit normal and weight
+/// times area element, as surface_point() does, vectorized over the points (one call per element
+/// for all its correction points: a seven-point piece alone is too short to vectorize).
+void map_to_surface(const Eigen::Matrix<double, 3, 6>& X, QuadraturePoints& out, int begin, int end) {
   double Xs[3][6];
   for (int c = 0; c < 3; ++c)
     for (int k = 0; k < 6; ++k) Xs[c][k] = X(c, k);
-  const double *u = rule.xi.data(), *v = rule.eta.data(), *rw = rule.weights.data();
-  double *px = out.x.data() + first, *py = out.y.data() + first, *pz = out.z.data() + first;
-  double *pnx = out.nx.data() + first, *pny = out.ny.data() + first, *pnz = out.nz.data() + first;
-  double *pw = out.w.data() + first, *pxi = out.xi.data() + first, *peta = out.eta.data() + first;
-  // The affine map in scalars (read through references in the loop they would block its
-  // vectorization), and `ivdep` rather than `omp simd`: under `omp simd` the shape-function arrays
-  // become per-lane memory and the loop stays scalar.
-  const double xi0 = uv[0](0), eta0 = uv[0](1), xi_u = e1(0), xi_v = e2(0), eta_u = e1(1), eta_v = e2(1);
+  const double *pxi = out.xi.data(), *peta = out.eta.data();
+  double *px = out.x.data(), *py = out.y.data(), *pz = out.z.data();
+  double *pnx = out.nx.data(), *pny = out.ny.data(), *pnz = out.nz.data(), *pw = out.w.data();
+  // `ivdep` rather than `omp simd`: under `omp simd` the shape-function arrays become per-lane
+  // memory and the loop stays scalar.
 #pragma GCC ivdep
-  for (int q = 0; q < n; ++q) {
-    const double xi = xi0 + u[q] * xi_u + v[q] * xi_v, eta = eta0 + u[q] * eta_u + v[q] * eta_v;
+  for (int q = begin; q < end; ++q) {
     double N[6], N_xi[6], N_eta[6];
-    shape_function_values(xi, eta, N, N_xi, N_eta);
+    shape_function_values(pxi[q], peta[q], N, N_xi, N_eta);
     double x[3] = {0.0, 0.0, 0.0}, t1[3] = {0.0, 0.0, 0.0}, t2[3] = {0.0, 0.0, 0.0};
     for (int k = 0; k < 6; ++k)
       for (int c = 0; c < 3; ++c) x[c] += N[k] * Xs[c][k], t1[c] += N_xi[k] * Xs[c][k], t2[c] += N_eta[k] * Xs[c][k];
@@ -88,27 +108,20 @@ void write_rule_points(const Eigen::Matrix<double, 3, 6>& X, const TriangleRule&
     const double h = std::sqrt(ax * ax + ay * ay + az * az);  // area element |x_xi x x_eta|
     px[q] = x[0], py[q] = x[1], pz[q] = x[2];
     pnx[q] = ax / h, pny[q] = ay / h, pnz[q] = az / h;
-    pw[q] = rw[q] * jacobian * h;
-    pxi[q] = xi, peta[q] = eta;
+    pw[q] *= h;
   }
 }
 
-/// Appends the points of `rule` on the parameter triangle uv of element X to out.
-void add_rule_points(const Eigen::Matrix<double, 3, 6>& X, const TriangleRule& rule, const Corners& uv,
-                     QuadraturePoints& out) {
-  const int first = out.size();
-  out.resize(first + rule.size());
-  write_rule_points(X, rule, uv, out, first);
-}
-
 /// The polar rule of element X centred on its local node k, in the metric J^T J = L^T L of the
-/// element map there (L: the upper Cholesky factor).
-TriangleRule element_polar_rule(const Eigen::Matrix<double, 3, 6>& X, int k, int points) {
+/// element map there (L: the upper Cholesky factor), with `gauss` points per direction; into
+/// `rule` (emptied first).
+void element_polar_rule(const Eigen::Matrix<double, 3, 6>& X, int k, const QuadratureRule& gauss, TriangleRule& rule) {
   const Eigen::Vector2d centre(kLocalNodeCoordinates[k][0], kLocalNodeCoordinates[k][1]);
   const SurfacePoint p = surface_point(X, centre(0), centre(1));
   Eigen::Matrix2d metric;
   metric << p.x_xi.squaredNorm(), p.x_xi.dot(p.x_eta), p.x_xi.dot(p.x_eta), p.x_eta.squaredNorm();
-  return polar_triangle_rule(centre, metric.llt().matrixU(), points);
+  rule.xi.clear(), rule.eta.clear(), rule.weights.clear();
+  append_polar_triangle_rule(centre, metric.llt().matrixU(), gauss, rule);
 }
 
 const Corners kWholeElement = {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(1.0, 0.0), Eigen::Vector2d(0.0, 1.0)};
@@ -116,10 +129,12 @@ const Corners kWholeElement = {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(1.0, 0
 }  // namespace
 
 BoundaryIntegral::BoundaryIntegral(const TriangleMesh& mesh, int regular_order, int singular_points)
-    : mesh_(mesh), regular_rule_(triangle_rule(regular_order)), singular_points_(singular_points) {
+    : mesh_(mesh), regular_rule_(triangle_rule(regular_order)),
+      piece_rule_(padded_rule(regular_rule_, kPieceRuleWidth)), singular_points_(singular_points) {
   if (singular_points < 1)
     throw std::invalid_argument("BoundaryIntegral: singular_points must be >= 1 (got " +
                                 std::to_string(singular_points) + ")");
+  polar_gauss_rule_ = gauss_legendre_unit(singular_points);
 }
 
 LayerPotentials BoundaryIntegral::at(const Eigen::Matrix3Xd& nodes) const {
@@ -159,7 +174,8 @@ void LayerPotentials::update(const Eigen::Matrix3Xd& nodes) {
   std::atomic<long> points{0};  // correction points built; past the budget the other elements are skipped
 #pragma omp parallel for schedule(dynamic, 4)
   for (int e = 0; e < E; ++e) {
-    write_rule_points(element_nodes(*mesh_, nodes_, e), integral_->regular_rule(), kWholeElement, regular_, e * Q);
+    place_rule_points(integral_->regular_rule(), kWholeElement, regular_, e * Q);
+    map_to_surface(element_nodes(*mesh_, nodes_, e), regular_, e * Q, (e + 1) * Q);
     if (points.load(std::memory_order_relaxed) > budget) {
       corrections_[e] = ElementCorrection{};
       continue;
@@ -177,6 +193,7 @@ void LayerPotentials::update(const Eigen::Matrix3Xd& nodes) {
 
 void LayerPotentials::build_correction(int e, ElementCorrection& c, long max_points) const {
   const TriangleRule& rule = integral_->regular_rule();
+  const TriangleRule& piece_rule = integral_->piece_rule();
   const int Q = rule.size();
   const Eigen::Matrix<double, 3, 6> X = element_nodes(*mesh_, nodes_, e);
   c.points.clear();
@@ -184,9 +201,11 @@ void LayerPotentials::build_correction(int e, ElementCorrection& c, long max_poi
   c.groups.clear();
   c.first_user.assign(1, 0);
   c.users.clear();
-  // Group 0: the regular rule with negated weights, summed by every target of the element.
-  add_rule_points(X, rule, kWholeElement, c.points);
-  for (int q = 0; q < Q; ++q) c.points.w[q] = -c.points.w[q];
+  c.adaptive_slots.clear();
+  c.first_leaf.assign(1, 0);
+  c.leaves.clear();
+  // Group 0: the regular rule (its weights negated once mapped), summed by every target of the element.
+  add_rule_points(rule, kWholeElement, c.points);
   c.groups.emplace_back(0, Q);
   c.first_user.push_back(0);
   const auto add_group = [&c](int begin, int end, int slot) {
@@ -200,66 +219,100 @@ void LayerPotentials::build_correction(int e, ElementCorrection& c, long max_poi
     const int t = own_targets[k] = target_of_node_[mesh_->elements[e][k]];
     if (t < 0) continue;
     const int begin = c.points.size();
-    add_rule_points(X, element_polar_rule(X, k, integral_->singular_points()), kWholeElement, c.points);
+    thread_local TriangleRule polar;
+    element_polar_rule(X, k, integral_->polar_gauss_rule(), polar);
+    add_rule_points(polar, kWholeElement, c.points);
     add_group(begin, c.points.size(), static_cast<int>(c.targets.size()));
     c.targets.push_back(t);
   }
-  // Near-singular: every other target closer than kFarRatio sizes, by recursive subdivision whose
-  // pieces are shared between targets. A cheap bound first: corners and centroid lie within
-  // `reach` of the centroid, so a target farther than kFarRatio size + reach passes is_far.
+  // Near-singular: every other target closer than kFarRatio sizes, by subdivision until every
+  // piece it sums is far from it (is_far), the pieces shared between targets. The tree is complete
+  // to depth 2 (pieces 1-4 at depth 1, 5-20 at depth 2, their points consecutive by depth), and a
+  // target whose subdivision would stop at depth 1 or 2 sums that whole level (finer than it needs
+  // where it would have stopped sooner) as one group of 32 or 128 points with the level's other
+  // targets: long groups that vectorize, where a piece per target does not. The targets nearer
+  // still subdivide adaptively, down to kMaxSplits.
   // Scratch kept between elements and states, one set per thread: no allocation per element.
   thread_local std::vector<Piece> pieces;
-  thread_local std::vector<int> stack, count, next, all;
-  thread_local std::vector<std::pair<int, int>> leaf_users;  // (piece, slot)
+  thread_local std::vector<int> stack, all, level_users[2];
   pieces.assign(1, make_piece(X, kWholeElement, 0));
-  leaf_users.clear();
+  for (std::vector<int>& users : level_users) users.clear();
+  const auto split = [&X](int p) {
+    const Corners uv = pieces[p].uv;
+    const Eigen::Vector2d m01 = 0.5 * (uv[0] + uv[1]), m12 = 0.5 * (uv[1] + uv[2]), m20 = 0.5 * (uv[2] + uv[0]);
+    const int depth = pieces[p].depth + 1;
+    pieces[p].first_child = static_cast<int>(pieces.size());
+    for (const Corners& child :
+         {Corners{uv[0], m01, m20}, Corners{m01, uv[1], m12}, Corners{m20, m12, uv[2]}, Corners{m01, m12, m20}})
+      pieces.push_back(make_piece(X, child, depth));
+  };
+  // The depth the adaptive subdivision reaches for a target whose element is not far: 1 or 2, or
+  // 3 for deeper (the complete tree to depth 2 built).
+  const auto shallow_depth = [](const Eigen::Vector3d& x0) {
+    int depth = 1;
+    for (int p = kLevelBegin[0]; p < kLevelBegin[1]; ++p) {
+      if (is_far(pieces[p], x0)) continue;
+      depth = 2;
+      for (int k = 0; k < 4; ++k)
+        if (!is_far(pieces[pieces[p].first_child + k], x0)) return 3;
+    }
+    return depth;
+  };
+  // A cheap bound first: corners and centroid lie within `reach` of the centroid, so a target
+  // farther than kFarRatio size + reach passes is_far.
   const Eigen::Vector3d centroid = pieces[0].points[3];
   double reach = 0.0;
   for (int k = 0; k < 3; ++k) reach = std::max(reach, (pieces[0].points[k] - centroid).norm());
   const double clear = kFarRatio * pieces[0].size + reach;
+  int level_first_point[2] = {-1, -1};
   for (int t = 0; t < target_count(); ++t) {
     const Eigen::Vector3d x0 = nodes_.col(targets_[t]);
     if ((x0 - centroid).squaredNorm() >= clear * clear || is_far(pieces[0], x0)) continue;
     if (std::find(own_targets.begin(), own_targets.end(), t) != own_targets.end()) continue;
+    if (level_first_point[0] < 0) {  // the first near target: the complete tree to depth 2
+      for (int p = 0; p < kLevelBegin[1]; ++p) split(p);
+      for (int level = 0; level < 2; ++level) {
+        level_first_point[level] = c.points.size();
+        for (int p = kLevelBegin[level]; p < kLevelBegin[level + 1]; ++p) {
+          pieces[p].first_point = c.points.size();
+          add_rule_points(piece_rule, pieces[p].uv, c.points);
+        }
+      }
+    }
     const int slot = static_cast<int>(c.targets.size());
     c.targets.push_back(t);
+    if (const int depth = shallow_depth(x0); depth <= 2) {
+      level_users[depth - 1].push_back(slot);
+      continue;
+    }
     stack.assign(1, 0);
     while (!stack.empty()) {
       const int p = stack.back();
       stack.pop_back();
       if (pieces[p].depth < kMaxSplits && !is_far(pieces[p], x0)) {
-        if (pieces[p].first_child < 0) {
-          const Corners uv = pieces[p].uv;
-          const Eigen::Vector2d m01 = 0.5 * (uv[0] + uv[1]), m12 = 0.5 * (uv[1] + uv[2]), m20 = 0.5 * (uv[2] + uv[0]);
-          const int depth = pieces[p].depth + 1;
-          pieces[p].first_child = static_cast<int>(pieces.size());
-          for (const Corners& child : {Corners{uv[0], m01, m20}, Corners{m01, uv[1], m12}, Corners{m20, m12, uv[2]},
-                                       Corners{m01, m12, m20}})
-            pieces.push_back(make_piece(X, child, depth));
-        }
+        if (pieces[p].first_child < 0) split(p);
         for (int k = 3; k >= 0; --k) stack.push_back(pieces[p].first_child + k);
         continue;
       }
       if (pieces[p].first_point < 0) {
         pieces[p].first_point = c.points.size();
-        add_rule_points(X, rule, pieces[p].uv, c.points);
+        add_rule_points(piece_rule, pieces[p].uv, c.points);
         if (c.points.size() > max_points) return;  // over the budget: the state is rejected
       }
-      leaf_users.emplace_back(p, slot);
+      c.leaves.push_back(pieces[p].first_point);
     }
+    c.adaptive_slots.push_back(slot);
+    c.first_leaf.push_back(static_cast<int>(c.leaves.size()));
   }
-  // One group per leaf piece, with the targets that sum it (sorted by piece: counting sort).
-  count.assign(pieces.size() + 1, 0);
-  for (const auto& [p, slot] : leaf_users) ++count[p + 1];
-  for (size_t p = 0; p < pieces.size(); ++p) count[p + 1] += count[p];
-  const size_t first = c.users.size();
-  c.users.resize(first + leaf_users.size());
-  next.assign(count.begin(), count.end() - 1);
-  for (const auto& [p, slot] : leaf_users) c.users[first + next[p]++] = slot;
-  for (size_t p = 0; p < pieces.size(); ++p) {
-    if (count[p + 1] == count[p]) continue;
-    c.groups.emplace_back(pieces[p].first_point, pieces[p].first_point + Q);
-    c.first_user.push_back(static_cast<int>(first) + count[p + 1]);
+  map_to_surface(X, c.points, 0, c.points.size());
+  for (int q = 0; q < Q; ++q) c.points.w[q] = -c.points.w[q];
+  // The two whole levels, each one group.
+  for (int level = 0; level < 2; ++level) {
+    if (level_users[level].empty()) continue;
+    const int points = (kLevelBegin[level + 1] - kLevelBegin[level]) * piece_rule.size();
+    c.groups.emplace_back(level_first_point[level], level_first_point[level] + points);
+    c.users.insert(c.users.end(), level_users[level].begin(), level_users[level].end());
+    c.first_user.push_back(static_cast<int>(c.users.size()));
   }
   // Group 0 (the regular rule subtracted) is summed by every slot.
   all.resize(c.targets.size());
@@ -270,9 +323,11 @@ void LayerPotentials::build_correction(int e, ElementCorrection& c, long max_poi
 
 long LayerPotentials::pair_count() const {
   long count = static_cast<long>(target_count()) * regular_.size();
-  for (const ElementCorrection& c : corrections_)
+  for (const ElementCorrection& c : corrections_) {
     for (size_t g = 0; g < c.groups.size(); ++g)
       count += static_cast<long>(c.groups[g].second - c.groups[g].first) * (c.first_user[g + 1] - c.first_user[g]);
+    count += static_cast<long>(c.leaves.size()) * kPieceRuleWidth;
+  }
   return count;
 }
 
@@ -317,8 +372,14 @@ Eigen::Matrix3Xd LayerPotentials::apply(const Eigen::Matrix3Xd& nodal, bool subt
         }
         block.resize(u1 - u0);  // many targets: vectorize over them, one point at a time
         for (int u = u0; u < u1; ++u) block.set(u - u0, nodes_.col(targets_[c.targets[c.users[u]]]), target_value(c.targets[c.users[u]]));
-        for (int q = begin; q < end; ++q) sum_to_targets<kind>(c.points, at_points, q, block);
+        sum_to_targets<kind>(c.points, at_points, begin, end, block);
         for (int u = u0; u < u1; ++u) sums.col(c.users[u]) += block.sum(u - u0);
+      }
+      for (size_t a = 0; a < c.adaptive_slots.size(); ++a) {
+        const int j = c.adaptive_slots[a], t = c.targets[j];
+        sums.col(j) += sum_over_blocks<kind, kPieceRuleWidth>(c.points, at_points, c.leaves.data() + c.first_leaf[a],
+                                                              c.first_leaf[a + 1] - c.first_leaf[a],
+                                                              nodes_.col(targets_[t]), target_value(t));
       }
     }
   }

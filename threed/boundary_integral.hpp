@@ -17,8 +17,11 @@
 //    (d . n = O(r^2)), so the same points integrate the double layer directly;
 //  * x_i is within twice the element's size (near-singular): the element is split into four,
 //    recursively, until x_i is at least twice each piece's size away; the triangle rule of the
-//    constructor on each piece. A fixed rule on near elements would leave errors falling only like
-//    h (their share of the integral is O(h), integrated to a fixed relative error);
+//    constructor on each piece (padded with zero weights to kPieceRuleWidth points). A fixed rule
+//    on near elements would leave errors falling only like h (their share of the integral is O(h),
+//    integrated to a fixed relative error). Where every piece of depth 1 (or else of depth 2) is
+//    far from x_i, x_i sums all the pieces of that depth, shared with the other targets that do;
+//    only nearer targets subdivide adaptively;
 //  * otherwise (regular): the triangle rule of the constructor on the whole element.
 //
 // Evaluation (LayerPotentials, built once per state of the nodes): every target sums the regular
@@ -76,14 +79,18 @@ class LayerPotentials {
  private:
   /// An element's corrections: its accurate points in groups (point ranges), each summed by a
   /// list of the element's target slots. Group 0 is the regular rule with negated weights, summed
-  /// by every slot; then the polar points of each singular target; then the subdivision's leaf
-  /// pieces, each summed by the near targets whose subdivision reached it.
+  /// by every slot; then the polar points of each singular target; then the whole subdivision
+  /// levels of depth 1 and 2, each summed by the near targets far from all its pieces. The nearest
+  /// targets (adaptive slots) each sum their own list of leaf pieces instead.
   struct ElementCorrection {
     QuadraturePoints points;
     std::vector<int> targets;                 ///< slot j -> index into targets_
     std::vector<std::pair<int, int>> groups;  ///< [begin, end) into points
     std::vector<int> first_user;              ///< [groups + 1] CSR offsets into users
     std::vector<int> users;                   ///< slots
+    std::vector<int> adaptive_slots;          ///< slots that sum leaf pieces
+    std::vector<int> first_leaf;              ///< [adaptive_slots + 1] CSR offsets into leaves
+    std::vector<int> leaves;                  ///< first point of each leaf piece (kPieceRuleWidth points)
     int first_slot = 0;                       ///< offset of this element's slots in the slot array
   };
   /// Fills c (emptied first) for element e and the current nodes; stops, unfinished, once it
@@ -107,6 +114,10 @@ class LayerPotentials {
   bool within_budget_ = true;
 };
 
+/// Points of the rule on a piece of a subdivided element: the regular rule padded with zero weights
+/// to a multiple of this width, so that a target sums a list of pieces in whole vector blocks.
+constexpr int kPieceRuleWidth = 8;
+
 /// The mesh and the quadrature rules of the boundary integrals; LayerPotentials does the work.
 class BoundaryIntegral {
  public:
@@ -121,7 +132,11 @@ class BoundaryIntegral {
 
   const TriangleMesh& mesh() const { return mesh_; }
   const TriangleRule& regular_rule() const { return regular_rule_; }
+  /// The regular rule padded to a multiple of kPieceRuleWidth points: the rule on subdivision pieces.
+  const TriangleRule& piece_rule() const { return piece_rule_; }
   int singular_points() const { return singular_points_; }
+  /// The singular_points-point Gauss-Legendre rule on [0, 1] of the polar rules.
+  const QuadratureRule& polar_gauss_rule() const { return polar_gauss_rule_; }
 
   /// The integrals at every node for the state `nodes` [3 x n].
   LayerPotentials at(const Eigen::Matrix3Xd& nodes) const;
@@ -136,7 +151,9 @@ class BoundaryIntegral {
  private:
   TriangleMesh mesh_;
   TriangleRule regular_rule_;
+  TriangleRule piece_rule_;
   int singular_points_;
+  QuadratureRule polar_gauss_rule_;
 };
 
 }  // namespace bendcap::threed

@@ -132,14 +132,42 @@ inline Eigen::Vector3d sum_over_points(const QuadraturePoints& p, const PointFie
   return {sx, sy, sz};
 }
 
-/// Targets (position, field value) with running sums, structure of arrays.
+/// The same sum over `count` blocks of Width consecutive points, block b starting at point first[b]:
+/// one Width-wide vector step a block, the partial sums kept per lane until the end (a list of
+/// Width-point pieces, too short each to vectorize alone).
+template <KernelKind kind, int Width>
+inline Eigen::Vector3d sum_over_blocks(const QuadraturePoints& p, const PointField& f, const int* first, int count,
+                                       const Eigen::Vector3d& x0, const Eigen::Vector3d& u0) {
+  const double *X = p.x.data(), *Y = p.y.data(), *Z = p.z.data(), *W = p.w.data();
+  const double *NX = p.nx.data(), *NY = p.ny.data(), *NZ = p.nz.data();
+  const double *FX = f.x.data(), *FY = f.y.data(), *FZ = f.z.data();
+  const double x0x = x0(0), x0y = x0(1), x0z = x0(2), u0x = u0(0), u0y = u0(1), u0z = u0(2);
+  double sx[Width] = {}, sy[Width] = {}, sz[Width] = {};
+  for (int b = 0; b < count; ++b) {
+    const int o = first[b];
+#pragma omp simd
+    for (int q = 0; q < Width; ++q)
+      add_kernel<kind>(X[o + q] - x0x, Y[o + q] - x0y, Z[o + q] - x0z, W[o + q], NX[o + q], NY[o + q], NZ[o + q],
+                       FX[o + q] - u0x, FY[o + q] - u0y, FZ[o + q] - u0z, sx[q], sy[q], sz[q]);
+  }
+  Eigen::Vector3d s = Eigen::Vector3d::Zero();
+  for (int q = 0; q < Width; ++q) s += Eigen::Vector3d(sx[q], sy[q], sz[q]);
+  return s;
+}
+
+/// Targets (position, field value) with their sums, structure of arrays, in lanes of
+/// kTargetLanes (the arrays padded to whole lanes).
+constexpr int kTargetLanes = 8;
 struct TargetBlock {
   std::vector<double> x, y, z, ux, uy, uz, sx, sy, sz;
-  int size() const { return static_cast<int>(x.size()); }
+  int count = 0;
+  int size() const { return count; }
   /// m targets, sums zero.
   void resize(int m) {
-    for (std::vector<double>* v : {&x, &y, &z, &ux, &uy, &uz}) v->resize(m);
-    for (std::vector<double>* v : {&sx, &sy, &sz}) v->assign(m, 0.0);
+    count = m;
+    const int padded = (m + kTargetLanes - 1) / kTargetLanes * kTargetLanes;
+    for (std::vector<double>* v : {&x, &y, &z, &ux, &uy, &uz}) v->resize(padded);
+    for (std::vector<double>* v : {&sx, &sy, &sz}) v->assign(padded, 0.0);
   }
   void set(int k, const Eigen::Vector3d& x0, const Eigen::Vector3d& u0) {
     x[k] = x0(0), y[k] = x0(1), z[k] = x0(2), ux[k] = u0(0), uy[k] = u0(1), uz[k] = u0(2);
@@ -147,19 +175,32 @@ struct TargetBlock {
   Eigen::Vector3d sum(int k) const { return {sx[k], sy[k], sz[k]}; }
 };
 
-/// Adds the kernel of point q to the sums of every target of the block: vectorized over targets.
+/// Adds the kernel of the points [begin, end) to the sums of every target of the block (all set):
+/// kTargetLanes targets at a time, their sums kept in registers over the points (vectorized over
+/// the targets; for groups with more targets than points). The padding lanes repeat target 0.
 template <KernelKind kind>
-inline void sum_to_targets(const QuadraturePoints& p, const PointField& f, int q, TargetBlock& b) {
-  const double x = p.x[q], y = p.y[q], z = p.z[q], w = p.w[q], nx = p.nx[q], ny = p.ny[q], nz = p.nz[q];
-  const double fx = f.x[q], fy = f.y[q], fz = f.z[q];
-  const double *TX = b.x.data(), *TY = b.y.data(), *TZ = b.z.data();
-  const double *UX = b.ux.data(), *UY = b.uy.data(), *UZ = b.uz.data();
-  double *SX = b.sx.data(), *SY = b.sy.data(), *SZ = b.sz.data();
-  const int m = b.size();
+inline void sum_to_targets(const QuadraturePoints& p, const PointField& f, int begin, int end, TargetBlock& b) {
+  constexpr int L = kTargetLanes;
+  for (int k = b.size(); k < static_cast<int>(b.x.size()); ++k)
+    b.set(k, Eigen::Vector3d(b.x[0], b.y[0], b.z[0]), Eigen::Vector3d(b.ux[0], b.uy[0], b.uz[0]));
+  const double *X = p.x.data(), *Y = p.y.data(), *Z = p.z.data(), *W = p.w.data();
+  const double *NX = p.nx.data(), *NY = p.ny.data(), *NZ = p.nz.data();
+  const double *FX = f.x.data(), *FY = f.y.data(), *FZ = f.z.data();
+  for (int k0 = 0; k0 < static_cast<int>(b.x.size()); k0 += L) {
+    double tx[L], ty[L], tz[L], ux[L], uy[L], uz[L], sx[L] = {}, sy[L] = {}, sz[L] = {};
+    for (int l = 0; l < L; ++l)
+      tx[l] = b.x[k0 + l], ty[l] = b.y[k0 + l], tz[l] = b.z[k0 + l], ux[l] = b.ux[k0 + l], uy[l] = b.uy[k0 + l],
+      uz[l] = b.uz[k0 + l];
+    for (int q = begin; q < end; ++q) {
+      const double x = X[q], y = Y[q], z = Z[q], w = W[q], nx = NX[q], ny = NY[q], nz = NZ[q];
+      const double fx = FX[q], fy = FY[q], fz = FZ[q];
 #pragma omp simd
-  for (int k = 0; k < m; ++k)
-    add_kernel<kind>(x - TX[k], y - TY[k], z - TZ[k], w, nx, ny, nz, fx - UX[k], fy - UY[k], fz - UZ[k], SX[k], SY[k],
-                     SZ[k]);
+      for (int l = 0; l < L; ++l)
+        add_kernel<kind>(x - tx[l], y - ty[l], z - tz[l], w, nx, ny, nz, fx - ux[l], fy - uy[l], fz - uz[l], sx[l],
+                         sy[l], sz[l]);
+    }
+    for (int l = 0; l < L; ++l) b.sx[k0 + l] += sx[l], b.sy[k0 + l] += sy[l], b.sz[k0 + l] += sz[l];
+  }
 }
 
 }  // namespace bendcap::threed

@@ -7,7 +7,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "common/quadrature.hpp"
 
 namespace bendcap::threed {
 namespace {
@@ -86,8 +85,24 @@ TriangleRule triangle_rule(int order) {
   return collapsed_gauss_rule((order + 3) / 2);
 }
 
+TriangleRule padded_rule(const TriangleRule& rule, int width) {
+  if (width < 1 || rule.size() < 1)
+    throw std::invalid_argument("padded_rule: needs a rule with points and width >= 1 (got width " +
+                                std::to_string(width) + ", " + std::to_string(rule.size()) + " points)");
+  TriangleRule padded = rule;
+  while (padded.size() % width != 0) add_point(padded, rule.xi[0], rule.eta[0], 0.0);
+  return padded;
+}
+
 TriangleRule polar_triangle_rule(const Eigen::Vector2d& centre, const Eigen::Matrix2d& metric_factor, int n) {
   if (n < 1) throw std::invalid_argument("polar_triangle_rule: n must be >= 1 (got " + std::to_string(n) + ")");
+  TriangleRule rule;
+  append_polar_triangle_rule(centre, metric_factor, gauss_legendre_unit(n), rule);
+  return rule;
+}
+
+void append_polar_triangle_rule(const Eigen::Vector2d& centre, const Eigen::Matrix2d& metric_factor,
+                                const QuadratureRule& gauss, TriangleRule& rule) {
   const Eigen::Matrix2d& L = metric_factor;
   const double det_L = L.determinant();
   // det L > 0 keeps the mapped sub-triangles counter-clockwise (the Cholesky factor has it).
@@ -97,8 +112,7 @@ TriangleRule polar_triangle_rule(const Eigen::Vector2d& centre, const Eigen::Mat
   const Eigen::Matrix2d L_inverse = L.inverse();
   const std::array<Eigen::Vector2d, 3> vertices = {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(1.0, 0.0),
                                                    Eigen::Vector2d(0.0, 1.0)};
-  const QuadratureRule gauss = gauss_legendre_unit(n);
-  TriangleRule rule;
+  const int n = static_cast<int>(gauss.nodes.size());
   for (int edge = 0; edge < 3; ++edge) {
     const Eigen::Vector2d& A = vertices[edge];
     const Eigen::Vector2d& B = vertices[(edge + 1) % 3];
@@ -125,7 +139,6 @@ TriangleRule polar_triangle_rule(const Eigen::Vector2d& centre, const Eigen::Mat
         }
       }
   }
-  return rule;
 }
 
 }  // namespace bendcap::threed

@@ -5,6 +5,8 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "common/quadrature.hpp"
+
 namespace bendcap::threed {
 
 /// Points and weights: integral over the unit triangle of g ~ sum_q weights[q] g(xi[q], eta[q]).
@@ -28,6 +30,10 @@ TriangleRule triangle_rule(int order);
 /// xi = u, eta = (1 - u) v with u, v Gauss points on [0, 1] and Jacobian (1 - u).
 TriangleRule collapsed_gauss_rule(int n);
 
+/// `rule` with zero-weight copies of its first point appended up to a multiple of `width` points
+/// (for loops in fixed vector blocks); the same integrals.
+TriangleRule padded_rule(const TriangleRule& rule, int width);
+
 /// A rule for integrands with a 1/r singularity at `centre` (a point of the closed unit triangle,
 /// typically an element node), r = |L (xi - centre)| the distance in the metric G = L^T L (for an
 /// element map x(xi, eta) with Jacobian J at the centre, G = J^T J and r ~ |x - x(centre)|).
@@ -38,5 +44,10 @@ TriangleRule collapsed_gauss_rule(int n);
 /// integrated as a smooth function. @param metric_factor L [2 x 2], upper triangular with det > 0
 /// (the Cholesky factor of G); the identity gives plain polar coordinates in (xi, eta).
 TriangleRule polar_triangle_rule(const Eigen::Vector2d& centre, const Eigen::Matrix2d& metric_factor, int n);
+
+/// The same rule appended to `rule`, with `gauss` the n-point Gauss-Legendre rule on [0, 1]: for
+/// callers that build many polar rules and keep the memory between them.
+void append_polar_triangle_rule(const Eigen::Vector2d& centre, const Eigen::Matrix2d& metric_factor,
+                                const QuadratureRule& gauss, TriangleRule& rule);
 
 }  // namespace bendcap::threed

@@ -73,6 +73,21 @@ TEST(TriangleRule, PointsLieInsideAndWeightsArePositiveAndSumToOneHalf) {
   }
 }
 
+TEST(TriangleRule, PaddingAddsZeroWeightsUpToAMultipleOfTheWidth) {
+  const TriangleRule radon = triangle_rule(5);
+  const TriangleRule padded = padded_rule(radon, 8);
+  ASSERT_EQ(padded.size(), 8);
+  for (int q = 0; q < radon.size(); ++q) {
+    EXPECT_EQ(padded.xi[q], radon.xi[q]);
+    EXPECT_EQ(padded.eta[q], radon.eta[q]);
+    EXPECT_EQ(padded.weights[q], radon.weights[q]);
+  }
+  EXPECT_EQ(padded.weights[7], 0.0);
+  EXPECT_EQ(padded_rule(radon, 7).size(), 7);
+  EXPECT_EQ(padded_rule(triangle_rule(2), 4).size(), 4);
+  EXPECT_THROW(padded_rule(radon, 0), std::invalid_argument);
+}
+
 TEST(TriangleRule, RejectsNegativeOrder) { EXPECT_THROW(triangle_rule(-1), std::invalid_argument); }
 
 // The polar rule is not polynomial-exact: on these integrands (smooth after the polar Jacobian) it

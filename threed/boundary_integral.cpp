@@ -54,17 +54,52 @@ Piece make_piece(const Eigen::Matrix<double, 3, 6>& X, const Corners& uv, int de
   return piece;
 }
 
-/// Whether x0 is at least kFarRatio times the piece's size away from its corners and centroid.
-bool is_far(const Piece& piece, const Eigen::Vector3d& x0) {
-  const double reach2 = kFarRatio * kFarRatio * piece.size * piece.size;
+/// Whether x0 is at least far_ratio times the piece's size away from its corners and centroid.
+bool is_far(const Piece& piece, const Eigen::Vector3d& x0, double far_ratio = kFarRatio) {
+  const double reach2 = far_ratio * far_ratio * piece.size * piece.size;
   for (const Eigen::Vector3d& p : piece.points)
     if ((p - x0).squaredNorm() < reach2) return false;
   return true;
 }
 
+/// The positions of `targets` (node indices) in the state `nodes` [3 x n], structure of arrays
+/// (for the vectorized distance scans).
+PointField target_positions(const Eigen::Matrix3Xd& nodes, const std::vector<int>& targets) {
+  PointField p;
+  p.resize(targets.size());
+  for (size_t t = 0; t < targets.size(); ++t) p.x[t] = nodes(0, targets[t]), p.y[t] = nodes(1, targets[t]), p.z[t] = nodes(2, targets[t]);
+  return p;
+}
+
+/// The targets (indices, increasing) that are not far from the element whose whole piece is
+/// `whole` (is_far with the ratio `far_ratio`), other than its own nodes; own[k] is the target
+/// index of its local node k, or -1.
+void near_targets(const Piece& whole, const std::array<int, 6>& own, const PointField& targets, double far_ratio,
+                  std::vector<int>& out) {
+  // A cheap bound first: corners and centroid lie within `reach` of the centroid, so a target
+  // farther than far_ratio size + reach passes is_far.
+  const Eigen::Vector3d centroid = whole.points[3];
+  double reach = 0.0;
+  for (int k = 0; k < 3; ++k) reach = std::max(reach, (whole.points[k] - centroid).norm());
+  const double clear = far_ratio * whole.size + reach, clear2 = clear * clear;
+  const int T = static_cast<int>(targets.x.size());
+  const double cx = centroid(0), cy = centroid(1), cz = centroid(2);
+  const double *X = targets.x.data(), *Y = targets.y.data(), *Z = targets.z.data();
+  thread_local std::vector<double> d2;
+  d2.resize(T);
+#pragma omp simd
+  for (int t = 0; t < T; ++t) d2[t] = (X[t] - cx) * (X[t] - cx) + (Y[t] - cy) * (Y[t] - cy) + (Z[t] - cz) * (Z[t] - cz);
+  out.clear();
+  for (int t = 0; t < T; ++t) {
+    if (d2[t] >= clear2 || is_far(whole, Eigen::Vector3d(X[t], Y[t], Z[t]), far_ratio)) continue;
+    if (std::find(own.begin(), own.end(), t) == own.end()) out.push_back(t);
+  }
+}
+
 /// Places the points of `rule`, mapped affinely onto the parameter triangle uv, into out from index
-/// `first` on: their local coordinates and parametric weights (rule weight times the map's
-/// Jacobian). Their positions, normals and area elements are map_to_surface's work.
+/// `first` on: their local coordinates and weights w_uv in the parameter plane (rule weight times
+/// the affine map's Jacobian). Their positions, normals and weights on the surface are
+/// map_to_surface's work.
 void place_rule_points(const TriangleRule& rule, const Corners& uv, QuadraturePoints& out, int first) {
   // xi = p0 + (p1 - p0) u + (p2 - p0) v: d xi d eta = |det| du dv.
   const Eigen::Vector2d e1 = uv[1] - uv[0], e2 = uv[2] - uv[0];
@@ -74,7 +109,7 @@ void place_rule_points(const TriangleRule& rule, const Corners& uv, QuadraturePo
     const double u = rule.xi[q], v = rule.eta[q];
     out.xi[first + q] = xi0 + u * xi_u + v * xi_v;
     out.eta[first + q] = eta0 + u * eta_u + v * eta_v;
-    out.w[first + q] = rule.weights[q] * jacobian;
+    out.w_uv[first + q] = rule.weights[q] * jacobian;
   }
 }
 
@@ -85,14 +120,14 @@ void add_rule_points(const TriangleRule& rule, const Corners& uv, QuadraturePoin
   place_rule_points(rule, uv, out, first);
 }
 
-/// Completes the placed points [begin, end) of out on element X: position, unit normal and weight
-/// times area element, as surface_point() does, vectorized over the points (one call per element
-/// for all its correction points: a seven-point piece alone is too short to vectorize).
+/// Puts the placed points [begin, end) of out on element X: position, unit normal and weight w_uv
+/// times the area element, as surface_point() does, vectorized over the points (one call per
+/// element for all its correction points: a piece alone is too short to vectorize).
 void map_to_surface(const Eigen::Matrix<double, 3, 6>& X, QuadraturePoints& out, int begin, int end) {
   double Xs[3][6];
   for (int c = 0; c < 3; ++c)
     for (int k = 0; k < 6; ++k) Xs[c][k] = X(c, k);
-  const double *pxi = out.xi.data(), *peta = out.eta.data();
+  const double *pxi = out.xi.data(), *peta = out.eta.data(), *pw_uv = out.w_uv.data();
   double *px = out.x.data(), *py = out.y.data(), *pz = out.z.data();
   double *pnx = out.nx.data(), *pny = out.ny.data(), *pnz = out.nz.data(), *pw = out.w.data();
   // `ivdep` rather than `omp simd`: under `omp simd` the shape-function arrays become per-lane
@@ -108,7 +143,7 @@ void map_to_surface(const Eigen::Matrix<double, 3, 6>& X, QuadraturePoints& out,
     const double h = std::sqrt(ax * ax + ay * ay + az * az);  // area element |x_xi x x_eta|
     px[q] = x[0], py[q] = x[1], pz[q] = x[2];
     pnx[q] = ax / h, pny[q] = ay / h, pnz[q] = az / h;
-    pw[q] *= h;
+    pw[q] = pw_uv[q] * h;
   }
 }
 
@@ -167,7 +202,16 @@ LayerPotentials::LayerPotentials(const BoundaryIntegral& integral, const Eigen::
 }
 
 void LayerPotentials::update(const Eigen::Matrix3Xd& nodes) {
-  nodes_ = nodes;
+  if (layout_fits(nodes))
+    move_layout(nodes);
+  else
+    build_layout(nodes);
+}
+
+void LayerPotentials::build_layout(const Eigen::Matrix3Xd& nodes) {
+  nodes_ = layout_nodes_ = nodes;
+  target_positions_ = target_positions(nodes, targets_);
+  ++layouts_built_;
   const int E = mesh_->element_count(), Q = integral_->regular_rule().size();
   regular_.resize(static_cast<size_t>(E) * Q);
   const long budget = kMaxPointsPerTarget * target_count();
@@ -191,6 +235,58 @@ void LayerPotentials::update(const Eigen::Matrix3Xd& nodes) {
   }
 }
 
+bool LayerPotentials::layout_fits(const Eigen::Matrix3Xd& nodes) const {
+  if (layout_nodes_.cols() != nodes.cols() || !within_budget_) return false;
+  const int E = mesh_->element_count();
+  // |d - d0| <= kLayoutStrain d0, in squares.
+  const double lower = (1.0 - kLayoutStrain) * (1.0 - kLayoutStrain), upper = (1.0 + kLayoutStrain) * (1.0 + kLayoutStrain);
+  const auto kept = [lower, upper](const Eigen::Vector3d& d, const Eigen::Vector3d& d0) {
+    const double r2 = d.squaredNorm(), r2_0 = d0.squaredNorm();
+    return r2 >= lower * r2_0 && r2 <= upper * r2_0;
+  };
+  const PointField positions = target_positions(nodes, targets_);
+  bool fits = true;
+#pragma omp parallel for schedule(static) reduction(&& : fits)
+  for (int e = 0; e < E; ++e) {
+    if (!fits) continue;
+    const Eigen::Matrix<double, 3, 6> X = element_nodes(*mesh_, nodes, e), X0 = element_nodes(*mesh_, layout_nodes_, e);
+    // The element's shape: the distances between its nodes.
+    for (int i = 0; i < 6; ++i)
+      for (int j = i + 1; j < 6; ++j) fits = fits && kept(X.col(i) - X.col(j), X0.col(i) - X0.col(j));
+    // Its near targets (after the slots of its own nodes): each as far from its nodes as it was; no
+    // other one nearer than the far ratio shrunk by the strain allowed.
+    const ElementCorrection& c = corrections_[e];
+    const std::array<int, 6> own = own_targets(e);
+    const auto near_begin = c.targets.begin() + std::count_if(own.begin(), own.end(), [](int t) { return t >= 0; });
+    for (auto t = near_begin; t != c.targets.end() && fits; ++t)
+      for (int k = 0; k < 6; ++k)
+        fits = fits && kept(nodes.col(targets_[*t]) - X.col(k), layout_nodes_.col(targets_[*t]) - X0.col(k));
+    if (!fits) continue;
+    thread_local std::vector<int> near;
+    near_targets(make_piece(X, kWholeElement, 0), own, positions, kFarRatio * (1.0 - kLayoutStrain), near);
+    fits = std::includes(near_begin, c.targets.end(), near.begin(), near.end());
+  }
+  return fits;
+}
+
+std::array<int, 6> LayerPotentials::own_targets(int e) const {
+  std::array<int, 6> own;
+  for (int k = 0; k < 6; ++k) own[k] = target_of_node_[mesh_->elements[e][k]];
+  return own;
+}
+
+void LayerPotentials::move_layout(const Eigen::Matrix3Xd& nodes) {
+  nodes_ = nodes;
+  const int E = mesh_->element_count(), Q = integral_->regular_rule().size();
+#pragma omp parallel for schedule(dynamic, 4)
+  for (int e = 0; e < E; ++e) {
+    const Eigen::Matrix<double, 3, 6> X = element_nodes(*mesh_, nodes_, e);
+    map_to_surface(X, regular_, e * Q, (e + 1) * Q);
+    map_to_surface(X, corrections_[e].points, 0, corrections_[e].points.size());
+  }
+}
+
+
 void LayerPotentials::build_correction(int e, ElementCorrection& c, long max_points) const {
   const TriangleRule& rule = integral_->regular_rule();
   const TriangleRule& piece_rule = integral_->piece_rule();
@@ -204,8 +300,9 @@ void LayerPotentials::build_correction(int e, ElementCorrection& c, long max_poi
   c.adaptive_slots.clear();
   c.first_leaf.assign(1, 0);
   c.leaves.clear();
-  // Group 0: the regular rule (its weights negated once mapped), summed by every target of the element.
+  // Group 0: the regular rule with negated weights, summed by every target of the element.
   add_rule_points(rule, kWholeElement, c.points);
+  for (int q = 0; q < Q; ++q) c.points.w_uv[q] = -c.points.w_uv[q];
   c.groups.emplace_back(0, Q);
   c.first_user.push_back(0);
   const auto add_group = [&c](int begin, int end, int slot) {
@@ -214,9 +311,9 @@ void LayerPotentials::build_correction(int e, ElementCorrection& c, long max_poi
     c.first_user.push_back(static_cast<int>(c.users.size()));
   };
   // Singular: the targets among the element's own nodes, each with its polar points.
-  std::array<int, 6> own_targets;
+  const std::array<int, 6> own = own_targets(e);
   for (int k = 0; k < 6; ++k) {
-    const int t = own_targets[k] = target_of_node_[mesh_->elements[e][k]];
+    const int t = own[k];
     if (t < 0) continue;
     const int begin = c.points.size();
     thread_local TriangleRule polar;
@@ -258,17 +355,11 @@ void LayerPotentials::build_correction(int e, ElementCorrection& c, long max_poi
     }
     return depth;
   };
-  // A cheap bound first: corners and centroid lie within `reach` of the centroid, so a target
-  // farther than kFarRatio size + reach passes is_far.
-  const Eigen::Vector3d centroid = pieces[0].points[3];
-  double reach = 0.0;
-  for (int k = 0; k < 3; ++k) reach = std::max(reach, (pieces[0].points[k] - centroid).norm());
-  const double clear = kFarRatio * pieces[0].size + reach;
   int level_first_point[2] = {-1, -1};
-  for (int t = 0; t < target_count(); ++t) {
+  thread_local std::vector<int> near;
+  near_targets(pieces[0], own, target_positions_, kFarRatio, near);
+  for (const int t : near) {
     const Eigen::Vector3d x0 = nodes_.col(targets_[t]);
-    if ((x0 - centroid).squaredNorm() >= clear * clear || is_far(pieces[0], x0)) continue;
-    if (std::find(own_targets.begin(), own_targets.end(), t) != own_targets.end()) continue;
     if (level_first_point[0] < 0) {  // the first near target: the complete tree to depth 2
       for (int p = 0; p < kLevelBegin[1]; ++p) split(p);
       for (int level = 0; level < 2; ++level) {
@@ -305,7 +396,6 @@ void LayerPotentials::build_correction(int e, ElementCorrection& c, long max_poi
     c.first_leaf.push_back(static_cast<int>(c.leaves.size()));
   }
   map_to_surface(X, c.points, 0, c.points.size());
-  for (int q = 0; q < Q; ++q) c.points.w[q] = -c.points.w[q];
   // The two whole levels, each one group.
   for (int level = 0; level < 2; ++level) {
     if (level_users[level].empty()) continue;

@@ -32,6 +32,7 @@
 // the number of threads).
 
 #include <Eigen/Core>
+#include <array>
 #include <utility>
 #include <vector>
 
@@ -53,9 +54,23 @@ class LayerPotentials {
 
   int target_count() const { return static_cast<int>(targets_.size()); }
 
-  /// Rebuilds the quadrature for a new state of the nodes [3 x n], same targets; reuses the memory
-  /// of the last state (a time loop updates one LayerPotentials instead of building new ones).
+  /// The quadrature for a new state of the nodes [3 x n], same targets, reusing the memory of the
+  /// last state (a time loop updates one LayerPotentials instead of building new ones). The layout
+  /// of the quadrature (which points each target sums, where they lie in their elements) is built
+  /// for a state and kept while it fits the new states: while no distance between two nodes of an
+  /// element has changed by more than kLayoutStrain (relative) and every element has the same near
+  /// targets. The points then only move with their elements (positions, normals and weights from
+  /// their local coordinates): the same rules, their near/far decisions off by at most a few per
+  /// cent of the distance, so the accuracy the layout was built for. Otherwise a new layout is
+  /// built for this state. The quadrature is a function of (layout state, state): evaluating a
+  /// state twice leaves the layout as once.
   void update(const Eigen::Matrix3Xd& nodes);
+  static constexpr double kLayoutStrain = 0.05;
+  /// The state the current layout was built for (a checkpoint saves it: LayerPotentials at it, then
+  /// update() to a later state, give the quadrature an uninterrupted run has).
+  const Eigen::Matrix3Xd& layout_nodes() const { return layout_nodes_; }
+  /// Layouts built since construction (for benchmarks and tests).
+  long layouts_built() const { return layouts_built_; }
 
   /// Whether the near-singular quadrature of this state stayed within kMaxPointsPerTarget points a
   /// target (~670 on a smooth level-3 mesh). A distorted state (a bad intermediate stage of an
@@ -93,6 +108,13 @@ class LayerPotentials {
     std::vector<int> leaves;                  ///< first point of each leaf piece (kPieceRuleWidth points)
     int first_slot = 0;                       ///< offset of this element's slots in the slot array
   };
+  void build_layout(const Eigen::Matrix3Xd& nodes);
+  /// Whether the layout fits the state `nodes` (see update).
+  bool layout_fits(const Eigen::Matrix3Xd& nodes) const;
+  /// Moves every point of the layout with its element to the state `nodes`.
+  void move_layout(const Eigen::Matrix3Xd& nodes);
+  /// own[k]: the target index of element e's local node k, or -1.
+  std::array<int, 6> own_targets(int e) const;
   /// Fills c (emptied first) for element e and the current nodes; stops, unfinished, once it
   /// holds more than max_points points.
   void build_correction(int e, ElementCorrection& c, long max_points) const;
@@ -106,6 +128,9 @@ class LayerPotentials {
   const TriangleMesh* mesh_;
   const BoundaryIntegral* integral_;
   Eigen::Matrix3Xd nodes_;
+  Eigen::Matrix3Xd layout_nodes_;
+  PointField target_positions_;  // of the layout state
+  long layouts_built_ = 0;
   std::vector<int> targets_;
   std::vector<int> target_of_node_;  // index into targets_, or -1
   QuadraturePoints regular_;  // element-major: point q of element e at e * Q + q

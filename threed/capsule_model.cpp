@@ -232,6 +232,9 @@ ModelHistory CapsuleModel::save_history() const {
   h["last_solve"] = {double(last_solve_.iterations), last_solve_.residual, last_solve_.converged ? 1.0 : 0.0};
   std::vector<double>& angles = h["tracked_angles"];
   for (const auto& [t, angle] : tracked_angles_) angles.insert(angles.end(), {t, angle});
+  // The state the quadrature layout was built for: a restart rebuilds it there (LayerPotentials::update).
+  std::vector<double>& layout = h["quadrature_layout_nodes"];
+  if (layers_) layout.assign(layers_->layout_nodes().data(), layers_->layout_nodes().data() + layers_->layout_nodes().size());
   return h;
 }
 
@@ -246,6 +249,13 @@ void CapsuleModel::restore_history(const ModelHistory& history) {
   const std::vector<double>& angles = entry("tracked_angles");
   if ((!u.empty() && u.size() != 3 * targets_.size()) || solve.size() != 3 || angles.size() % 2 != 0) {
     throw CheckpointError("the checkpoint's 3D model history does not fit this mesh");
+  }
+  // Checkpoints written before the layout was kept have none: the first evaluation builds one.
+  const auto layout = history.find("quadrature_layout_nodes");
+  if (layout != history.end() && !layout->second.empty()) {
+    if (layout->second.size() != 3 * static_cast<size_t>(mesh_.node_count()))
+      throw CheckpointError("the checkpoint's 3D model history does not fit this mesh");
+    layers_.emplace(integral_.at(Eigen::Map<const Eigen::Matrix3Xd>(layout->second.data(), 3, mesh_.node_count()), targets_));
   }
   last_velocity_ = Eigen::Map<const Eigen::VectorXd>(u.data(), static_cast<Eigen::Index>(u.size()));
   last_solve_ = {static_cast<int>(solve[0]), solve[1], solve[2] != 0.0};

@@ -38,27 +38,31 @@ struct UninitializedAllocator : std::allocator<T> {
 using PointArray = std::vector<double, UninitializedAllocator<double>>;
 
 /// Quadrature points on the surface, structure of arrays: position, outward unit normal, weight
-/// (rule weight times area element) and the local coordinates (xi, eta) in the point's element.
+/// (rule weight times area element), and where they lie in their element: local coordinates
+/// (xi, eta) and the weight in the parameter plane (w = w_uv times the area element), from which a
+/// moved surface's points follow again.
 struct QuadraturePoints {
   PointArray x, y, z;
   PointArray nx, ny, nz;
   PointArray w;
-  PointArray xi, eta;
+  PointArray xi, eta, w_uv;
 
   int size() const { return static_cast<int>(w.size()); }
   void resize(size_t n) {
-    for (PointArray* v : {&x, &y, &z, &nx, &ny, &nz, &w, &xi, &eta}) v->resize(n);
+    for (PointArray* v : {&x, &y, &z, &nx, &ny, &nz, &w, &xi, &eta, &w_uv}) v->resize(n);
   }
   /// Empties the arrays, keeping their memory for the next state.
   void clear() {
-    for (PointArray* v : {&x, &y, &z, &nx, &ny, &nz, &w, &xi, &eta}) v->clear();
+    for (PointArray* v : {&x, &y, &z, &nx, &ny, &nz, &w, &xi, &eta, &w_uv}) v->clear();
   }
+  /// Appends a point whose weight is given on the surface (w_uv is left 0: such a point cannot be
+  /// moved with its element).
   void push_back(const Eigen::Vector3d& position, const Eigen::Vector3d& normal, double weight, double xi_q,
                  double eta_q) {
     x.push_back(position(0)), y.push_back(position(1)), z.push_back(position(2));
     nx.push_back(normal(0)), ny.push_back(normal(1)), nz.push_back(normal(2));
     w.push_back(weight);
-    xi.push_back(xi_q), eta.push_back(eta_q);
+    xi.push_back(xi_q), eta.push_back(eta_q), w_uv.push_back(0.0);
   }
 };
 

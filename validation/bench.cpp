@@ -63,13 +63,18 @@ struct ThreedFigures {
   int iterations;
 };
 
-ThreedFigures threed_step(const bendcap::threed::CapsuleModel& model, int minimum, double budget_s) {
+/// With new_layout, every evaluation alternates between the state and the state scaled by 1.1 (all
+/// distances changed by 10 %: every evaluation builds a new quadrature layout); otherwise the state
+/// moves by 1e-9 of its velocity after each evaluation (the layout is kept and moved).
+ThreedFigures threed_step(const bendcap::threed::CapsuleModel& model, int minimum, double budget_s, bool new_layout) {
   Eigen::VectorXd state = model.initial_state();
   std::vector<double> loads, quadrature, single_layer, solve, step;
   int iterations = 0;
+  long evaluation = 0;
   repeat(minimum, budget_s, [&] {
+    const Eigen::VectorXd evaluated = new_layout && ++evaluation % 2 == 0 ? Eigen::VectorXd(1.1 * state) : state;
     const auto start = clock_type::now();
-    const bendcap::threed::CapsuleEvaluation ev = model.evaluate(state);
+    const bendcap::threed::CapsuleEvaluation ev = model.evaluate(evaluated);
     step.push_back(ms_since(start));
     loads.push_back(1e3 * ev.timings.loads);
     quadrature.push_back(1e3 * ev.timings.quadrature);
@@ -131,21 +136,25 @@ int main(int argc, char** argv) {
   std::printf("# bendcap-bench %s: one velocity evaluation (= one Euler step), figure-2 spheroid, bending only, "
               "full capsule (no symmetry); medians in ms\n",
               BENDCAP_VERSION);
-  std::printf("\n## 3D\n%6s %6s %7s %5s %7s %9s %8s %8s %10s %9s %8s\n", "level", "lambda", "threads", "nodes", "loads",
-              "quadrat.", "single", "solve", "iterations", "step", "speedup");
+  // Two rows per case: "moved", the quadrature layout of an earlier state moved with the nodes (what
+  // most evaluations of a run do: LayerPotentials::update), and "new", a layout built for the state.
+  std::printf("\n## 3D\n%6s %6s %7s %5s %7s %7s %9s %8s %8s %10s %9s %8s\n", "level", "lambda", "threads", "nodes",
+              "layout", "loads", "quadrat.", "single", "solve", "iterations", "step", "speedup");
   for (int level = 2; level <= (level4 ? 4 : 3); ++level) {
     for (double lambda : {1.0, 5.0}) {
       bendcap::RunParams p = figure2(lambda);
       p.discretization.level = level;
       const bendcap::threed::CapsuleModel model(p);
-      double one_thread = 0.0;
-      for (int threads : {1, 2}) {
-        set_threads(threads);
-        const ThreedFigures f = threed_step(model, 3, level == 4 ? 10.0 : 4.0);
-        if (threads == 1) one_thread = f.step;
-        std::printf("%6d %6.1f %7d %5d %7.2f %9.2f %8.2f %8.2f %10d %9.2f %8.2f\n", level, lambda, threads,
-                    model.mesh().node_count(), f.loads, f.quadrature, f.single_layer, f.solve, f.iterations, f.step,
-                    one_thread / f.step);
+      for (bool new_layout : {false, true}) {
+        double one_thread = 0.0;
+        for (int threads : {1, 2}) {
+          set_threads(threads);
+          const ThreedFigures f = threed_step(model, 3, level == 4 ? 10.0 : 4.0, new_layout);
+          if (threads == 1) one_thread = f.step;
+          std::printf("%6d %6.1f %7d %5d %7s %7.2f %9.2f %8.2f %8.2f %10d %9.2f %8.2f\n", level, lambda, threads,
+                      model.mesh().node_count(), new_layout ? "new" : "moved", f.loads, f.quadrature, f.single_layer,
+                      f.solve, f.iterations, f.step, one_thread / f.step);
+        }
       }
     }
   }

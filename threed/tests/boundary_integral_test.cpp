@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <Eigen/QR>
 #include <cmath>
+#include <iostream>
 #include <numbers>
 #include <vector>
 
@@ -131,6 +132,79 @@ TEST(DoubleLayer, MapsRigidBodyMotionsToMinusFourPiTimesThemselves) {
       EXPECT_LT(residual.cwiseAbs().maxCoeff(), kRoundingTol * 4.0 * kPi * u.cwiseAbs().maxCoeff()) << "axis " << axis;
     }
   }
+}
+
+// The quadrature layout (threed/boundary_integral.hpp, LayerPotentials::update) kept for a moved state.
+
+/// A smooth density on the surface (not a rigid or constant field).
+Eigen::Matrix3Xd smooth_density(const Eigen::Matrix3Xd& nodes) {
+  Eigen::Matrix3Xd f(3, nodes.cols());
+  for (Eigen::Index i = 0; i < nodes.cols(); ++i) {
+    const Eigen::Vector3d x = nodes.col(i);
+    f.col(i) = Eigen::Vector3d(1.0 + x(1) * x(2), std::cos(x(0)), x(0) - 0.5 * x(2) * x(2));
+  }
+  return f;
+}
+
+/// The 1:2:3 ellipsoid at level 3, turned by a large rotation and moved, then stretched along
+/// (1, 1, 0) by `stretch` (relative).
+Eigen::Matrix3Xd moved_ellipsoid(const Eigen::Matrix3Xd& nodes, double stretch) {
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1.0, 2.0, -1.0).normalized()).toRotationMatrix();
+  const Eigen::Vector3d axis = Eigen::Vector3d(1.0, 1.0, 0.0).normalized();
+  const Eigen::Matrix3d strain = Eigen::Matrix3d::Identity() + stretch * axis * axis.transpose();
+  return (strain * turn * nodes).colwise() + Eigen::Vector3d(0.3, -2.0, 5.0);
+}
+
+// A rigid motion keeps every distance: the layout is kept, and the moved quadrature is the one a
+// new layout gives (to rounding: the near/far decisions are rotation invariant).
+TEST(QuadratureLayout, IsKeptUnderARigidMotionAndGivesTheNewStatesIntegrals) {
+  const TriangleMesh mesh = ellipsoid_mesh(3);
+  const BoundaryIntegral integral(mesh);
+  LayerPotentials layers = integral.at(mesh.nodes);
+  const Eigen::Matrix3Xd moved = moved_ellipsoid(mesh.nodes, 0.0);
+  layers.update(moved);
+  EXPECT_EQ(layers.layouts_built(), 1);
+  const Eigen::Matrix3Xd f = smooth_density(moved);
+  const Eigen::Matrix3Xd S = layers.single_layer(f), fresh = integral.single_layer(moved, f);
+  EXPECT_LT((S - fresh).cwiseAbs().maxCoeff(), kRoundingTol * fresh.cwiseAbs().maxCoeff());
+}
+
+// A 3 % stretch (within kLayoutStrain = 5 %) keeps the layout; its integrals then differ from a new
+// layout's by far less than the discretization error (kStokesletAreaTol): measured 3.7e-8 relative.
+constexpr double kMovedLayoutTol = 1e-6;
+TEST(QuadratureLayout, IsKeptUnderASmallStrainToWellWithinTheQuadratureError) {
+  const TriangleMesh mesh = ellipsoid_mesh(3);
+  const BoundaryIntegral integral(mesh);
+  LayerPotentials layers = integral.at(mesh.nodes);
+  const Eigen::Matrix3Xd moved = moved_ellipsoid(mesh.nodes, 0.03);
+  layers.update(moved);
+  ASSERT_EQ(layers.layouts_built(), 1);
+  const Eigen::Matrix3Xd f = smooth_density(moved);
+  const Eigen::Matrix3Xd S = layers.single_layer(f), fresh = integral.single_layer(moved, f);
+  const double difference = (S - fresh).cwiseAbs().maxCoeff() / fresh.cwiseAbs().maxCoeff();
+  std::cout << "[ layout   ] 3 % stretch: moved layout vs new layout " << difference << " (relative)\n";
+  EXPECT_LT(difference, kMovedLayoutTol);
+  EXPECT_GT(difference, 0.0);  // the layout was moved, not rebuilt
+  const Eigen::Matrix3Xd A = layers.double_layer(f), fresh_A = integral.double_layer(moved, f);
+  EXPECT_LT((A - fresh_A).cwiseAbs().maxCoeff(), kMovedLayoutTol * fresh_A.cwiseAbs().maxCoeff());
+}
+
+// A 10 % stretch does not fit: a new layout, the same integrals as a new LayerPotentials; and a
+// state evaluated twice leaves the layout as once.
+TEST(QuadratureLayout, IsRebuiltForALargeStrainAndAgainEvaluationChangesNothing) {
+  const TriangleMesh mesh = ellipsoid_mesh(2);
+  const BoundaryIntegral integral(mesh);
+  LayerPotentials layers = integral.at(mesh.nodes);
+  const Eigen::Matrix3Xd moved = moved_ellipsoid(mesh.nodes, 0.10);
+  layers.update(moved);
+  EXPECT_EQ(layers.layouts_built(), 2);
+  EXPECT_EQ(layers.layout_nodes(), moved);
+  const Eigen::Matrix3Xd f = smooth_density(moved);
+  const Eigen::Matrix3Xd S = layers.single_layer(f);
+  EXPECT_EQ(S, integral.single_layer(moved, f));  // ==: the same layout, bit for bit
+  layers.update(moved);
+  EXPECT_EQ(layers.layouts_built(), 2);
+  EXPECT_EQ(layers.single_layer(f), S);
 }
 
 TEST(BoundaryIntegralSlow, IdentityErrorsConvergeAtTheExpectedOrders) {

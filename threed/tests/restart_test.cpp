@@ -1,0 +1,69 @@
+// A 3D run continued from its checkpoint is the uninterrupted run, bit for bit: the checkpoint's
+// model history holds the state the boundary-integral quadrature layout was built for
+// (LayerPotentials::update keeps a layout over many evaluations) and the GMRES initial guess.
+
+#include <gtest/gtest.h>
+
+#include "common/config.hpp"
+#include "common/tests/scratch_files.hpp"
+#include "common/time_loop.hpp"
+#include "threed/capsule_model.hpp"
+
+namespace bendcap::threed {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// The figure-2 spheroid at level 2 under bending, rkc with steps of 0.025, to step `steps`.
+RunParams relaxation(long steps) {
+  RunParams p;
+  p.shape.kind = ShapeKind::spheroid;
+  p.shape.axes = {1.0, 2.0, 2.0};
+  p.membrane.law = MembraneLawKind::none;
+  p.bending.modulus = 1.0;
+  p.fluid.viscosity_ratio = 3.0;  // lambda != 1: the GMRES history matters too
+  p.discretization.level = 2;
+  p.time.integrator = IntegratorKind::rkc;
+  p.time.dt = 0.025;
+  p.time.t_end = 0.025 * double(steps);
+  p.output.every = p.time.dt;
+  p.output.snapshots = {};
+  p.output.vtk = false;
+  return p;
+}
+
+TimeLoopReport run(const CapsuleModel& model, const RunParams& p, const fs::path& dir,
+                   const RunCheckpoint* resume = nullptr) {
+  install_interrupt_handlers();
+  fs::create_directories(dir);
+  return run_time_loop(model, p, TimeLoopSetup{dir, true, SolverKind::threed, to_toml(p), resume});
+}
+
+TEST(ThreedRestart, TwoNStepsEqualNStepsRestartNSteps) {
+  const fs::path dir = testing_support::scratch_dir("threed_restart");
+  constexpr long n = 6;
+  const CapsuleModel straight_model(relaxation(2 * n));
+  const TimeLoopReport straight = run(straight_model, relaxation(2 * n), dir / "straight");
+  ASSERT_EQ(straight.status, RunStatus::complete);
+
+  run(CapsuleModel(relaxation(n)), relaxation(n), dir / "split");
+  const RunCheckpoint c = read_checkpoint(dir / "split" / "checkpoint.bin");
+  CapsuleModel resumed(relaxation(2 * n));
+  resumed.restore_history(c.history);
+  const TimeLoopReport split = run(resumed, relaxation(2 * n), dir / "split", &c);
+  EXPECT_EQ(split.status, RunStatus::complete);
+  EXPECT_EQ(split.final_state, straight.final_state);  // ==: bit for bit
+  EXPECT_EQ(split.evaluations, straight.evaluations);
+  EXPECT_EQ(testing_support::read_all(dir / "split" / "timeseries.csv"),
+            testing_support::read_all(dir / "straight" / "timeseries.csv"));
+
+  // Without the layout in the history (the GMRES guess kept) the continuation differs: the test can tell.
+  ModelHistory without_layout = c.history;
+  without_layout.erase("quadrature_layout_nodes");
+  CapsuleModel forgetful(relaxation(2 * n));
+  forgetful.restore_history(without_layout);
+  EXPECT_NE(run(forgetful, relaxation(2 * n), dir / "forgetful", &c).final_state, straight.final_state);
+}
+
+}  // namespace
+}  // namespace bendcap::threed

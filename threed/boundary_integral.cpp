@@ -212,6 +212,7 @@ void LayerPotentials::build_layout(const Eigen::Matrix3Xd& nodes) {
   nodes_ = layout_nodes_ = nodes;
   target_positions_ = target_positions(nodes, targets_);
   ++layouts_built_;
+  corrections_moved_ = true;
   const int E = mesh_->element_count(), Q = integral_->regular_rule().size();
   regular_.resize(static_cast<size_t>(E) * Q);
   const long budget = kMaxPointsPerTarget * target_count();
@@ -278,14 +279,10 @@ std::array<int, 6> LayerPotentials::own_targets(int e) const {
 void LayerPotentials::move_layout(const Eigen::Matrix3Xd& nodes) {
   nodes_ = nodes;
   const int E = mesh_->element_count(), Q = integral_->regular_rule().size();
-#pragma omp parallel for schedule(dynamic, 4)
-  for (int e = 0; e < E; ++e) {
-    const Eigen::Matrix<double, 3, 6> X = element_nodes(*mesh_, nodes_, e);
-    map_to_surface(X, regular_, e * Q, (e + 1) * Q);
-    map_to_surface(X, corrections_[e].points, 0, corrections_[e].points.size());
-  }
+#pragma omp parallel for schedule(static)
+  for (int e = 0; e < E; ++e) map_to_surface(element_nodes(*mesh_, nodes_, e), regular_, e * Q, (e + 1) * Q);
+  corrections_moved_ = false;  // the next application moves them, element by element while it sums them
 }
-
 
 void LayerPotentials::build_correction(int e, ElementCorrection& c, long max_points) const {
   const TriangleRule& rule = integral_->regular_rule();
@@ -443,7 +440,9 @@ Eigen::Matrix3Xd LayerPotentials::apply(const Eigen::Matrix3Xd& nodal, bool subt
     TargetBlock block;
 #pragma omp for schedule(dynamic, 4)
     for (int e = 0; e < E; ++e) {
-      const ElementCorrection& c = corrections_[e];
+      ElementCorrection& c = corrections_[e];
+      // Moved here rather than in update(): the element's points are then still in cache when summed.
+      if (!corrections_moved_) map_to_surface(element_nodes(*mesh_, nodes_, e), c.points, 0, c.points.size());
       const int J = static_cast<int>(c.targets.size());
       if (J == 0) continue;
       at_points.resize(c.points.size());
@@ -473,6 +472,7 @@ Eigen::Matrix3Xd LayerPotentials::apply(const Eigen::Matrix3Xd& nodal, bool subt
       }
     }
   }
+  corrections_moved_ = true;
   for (const ElementCorrection& c : corrections_)
     for (size_t j = 0; j < c.targets.size(); ++j) out.col(c.targets[j]) += slots.col(c.first_slot + static_cast<int>(j));
   return out;

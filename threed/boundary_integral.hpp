@@ -134,7 +134,11 @@ class LayerPotentials {
   std::vector<int> targets_;
   std::vector<int> target_of_node_;  // index into targets_, or -1
   QuadraturePoints regular_;  // element-major: point q of element e at e * Q + q
-  std::vector<ElementCorrection> corrections_;
+  // ElementCorrection is mutable below: an application after a moved layout (move_layout) puts the
+  // correction points on the new surface as it sums them (so one LayerPotentials must not be
+  // applied from two threads at once).
+  mutable std::vector<ElementCorrection> corrections_;
+  mutable bool corrections_moved_ = true;  // whether the correction points lie on the surface of nodes_
   int slot_count_ = 0;
   bool within_budget_ = true;
 };

@@ -136,8 +136,10 @@ int main(int argc, char** argv) {
   std::printf("# bendcap-bench %s: one velocity evaluation (= one Euler step), figure-2 spheroid, bending only, "
               "full capsule (no symmetry); medians in ms\n",
               BENDCAP_VERSION);
-  // Two rows per case: "moved", the quadrature layout of an earlier state moved with the nodes (what
-  // most evaluations of a run do: LayerPotentials::update), and "new", a layout built for the state.
+  // Rows "moved": the quadrature layout of an earlier state moved with the nodes (what most
+  // evaluations of a run do: LayerPotentials::update); "new": a layout built for the state, at
+  // lambda = 1 only (the alternating states would spoil the GMRES initial guess at lambda = 5; a new
+  // layout there costs the same extra quadrature time as at lambda = 1).
   std::printf("\n## 3D\n%6s %6s %7s %5s %7s %7s %9s %8s %8s %10s %9s %8s\n", "level", "lambda", "threads", "nodes",
               "layout", "loads", "quadrat.", "single", "solve", "iterations", "step", "speedup");
   for (int level = 2; level <= (level4 ? 4 : 3); ++level) {
@@ -146,6 +148,7 @@ int main(int argc, char** argv) {
       p.discretization.level = level;
       const bendcap::threed::CapsuleModel model(p);
       for (bool new_layout : {false, true}) {
+        if (new_layout && lambda != 1.0) continue;
         double one_thread = 0.0;
         for (int threads : {1, 2}) {
           set_threads(threads);

@@ -387,7 +387,7 @@ void LayerPotentials::build_correction(int e, ElementCorrection& c, long max_poi
         add_rule_points(piece_rule, pieces[p].uv, c.points);
         if (c.points.size() > max_points) return;  // over the budget: the state is rejected
       }
-      c.leaves.push_back(pieces[p].first_point);
+      for (int o = 0; o < piece_rule.size(); o += kPieceRuleWidth) c.leaves.push_back(pieces[p].first_point + o);
     }
     c.adaptive_slots.push_back(slot);
     c.first_leaf.push_back(static_cast<int>(c.leaves.size()));

@@ -24,12 +24,12 @@
 //    only nearer targets subdivide adaptively;
 //  * otherwise (regular): the triangle rule of the constructor on the whole element.
 //
-// Evaluation (LayerPotentials, built once per state of the nodes): every target sums the regular
-// rule over ALL elements in one vectorized loop; each singular or near element then corrects its
-// targets by (its accurate points) - (its regular points). The pieces of an element's subdivision
-// are shared by all its near targets, so their geometry is computed once per state; the
-// corrections are summed per element and then added in a fixed order (results do not depend on
-// the number of threads).
+// Evaluation (LayerPotentials, built for a state of the nodes and moved with later states while
+// they stay close, see LayerPotentials::update): every target sums the regular rule over ALL
+// elements in one vectorized loop; each singular or near element then corrects its targets by (its
+// accurate points) - (its regular points). The pieces of an element's subdivision are shared by
+// all its near targets, so their geometry is computed once per state; the corrections are summed
+// per element and then added in a fixed order (results do not depend on the number of threads).
 
 #include <Eigen/Core>
 #include <array>
@@ -58,12 +58,14 @@ class LayerPotentials {
   /// last state (a time loop updates one LayerPotentials instead of building new ones). The layout
   /// of the quadrature (which points each target sums, where they lie in their elements) is built
   /// for a state and kept while it fits the new states: while no distance between two nodes of an
-  /// element has changed by more than kLayoutStrain (relative) and every element has the same near
-  /// targets. The points then only move with their elements (positions, normals and weights from
-  /// their local coordinates): the same rules, their near/far decisions off by at most a few per
-  /// cent of the distance, so the accuracy the layout was built for. Otherwise a new layout is
-  /// built for this state. The quadrature is a function of (layout state, state): evaluating a
-  /// state twice leaves the layout as once.
+  /// element, and none between an element's nodes and one of its near targets, has changed by more
+  /// than kLayoutStrain (relative), and no other target has come nearer to an element than the far
+  /// ratio shrunk by kLayoutStrain. The points then only move with their elements (positions,
+  /// normals and weights from their local coordinates): the same rules, their near/far decisions
+  /// off by at most a few per cent of the distance, so about the accuracy the layout was built for
+  /// (measured: within 4e-8 of a new layout after a 3 % stretch, threed/tests). Otherwise a new
+  /// layout is built for this state. The quadrature is a function of (layout state, state):
+  /// evaluating a state twice leaves the layout as once.
   void update(const Eigen::Matrix3Xd& nodes);
   static constexpr double kLayoutStrain = 0.05;
   /// The state the current layout was built for (a checkpoint saves it: LayerPotentials at it, then
@@ -95,8 +97,8 @@ class LayerPotentials {
   /// An element's corrections: its accurate points in groups (point ranges), each summed by a
   /// list of the element's target slots. Group 0 is the regular rule with negated weights, summed
   /// by every slot; then the polar points of each singular target; then the whole subdivision
-  /// levels of depth 1 and 2, each summed by the near targets far from all its pieces. The nearest
-  /// targets (adaptive slots) each sum their own list of leaf pieces instead.
+  /// levels of depth 1 and 2, each summed by the near targets whose subdivision would stop at that
+  /// depth. The nearer targets (adaptive slots) each sum their own list of leaf pieces instead.
   struct ElementCorrection {
     QuadraturePoints points;
     std::vector<int> targets;                 ///< slot j -> index into targets_
@@ -105,7 +107,7 @@ class LayerPotentials {
     std::vector<int> users;                   ///< slots
     std::vector<int> adaptive_slots;          ///< slots that sum leaf pieces
     std::vector<int> first_leaf;              ///< [adaptive_slots + 1] CSR offsets into leaves
-    std::vector<int> leaves;                  ///< first point of each leaf piece (kPieceRuleWidth points)
+    std::vector<int> leaves;                  ///< their leaf pieces: first point of each block of kPieceRuleWidth
     int first_slot = 0;                       ///< offset of this element's slots in the slot array
   };
   void build_layout(const Eigen::Matrix3Xd& nodes);

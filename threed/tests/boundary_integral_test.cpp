@@ -134,8 +134,6 @@ TEST(DoubleLayer, MapsRigidBodyMotionsToMinusFourPiTimesThemselves) {
   }
 }
 
-// The quadrature layout (threed/boundary_integral.hpp, LayerPotentials::update) kept for a moved state.
-
 /// A smooth density on the surface (not a rigid or constant field).
 Eigen::Matrix3Xd smooth_density(const Eigen::Matrix3Xd& nodes) {
   Eigen::Matrix3Xd f(3, nodes.cols());
@@ -145,6 +143,22 @@ Eigen::Matrix3Xd smooth_density(const Eigen::Matrix3Xd& nodes) {
   }
   return f;
 }
+
+// A regular rule of degree 8 (25 points, padded to 32 on the subdivision pieces: four blocks a
+// piece) against the default degree 5 (7 points, one block): the same integrals to the quadrature
+// error of the near-singular elements (measured 3.3e-7 relative on the 1:2:3 ellipsoid, level 2).
+constexpr double kRuleOrderTol = 1e-5;
+TEST(SingleLayer, AHigherOrderRuleGivesTheSameIntegralsToQuadratureAccuracy) {
+  const TriangleMesh mesh = ellipsoid_mesh(2);
+  const Eigen::Matrix3Xd f = smooth_density(mesh.nodes);
+  const Eigen::Matrix3Xd S5 = BoundaryIntegral(mesh, 5).single_layer(mesh.nodes, f);
+  const Eigen::Matrix3Xd S8 = BoundaryIntegral(mesh, 8).single_layer(mesh.nodes, f);
+  const double difference = (S8 - S5).cwiseAbs().maxCoeff() / S5.cwiseAbs().maxCoeff();
+  std::cout << "[ rules    ] degree 8 vs 5: " << difference << " (relative)\n";
+  EXPECT_LT(difference, kRuleOrderTol);
+}
+
+// The quadrature layout (threed/boundary_integral.hpp, LayerPotentials::update) kept for a moved state.
 
 /// The 1:2:3 ellipsoid at level 3, turned by a large rotation and moved, then stretched along
 /// (1, 1, 0) by `stretch` (relative).

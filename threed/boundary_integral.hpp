@@ -28,8 +28,9 @@
 // they stay close, see LayerPotentials::update): every target sums the regular rule over ALL
 // elements in one vectorized loop; each singular or near element then corrects its targets by (its
 // accurate points) - (its regular points). The pieces of an element's subdivision are shared by
-// all its near targets, so their geometry is computed once per state; the corrections are summed
-// per element and then added in a fixed order (results do not depend on the number of threads).
+// all its near targets, so their surface points are computed once per state; the corrections are
+// summed per element and then added in a fixed order (results do not depend on the number of
+// threads).
 
 #include <Eigen/Core>
 #include <array>

@@ -16,7 +16,7 @@
 namespace bendcap::threed {
 
 /// The allocator of the per-state point arrays: resize() leaves the new doubles uninitialized
-/// instead of zeroing them (the arrays are rebuilt for every state, and every entry is written
+/// instead of zeroing them (the arrays are rebuilt for every new layout, and every entry is written
 /// before it is read; zeroing them was 5 % of a level-3 evaluation).
 template <class T>
 struct UninitializedAllocator : std::allocator<T> {

@@ -169,38 +169,47 @@ Eigen::Matrix3Xd moved_ellipsoid(const Eigen::Matrix3Xd& nodes, double stretch) 
   return (strain * turn * nodes).colwise() + Eigen::Vector3d(0.3, -2.0, 5.0);
 }
 
-// A rigid motion keeps every distance: the layout is kept, and the moved quadrature is the one a
-// new layout gives (to rounding: the near/far decisions are rotation invariant).
-TEST(QuadratureLayout, IsKeptUnderARigidMotionAndGivesTheNewStatesIntegrals) {
+/// The layout of the 1:2:3 ellipsoid at level 3 updated to moved_ellipsoid(stretch): how many
+/// layouts it then has built, and how far its single and double layers of smooth_density lie from
+/// those of a new layout (max entry, relative to the largest).
+struct LayoutComparison {
+  long layouts_built;
+  double single_layer_difference, double_layer_difference;
+};
+LayoutComparison moved_against_new_layout(double stretch) {
   const TriangleMesh mesh = ellipsoid_mesh(3);
   const BoundaryIntegral integral(mesh);
   LayerPotentials layers = integral.at(mesh.nodes);
-  const Eigen::Matrix3Xd moved = moved_ellipsoid(mesh.nodes, 0.0);
+  const Eigen::Matrix3Xd moved = moved_ellipsoid(mesh.nodes, stretch);
   layers.update(moved);
-  EXPECT_EQ(layers.layouts_built(), 1);
   const Eigen::Matrix3Xd f = smooth_density(moved);
-  const Eigen::Matrix3Xd S = layers.single_layer(f), fresh = integral.single_layer(moved, f);
-  EXPECT_LT((S - fresh).cwiseAbs().maxCoeff(), kRoundingTol * fresh.cwiseAbs().maxCoeff());
+  const auto difference = [](const Eigen::Matrix3Xd& a, const Eigen::Matrix3Xd& b) {
+    return (a - b).cwiseAbs().maxCoeff() / b.cwiseAbs().maxCoeff();
+  };
+  return {layers.layouts_built(), difference(layers.single_layer(f), integral.single_layer(moved, f)),
+          difference(layers.double_layer(f), integral.double_layer(moved, f))};
+}
+
+// A rigid motion keeps every distance: the layout is kept, and the moved quadrature is the one a
+// new layout gives (to rounding: the near/far decisions are rotation invariant).
+TEST(QuadratureLayout, IsKeptUnderARigidMotionAndGivesTheNewStatesIntegrals) {
+  const LayoutComparison c = moved_against_new_layout(0.0);
+  EXPECT_EQ(c.layouts_built, 1);
+  EXPECT_LT(c.single_layer_difference, kRoundingTol);
+  EXPECT_LT(c.double_layer_difference, kRoundingTol);
 }
 
 // A 3 % stretch (within kLayoutStrain = 5 %) keeps the layout; its integrals then differ from a new
 // layout's by far less than the discretization error (kStokesletAreaTol): measured 3.7e-8 relative.
 constexpr double kMovedLayoutTol = 1e-6;
 TEST(QuadratureLayout, IsKeptUnderASmallStrainToWellWithinTheQuadratureError) {
-  const TriangleMesh mesh = ellipsoid_mesh(3);
-  const BoundaryIntegral integral(mesh);
-  LayerPotentials layers = integral.at(mesh.nodes);
-  const Eigen::Matrix3Xd moved = moved_ellipsoid(mesh.nodes, 0.03);
-  layers.update(moved);
-  ASSERT_EQ(layers.layouts_built(), 1);
-  const Eigen::Matrix3Xd f = smooth_density(moved);
-  const Eigen::Matrix3Xd S = layers.single_layer(f), fresh = integral.single_layer(moved, f);
-  const double difference = (S - fresh).cwiseAbs().maxCoeff() / fresh.cwiseAbs().maxCoeff();
-  std::cout << "[ layout   ] 3 % stretch: moved layout vs new layout " << difference << " (relative)\n";
-  EXPECT_LT(difference, kMovedLayoutTol);
-  EXPECT_GT(difference, 0.0);  // the layout was moved, not rebuilt
-  const Eigen::Matrix3Xd A = layers.double_layer(f), fresh_A = integral.double_layer(moved, f);
-  EXPECT_LT((A - fresh_A).cwiseAbs().maxCoeff(), kMovedLayoutTol * fresh_A.cwiseAbs().maxCoeff());
+  const LayoutComparison c = moved_against_new_layout(0.03);
+  ASSERT_EQ(c.layouts_built, 1);
+  std::cout << "[ layout   ] 3 % stretch: moved layout vs new layout " << c.single_layer_difference
+            << " (single layer), " << c.double_layer_difference << " (double layer), relative\n";
+  EXPECT_LT(c.single_layer_difference, kMovedLayoutTol);
+  EXPECT_GT(c.single_layer_difference, 0.0);  // the layout was moved, not rebuilt
+  EXPECT_LT(c.double_layer_difference, kMovedLayoutTol);
 }
 
 // A 10 % stretch does not fit: a new layout, the same integrals as a new LayerPotentials; and a

@@ -63,7 +63,9 @@ enum class BendingOperator { nodal, weak };
 struct DiscretizationParams {
   int level = 3;              ///< 3D: octahedron subdivisions, 8 * 4^level six-node elements
   int elements = 64;          ///< axisym: meridian elements (marker intervals) from pole to pole
-  int quadrature_points = 6;  ///< axisym: Gauss points per element; 3D: triangle-rule order
+  /// axisym: Gauss points per element. 3D: accepted (1..8) but not used yet: the 3D rules are
+  /// fixed (the 7-point rule on regular elements, threed/boundary_integral.hpp).
+  int quadrature_points = 6;
   double filter = 36.0;       ///< axisym: exponential filter strength alpha (0 disables)
   /// 3D, lambda != 1: how eq. (2.2) is solved each step: restarted GMRES, or the paper's
   /// successive substitution (section 5). Axisym always solves its small dense system by LU.

@@ -67,7 +67,8 @@ bool is_far(const Piece& piece, const Eigen::Vector3d& x0, double far_ratio = kF
 PointField target_positions(const Eigen::Matrix3Xd& nodes, const std::vector<int>& targets) {
   PointField p;
   p.resize(targets.size());
-  for (size_t t = 0; t < targets.size(); ++t) p.x[t] = nodes(0, targets[t]), p.y[t] = nodes(1, targets[t]), p.z[t] = nodes(2, targets[t]);
+  for (size_t t = 0; t < targets.size(); ++t)
+    p.x[t] = nodes(0, targets[t]), p.y[t] = nodes(1, targets[t]), p.z[t] = nodes(2, targets[t]);
   return p;
 }
 
@@ -210,9 +211,9 @@ void LayerPotentials::update(const Eigen::Matrix3Xd& nodes) {
 
 void LayerPotentials::build_layout(const Eigen::Matrix3Xd& nodes) {
   nodes_ = layout_nodes_ = nodes;
-  target_positions_ = target_positions(nodes, targets_);
+  const PointField positions = target_positions(nodes, targets_);
   ++layouts_built_;
-  corrections_moved_ = true;
+  corrections_moved_ = false;  // placed only: the next application puts them on the surface
   const int E = mesh_->element_count(), Q = integral_->regular_rule().size();
   regular_.resize(static_cast<size_t>(E) * Q);
   const long budget = kMaxPointsPerTarget * target_count();
@@ -225,7 +226,7 @@ void LayerPotentials::build_layout(const Eigen::Matrix3Xd& nodes) {
       corrections_[e] = ElementCorrection{};
       continue;
     }
-    build_correction(e, corrections_[e], budget);
+    build_correction(e, positions, corrections_[e], budget);
     points.fetch_add(corrections_[e].points.size(), std::memory_order_relaxed);
   }
   within_budget_ = points.load() <= budget;
@@ -281,10 +282,10 @@ void LayerPotentials::move_layout(const Eigen::Matrix3Xd& nodes) {
   const int E = mesh_->element_count(), Q = integral_->regular_rule().size();
 #pragma omp parallel for schedule(static)
   for (int e = 0; e < E; ++e) map_to_surface(element_nodes(*mesh_, nodes_, e), regular_, e * Q, (e + 1) * Q);
-  corrections_moved_ = false;  // the next application moves them, element by element while it sums them
+  corrections_moved_ = false;  // the next application moves them, element by element as it sums them
 }
 
-void LayerPotentials::build_correction(int e, ElementCorrection& c, long max_points) const {
+void LayerPotentials::build_correction(int e, const PointField& positions, ElementCorrection& c, long max_points) const {
   const TriangleRule& rule = integral_->regular_rule();
   const TriangleRule& piece_rule = integral_->piece_rule();
   const int Q = rule.size();
@@ -354,7 +355,7 @@ void LayerPotentials::build_correction(int e, ElementCorrection& c, long max_poi
   };
   int level_first_point[2] = {-1, -1};
   thread_local std::vector<int> near;
-  near_targets(pieces[0], own, target_positions_, kFarRatio, near);
+  near_targets(pieces[0], own, positions, kFarRatio, near);
   for (const int t : near) {
     const Eigen::Vector3d x0 = nodes_.col(targets_[t]);
     if (level_first_point[0] < 0) {  // the first near target: the complete tree to depth 2
@@ -392,7 +393,6 @@ void LayerPotentials::build_correction(int e, ElementCorrection& c, long max_poi
     c.adaptive_slots.push_back(slot);
     c.first_leaf.push_back(static_cast<int>(c.leaves.size()));
   }
-  map_to_surface(X, c.points, 0, c.points.size());
   // The two whole levels, each one group.
   for (int level = 0; level < 2; ++level) {
     if (level_users[level].empty()) continue;
@@ -441,7 +441,7 @@ Eigen::Matrix3Xd LayerPotentials::apply(const Eigen::Matrix3Xd& nodal, bool subt
 #pragma omp for schedule(dynamic, 4)
     for (int e = 0; e < E; ++e) {
       ElementCorrection& c = corrections_[e];
-      // Moved here rather than in update(): the element's points are then still in cache when summed.
+      // Here rather than in update(): the element's points are then still in cache when summed.
       if (!corrections_moved_) map_to_surface(element_nodes(*mesh_, nodes_, e), c.points, 0, c.points.size());
       const int J = static_cast<int>(c.targets.size());
       if (J == 0) continue;
@@ -459,7 +459,7 @@ Eigen::Matrix3Xd LayerPotentials::apply(const Eigen::Matrix3Xd& nodal, bool subt
           }
           continue;
         }
-        block.resize(u1 - u0);  // many targets: vectorize over them, one point at a time
+        block.resize(u1 - u0);  // many targets: vectorize over them, kTargetLanes at a time
         for (int u = u0; u < u1; ++u) block.set(u - u0, nodes_.col(targets_[c.targets[c.users[u]]]), target_value(c.targets[c.users[u]]));
         sum_to_targets<kind>(c.points, at_points, begin, end, block);
         for (int u = u0; u < u1; ++u) sums.col(c.users[u]) += block.sum(u - u0);

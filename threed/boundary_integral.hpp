@@ -114,13 +114,15 @@ class LayerPotentials {
   void build_layout(const Eigen::Matrix3Xd& nodes);
   /// Whether the layout fits the state `nodes` (see update).
   bool layout_fits(const Eigen::Matrix3Xd& nodes) const;
-  /// Moves every point of the layout with its element to the state `nodes`.
+  /// Moves the layout to the state `nodes`: the regular points now, the correction points in the
+  /// next application.
   void move_layout(const Eigen::Matrix3Xd& nodes);
   /// own[k]: the target index of element e's local node k, or -1.
   std::array<int, 6> own_targets(int e) const;
-  /// Fills c (emptied first) for element e and the current nodes; stops, unfinished, once it
-  /// holds more than max_points points.
-  void build_correction(int e, ElementCorrection& c, long max_points) const;
+  /// Fills c (emptied first) for element e and the current nodes, the targets at `positions`: its
+  /// points placed (in their elements, not yet on the surface); stops, unfinished, once it holds
+  /// more than max_points points.
+  void build_correction(int e, const PointField& positions, ElementCorrection& c, long max_points) const;
 
   /// out_t = sum over all regular points + sum_e (accurate - regular points of e), for the field
   /// `nodal` [3 x n] interpolated to the points; with subtract_target_value the kernel acts on
@@ -132,16 +134,15 @@ class LayerPotentials {
   const BoundaryIntegral* integral_;
   Eigen::Matrix3Xd nodes_;
   Eigen::Matrix3Xd layout_nodes_;
-  PointField target_positions_;  // of the layout state
   long layouts_built_ = 0;
   std::vector<int> targets_;
   std::vector<int> target_of_node_;  // index into targets_, or -1
   QuadraturePoints regular_;  // element-major: point q of element e at e * Q + q
-  // ElementCorrection is mutable below: an application after a moved layout (move_layout) puts the
-  // correction points on the new surface as it sums them (so one LayerPotentials must not be
+  // ElementCorrection is mutable below: the first application after a new or moved layout puts the
+  // correction points on the surface of nodes_ as it sums them (so one LayerPotentials must not be
   // applied from two threads at once).
   mutable std::vector<ElementCorrection> corrections_;
-  mutable bool corrections_moved_ = true;  // whether the correction points lie on the surface of nodes_
+  mutable bool corrections_moved_ = false;  // whether the correction points lie on the surface of nodes_
   int slot_count_ = 0;
   bool within_budget_ = true;
 };

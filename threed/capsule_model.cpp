@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -17,6 +18,20 @@
 
 namespace bendcap::threed {
 
+namespace {
+
+// The area element at local node k of an element with node positions X [3 x 6], signed by the
+// side of the element's flat triangle it faces: a curved element folding over itself turns it
+// negative at some node before it can vanish.
+double signed_area_element(const Eigen::Matrix<double, 3, 6>& X, int k) {
+  const auto [xi, eta] = kLocalNodeCoordinates[k];
+  const SurfacePoint p = surface_point(X, xi, eta);
+  const Eigen::Vector3d flat = (X.col(1) - X.col(0)).cross(X.col(2) - X.col(0)).normalized();
+  return p.x_xi.cross(p.x_eta).dot(flat);
+}
+
+}  // namespace
+
 CapsuleModel::CapsuleModel(const RunParams& params)
     : params_(params),
       mesh_(capsule_mesh(params.shape, params.discretization.level)),
@@ -27,6 +42,9 @@ CapsuleModel::CapsuleModel(const RunParams& params)
                                     uniform_reference_curvature(params.bending.reference, params.shape.equivalent_radius))),
       trace_nodes_(nodes_on_plane_z0(mesh_)) {
   const int n = mesh_.node_count();
+  initial_area_elements_.resize(mesh_.element_count());
+  for (int e = 0; e < mesh_.element_count(); ++e)
+    for (int k = 0; k < 6; ++k) initial_area_elements_[e][k] = signed_area_element(element_nodes(mesh_, e), k);
   source_.resize(n);
   mirrored_.assign(n, false);
   if (params.discretization.symmetry == SymmetryKind::z0) {
@@ -265,27 +283,27 @@ void CapsuleModel::restore_history(const ModelHistory& history) {
 
 std::string CapsuleModel::state_trouble(const Eigen::VectorXd& state) const {
   const Eigen::Matrix3Xd nodes = as_nodes(state);
-  // The area element at a node, signed by the side of the element's flat triangle it faces: a
-  // curved element folding over itself turns it negative at some node before it can vanish.
-  const auto signed_area_element = [](const Eigen::Matrix<double, 3, 6>& X, int k) {
-    const auto [xi, eta] = kLocalNodeCoordinates[k];
-    const SurfacePoint p = surface_point(X, xi, eta);
-    const Eigen::Vector3d flat = (X.col(1) - X.col(0)).cross(X.col(2) - X.col(0)).normalized();
-    return p.x_xi.cross(p.x_eta).dot(flat);
+  const int E = mesh_.element_count();
+  const auto degenerate = [&](int e, int k) {
+    return !(signed_area_element(element_nodes(mesh_, nodes, e), k) > kMinAreaRatio * initial_area_elements_[e][k]);
   };
-  for (int e = 0; e < mesh_.element_count(); ++e) {
-    const Eigen::Matrix<double, 3, 6> X = element_nodes(mesh_, nodes, e), X0 = element_nodes(mesh_, e);
-    for (int k = 0; k < 6; ++k) {
-      const double h = signed_area_element(X, k), h0 = signed_area_element(X0, k);
-      if (!(h > kMinAreaRatio * h0)) {  // NaN fails too
-        char buf[200];
-        std::snprintf(buf, sizeof buf,
-                      "degenerate element: element %d at its local node %d (mesh node %d) has area element %.3g, "
-                      "%.3g times its initial value",
-                      e, k, mesh_.elements[e][k], h, h / h0);
-        return buf;
-      }
-    }
+  // Checked in parallel; the first degenerate element (by index) is reported, as in a serial scan.
+  int first = E;
+#pragma omp parallel for schedule(static) reduction(min : first)
+  for (int e = 0; e < E; ++e)
+    for (int k = 0; k < 6; ++k)
+      if (degenerate(e, k)) first = std::min(first, e);  // NaN is degenerate too
+  if (first == E) return "";
+  const Eigen::Matrix<double, 3, 6> X = element_nodes(mesh_, nodes, first);
+  for (int k = 0; k < 6; ++k) {
+    const double h = signed_area_element(X, k), h0 = initial_area_elements_[first][k];
+    if (h > kMinAreaRatio * h0) continue;
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "degenerate element: element %d at its local node %d (mesh node %d) has area element %.3g, "
+                  "%.3g times its initial value",
+                  first, k, mesh_.elements[first][k], h, h / h0);
+    return buf;
   }
   return "";
 }

@@ -4,6 +4,7 @@
 // [Pozrikidis2001]. The state vector holds the node positions node-major [x0 y0 z0 x1 ...].
 
 #include <Eigen/Core>
+#include <array>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -83,6 +84,7 @@ class CapsuleModel {
   std::vector<bool> mirrored_;
   std::vector<int> trace_nodes_;  // nodes that start on z = 0 (the loads_z0 snapshot)
   std::vector<int> plane_nodes_;  // z0 symmetry: nodes on z = 0, whose velocity has no z part
+  std::vector<std::array<double, 6>> initial_area_elements_;  // per element and local node, at t = 0
   /// Values at all nodes [3 x n] from values at the targets [3 x T] (mirrored where needed).
   Eigen::Matrix3Xd unfold(const Eigen::Matrix3Xd& at_targets) const;
   /// The node velocities: unfold, with no z part on the plane z = 0.

@@ -1,6 +1,7 @@
 #include "threed/membrane_mechanics.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 
 #include "common/quadrature.hpp"
 #include "threed/surface_geometry.hpp"
@@ -31,7 +32,7 @@ Eigen::Matrix3d projector(const Eigen::Vector3d& n) { return Eigen::Matrix3d::Id
 
 // Divergence over the first index of a tensor field given through its surface gradient G [3 x 9]
 // of the flattened field T (row 3 j + k holds T_jk): (div T)_k = sum_i d_i T_ik.
-Eigen::Vector3d divergence(const Eigen::MatrixXd& G) {
+Eigen::Vector3d divergence(const Eigen::Matrix<double, 3, 9>& G) {
   Eigen::Vector3d div = Eigen::Vector3d::Zero();
   for (int i = 0; i < 3; ++i)
     for (int k = 0; k < 3; ++k) div(k) += G(i, 3 * i + k);
@@ -49,23 +50,32 @@ Eigen::MatrixXd flatten(const std::vector<Eigen::Matrix3d>& tensors) {
 }  // namespace
 
 NodalFrames nodal_frames(const TriangleMesh& mesh, const Eigen::Matrix3Xd& nodes) {
-  NodalFrames frames;
-  frames.normals = Eigen::Matrix3Xd::Zero(3, nodes.cols());
-  std::vector<std::array<std::pair<Eigen::Vector3d, Eigen::Vector3d>, 6>> t(mesh.element_count());
-  for (int e = 0; e < mesh.element_count(); ++e) {
+  const int E = mesh.element_count(), n = mesh.node_count();
+  // Tangents (x_xi, x_eta) and unit element normals at each local node of each element.
+  std::vector<std::array<Eigen::Matrix3d, 6>> frame(E);
+#pragma omp parallel for schedule(static)
+  for (int e = 0; e < E; ++e) {
     const Matrix36 X = element_nodes(mesh, nodes, e);
     for (int l = 0; l < 6; ++l) {
-      t[e][l] = tangents(X, l);
-      frames.normals.col(mesh.elements[e][l]) += t[e][l].first.cross(t[e][l].second).normalized();
+      const auto [x_xi, x_eta] = tangents(X, l);
+      frame[e][l] << x_xi, x_eta, x_xi.cross(x_eta).normalized();
     }
   }
-  frames.normals.colwise().normalize();
-  frames.inverse.resize(mesh.element_count());
-  for (int e = 0; e < mesh.element_count(); ++e) {
+  NodalFrames frames;
+  frames.normals.resize(3, n);
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (const auto& [e, l] : mesh.node_elements[i]) sum += frame[e][l].col(2);
+    frames.normals.col(i) = sum.normalized();
+  }
+  frames.inverse.resize(E);
+#pragma omp parallel for schedule(static)
+  for (int e = 0; e < E; ++e) {
     for (int l = 0; l < 6; ++l) {
       Eigen::Matrix3d M;
-      M.row(0) = t[e][l].first.transpose();
-      M.row(1) = t[e][l].second.transpose();
+      M.row(0) = frame[e][l].col(0).transpose();
+      M.row(1) = frame[e][l].col(1).transpose();
       M.row(2) = frames.normals.col(mesh.elements[e][l]).transpose();
       frames.inverse[e][l] = M.inverse();
     }
@@ -73,25 +83,32 @@ NodalFrames nodal_frames(const TriangleMesh& mesh, const Eigen::Matrix3Xd& nodes
   return frames;
 }
 
-std::vector<Eigen::MatrixXd> nodal_surface_gradient(const TriangleMesh& mesh, const NodalFrames& frames,
-                                                    const Eigen::MatrixXd& field) {
+Eigen::MatrixXd nodal_surface_gradient(const TriangleMesh& mesh, const NodalFrames& frames, const Eigen::MatrixXd& field) {
   const Eigen::Index m = field.rows();
-  std::vector<Eigen::MatrixXd> grad(mesh.node_count(), Eigen::MatrixXd::Zero(3, m));
-  std::vector<int> count(mesh.node_count(), 0);
-  for (int e = 0; e < mesh.element_count(); ++e) {
-    Eigen::MatrixXd F(m, 6);
-    for (int l = 0; l < 6; ++l) F.col(l) = field.col(mesh.elements[e][l]);
-    for (int l = 0; l < 6; ++l) {
+  const int n = mesh.node_count();
+  Eigen::MatrixXd grad(3 * m, n);
+  // Node by node over the elements sharing it (a gather: no two threads write one node).
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    double* G = grad.col(i).data();
+    std::fill(G, G + 3 * m, 0.0);
+    for (const auto& [e, l] : mesh.node_elements[i]) {
+      const std::array<int, 6>& element = mesh.elements[e];
       const Matrix36& N = shape_at_nodes()[l];
-      const Eigen::VectorXd f_xi = F * N.row(1).transpose(), f_eta = F * N.row(2).transpose();
       // (3.7) / (5.1): x_xi . G = f_xi, x_eta . G = f_eta, n . G = 0.
       const Eigen::Matrix3d& Minv = frames.inverse[e][l];
-      const int node = mesh.elements[e][l];
-      grad[node] += Minv.col(0) * f_xi.transpose() + Minv.col(1) * f_eta.transpose();
-      ++count[node];
+      for (Eigen::Index c = 0; c < m; ++c) {
+        double f_xi = 0.0, f_eta = 0.0;
+        for (int k = 0; k < 6; ++k) {
+          const double f = field(c, element[k]);
+          f_xi += N(1, k) * f, f_eta += N(2, k) * f;
+        }
+        for (int r = 0; r < 3; ++r) G[3 * c + r] += Minv(r, 0) * f_xi + Minv(r, 1) * f_eta;
+      }
     }
+    const double count = static_cast<double>(mesh.node_elements[i].size());
+    for (Eigen::Index k = 0; k < 3 * m; ++k) G[k] /= count;
   }
-  for (int i = 0; i < mesh.node_count(); ++i) grad[i] /= count[i];
   return grad;
 }
 
@@ -121,11 +138,12 @@ MembraneLoads membrane_loads(const TriangleMesh& mesh, const Eigen::Matrix3Xd& n
   L.normals = frames.normals;
 
   // Curvature tensor B = grad n (3.7), averaged, then its symmetric tangential part (section 5).
-  const std::vector<Eigen::MatrixXd> grad_n = nodal_surface_gradient(mesh, frames, frames.normals);
+  const Eigen::MatrixXd grad_n = nodal_surface_gradient(mesh, frames, frames.normals);
   L.B.resize(n), L.m.resize(n), L.kappa_m.resize(n);
+#pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
     const Eigen::Matrix3d P = projector(L.normals.col(i));
-    const Eigen::Matrix3d B = P * grad_n[i] * P;
+    const Eigen::Matrix3d B = P * gradient_at<3>(grad_n, i) * P;
     L.B[i] = 0.5 * (B + B.transpose());
     L.kappa_m(i) = 0.5 * L.B[i].trace();  // (3.6)
     L.m[i] = bending.moment_tensor(L.B[i], P, ref.kappa_m);  // (4.6)
@@ -137,23 +155,25 @@ MembraneLoads membrane_loads(const TriangleMesh& mesh, const Eigen::Matrix3Xd& n
   L.q.resize(3, n);
   if (op == BendingOperator::nodal) {
     // From J = (P . grad) m (5.1), node-wise.
-    const std::vector<Eigen::MatrixXd> J = nodal_surface_gradient(mesh, frames, flatten(L.m));
-    for (int i = 0; i < n; ++i) L.q.col(i) = projector(L.normals.col(i)) * divergence(J[i]);
+    const Eigen::MatrixXd J = nodal_surface_gradient(mesh, frames, flatten(L.m));
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < n; ++i) L.q.col(i) = projector(L.normals.col(i)) * divergence(gradient_at<9>(J, i));
   } else {
     // With m = kappa_B (B - kappa_m^R P) (4.6), kappa_m^R uniform, and Codazzi's identity
     // [(P . grad) . B] . P = grad_s tr B: q = kappa_B grad_s (2 kappa_m), one node-wise gradient.
-    const std::vector<Eigen::MatrixXd> grad_kappa = nodal_surface_gradient(mesh, frames, twice_kappa_m);
-    for (int i = 0; i < n; ++i) L.q.col(i) = kappa_B * projector(L.normals.col(i)) * grad_kappa[i].col(0);
+    const Eigen::MatrixXd grad_kappa = nodal_surface_gradient(mesh, frames, twice_kappa_m);
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < n; ++i) L.q.col(i) = kappa_B * projector(L.normals.col(i)) * gradient_at<1>(grad_kappa, i);
   }
 
   // In-plane tensions (4.3) at each node of each element from F^S = [x_xi x_eta 0] [X_xi X_eta n^R]^{-1},
   // averaged over the elements sharing the node.
-  L.tau.assign(n, Eigen::Matrix3d::Zero());
-  std::vector<int> count(n, 0);
-  for (int e = 0; e < mesh.element_count(); ++e) {
-    const Matrix36 X = element_nodes(mesh, nodes, e);
-    for (int l = 0; l < 6; ++l) {
-      const auto [x_xi, x_eta] = tangents(X, l);
+  L.tau.resize(n);
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
+    for (const auto& [e, l] : mesh.node_elements[i]) {
+      const auto [x_xi, x_eta] = tangents(element_nodes(mesh, nodes, e), l);
       Eigen::Matrix3d deformed;
       deformed << x_xi, x_eta, Eigen::Vector3d::Zero();
       const Eigen::Matrix3d F = deformed * ref.inverse_frame[e][l];
@@ -162,42 +182,42 @@ MembraneLoads membrane_loads(const TriangleMesh& mesh, const Eigen::Matrix3Xd& n
       // lambda_1^2 lambda_2^2 = second invariant of V^2 (its third eigenvalue is zero).
       const double J2 = 0.5 * (I1 * I1 - (V2 * V2).trace());
       const TensionCoefficients c = membrane.coefficients(std::sqrt(J2), I1);
-      const int node = mesh.elements[e][l];
       // P of the element's own tangent plane, the plane of V^2.
-      L.tau[node] += c.a * projector(x_xi.cross(x_eta).normalized()) + c.b * V2;
-      ++count[node];
+      sum += c.a * projector(x_xi.cross(x_eta).normalized()) + c.b * V2;
     }
+    L.tau[i] = sum / static_cast<double>(mesh.node_elements[i].size());
   }
-  for (int i = 0; i < n; ++i) L.tau[i] /= count[i];
 
   // Delta f = -(P . grad) . (tau + q n) (3.9).
   L.df.resize(3, n);
   if (op == BendingOperator::nodal) {
     std::vector<Eigen::Matrix3d> T(n);
     for (int i = 0; i < n; ++i) T[i] = L.tau[i] + L.q.col(i) * L.normals.col(i).transpose();
-    const std::vector<Eigen::MatrixXd> grad_T = nodal_surface_gradient(mesh, frames, flatten(T));
-    for (int i = 0; i < n; ++i) L.df.col(i) = -divergence(grad_T[i]);
+    const Eigen::MatrixXd grad_T = nodal_surface_gradient(mesh, frames, flatten(T));
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < n; ++i) L.df.col(i) = -divergence(gradient_at<9>(grad_T, i));
   } else {
     // = -(P . grad) . tau - (div_s q) n - B . q with div_s q = kappa_B Delta_s (2 kappa_m) by the
     // weak Laplace-Beltrami operator, whose symmetry keeps every mode about the sphere from growing.
-    const std::vector<Eigen::MatrixXd> grad_tau = nodal_surface_gradient(mesh, frames, flatten(L.tau));
+    const Eigen::MatrixXd grad_tau = nodal_surface_gradient(mesh, frames, flatten(L.tau));
     const Eigen::MatrixXd laplacian_kappa =
         kappa_B == 0.0 ? Eigen::MatrixXd::Zero(1, n) : laplace_beltrami(mesh, nodes, twice_kappa_m);
+#pragma omp parallel for schedule(static)
     for (int i = 0; i < n; ++i)
-      L.df.col(i) = -divergence(grad_tau[i]) - kappa_B * laplacian_kappa(0, i) * L.normals.col(i) - L.B[i] * L.q.col(i);
+      L.df.col(i) = -divergence(gradient_at<9>(grad_tau, i)) - kappa_B * laplacian_kappa(0, i) * L.normals.col(i) - L.B[i] * L.q.col(i);
   }
 
   // Principal tensions: the eigenvalues of sym(tau) whose eigenvectors lie in the tangent plane.
   L.principal_tensions.resize(2, n);
+#pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(0.5 * (L.tau[i] + L.tau[i].transpose()));
     Eigen::Index normal_like = 0;
     (eig.eigenvectors().transpose() * L.normals.col(i)).cwiseAbs().maxCoeff(&normal_like);
-    std::vector<double> tangential;
-    for (int k = 0; k < 3; ++k)
-      if (k != normal_like) tangential.push_back(eig.eigenvalues()(k));
-    L.principal_tensions(0, i) = std::max(tangential[0], tangential[1]);
-    L.principal_tensions(1, i) = std::min(tangential[0], tangential[1]);
+    // The other two eigenvalues, in ascending order (the solver sorts them).
+    const Eigen::Index lower = normal_like == 0 ? 1 : 0, upper = normal_like == 2 ? 1 : 2;
+    L.principal_tensions(0, i) = eig.eigenvalues()(upper);
+    L.principal_tensions(1, i) = eig.eigenvalues()(lower);
   }
   return L;
 }

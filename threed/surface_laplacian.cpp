@@ -1,54 +1,48 @@
 #include "threed/surface_laplacian.hpp"
 
-#include <Eigen/Dense>
-#include <Eigen/SparseCholesky>
+#include <Eigen/Geometry>
 #include <limits>
-#include <vector>
-
-#include "threed/surface_geometry.hpp"
-#include "threed/triangle_quadrature.hpp"
 
 namespace bendcap::threed {
+namespace {
+
+// The four flat triangles of a six-node element (local node order of threed/mesh.hpp), each
+// oriented as the element.
+constexpr int kSubTriangles[4][3] = {{0, 3, 5}, {3, 1, 4}, {5, 4, 2}, {3, 4, 5}};
+
+}  // namespace
 
 Eigen::MatrixXd laplace_beltrami(const TriangleMesh& mesh, const Eigen::Matrix3Xd& nodes, const Eigen::MatrixXd& fields) {
-  using Matrix36 = Eigen::Matrix<double, 3, 6>;
-  using Matrix66 = Eigen::Matrix<double, 6, 6>;
-  // Degree 6: exact for M and S on flat elements (degrees 4 and 2); on the curved ones the
-  // integrands are smooth and the remaining error is far below the discretisation error.
-  static const TriangleRule rule = triangle_rule(6);
-  std::vector<Eigen::Triplet<double>> mass, stiffness;
-  mass.reserve(36 * mesh.element_count()), stiffness.reserve(36 * mesh.element_count());
-  for (int e = 0; e < mesh.element_count(); ++e) {
-    const Matrix36 X = element_nodes(mesh, nodes, e);
-    Matrix66 Me = Matrix66::Zero(), Se = Matrix66::Zero();
-    for (int q = 0; q < rule.size(); ++q) {
-      const Matrix36 N = shape_functions(rule.xi[q], rule.eta[q]);
-      const SurfacePoint p = surface_point(X, N);
-      // grad_s f . grad_s g = [f_xi f_eta] g^{-1} [g_xi g_eta]^T with the metric g of the element map.
-      Eigen::Matrix2d metric;
-      metric << p.x_xi.squaredNorm(), p.x_xi.dot(p.x_eta), p.x_xi.dot(p.x_eta), p.x_eta.squaredNorm();
-      const Eigen::Matrix<double, 2, 6> dN = N.bottomRows<2>();
-      const double w = rule.weights[q] * p.h;
-      Me.noalias() += w * N.row(0).transpose() * N.row(0);
-      Se.noalias() -= w * dN.transpose() * metric.inverse() * dN;
-    }
-    for (int a = 0; a < 6; ++a)
-      for (int b = 0; b < 6; ++b) {
-        mass.emplace_back(mesh.elements[e][a], mesh.elements[e][b], Me(a, b));
-        stiffness.emplace_back(mesh.elements[e][a], mesh.elements[e][b], Se(a, b));
-      }
-  }
   const int n = mesh.node_count();
-  Eigen::SparseMatrix<double> M(n, n), S(n, n);
-  M.setFromTriplets(mass.begin(), mass.end());
-  S.setFromTriplets(stiffness.begin(), stiffness.end());
-  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> mass_solver(M);
-  // M is positive definite whenever every area element is positive; a folded state (which the
-  // time loop refuses before it gets here) yields NaN fields, which its checks report.
-  if (mass_solver.info() != Eigen::Success)
-    return Eigen::MatrixXd::Constant(fields.rows(), fields.cols(), std::numeric_limits<double>::quiet_NaN());
-  const Eigen::MatrixXd weak = S * fields.transpose();
-  return mass_solver.solve(weak).transpose();
+  Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(fields.rows(), n);  // sum_j w_ij (f_j - f_i)
+  Eigen::VectorXd area = Eigen::VectorXd::Zero(n);                 // Voronoi areas A_i
+  for (const std::array<int, 6>& element : mesh.elements) {
+    for (const auto& sub : kSubTriangles) {
+      const int v[3] = {element[sub[0]], element[sub[1]], element[sub[2]]};
+      // At corner k: the edge vectors to the other two corners, the cotangent of the angle there.
+      double cot[3];
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::Vector3d a = nodes.col(v[(k + 1) % 3]) - nodes.col(v[k]);
+        const Eigen::Vector3d b = nodes.col(v[(k + 2) % 3]) - nodes.col(v[k]);
+        cot[k] = a.dot(b) / a.cross(b).norm();  // inf or NaN for a degenerate triangle: NaN results
+      }
+      for (int k = 0; k < 3; ++k) {
+        // The edge (i, j) opposite corner k has the weight cot / 2 of the angle at k, and gives
+        // i and j each the part |x_i - x_j|^2 cot / 8 of the triangle nearer to them (Voronoi).
+        const int i = v[(k + 1) % 3], j = v[(k + 2) % 3];
+        const double w = 0.5 * cot[k];
+        sum.col(i) += w * (fields.col(j) - fields.col(i));
+        sum.col(j) += w * (fields.col(i) - fields.col(j));
+        const double share = cot[k] * (nodes.col(i) - nodes.col(j)).squaredNorm() / 8.0;
+        area(i) += share, area(j) += share;
+      }
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    if (!(area(i) > 0.0)) return Eigen::MatrixXd::Constant(fields.rows(), n, std::numeric_limits<double>::quiet_NaN());
+    sum.col(i) /= area(i);
+  }
+  return sum;
 }
 
 }  // namespace bendcap::threed

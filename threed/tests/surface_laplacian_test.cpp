@@ -1,4 +1,4 @@
-// The weak Laplace-Beltrami operator on the curved six-node mesh against exact values on the
+// The cotangent Laplace-Beltrami operator on the six-node mesh against exact values on the
 // sphere: constants are in its null space, Delta_s x = -2 x / a^2 (the mean-curvature vector) and
 // the surface harmonic Y_2 = x y is an eigenfunction with eigenvalue -l (l + 1) / a^2 = -6 / a^2.
 
@@ -27,8 +27,7 @@ LaplacianErrors sphere_errors(int level, double a) {
   fields.middleRows(1, 3) = nodes;
   fields.row(4) = (nodes.row(0).array() * nodes.row(1).array()).matrix();
   const Eigen::MatrixXd lap = laplace_beltrami(mesh, nodes, fields);
-  // Mass-weighted norm: node weights from the lumped areas would vanish at the vertices of
-  // quadratic triangles, so weigh each node by the area of the elements around it / their count.
+  // Mass-weighted norm, each node weighed by the number of elements around it (about its area).
   Eigen::VectorXd w = Eigen::VectorXd::Zero(n);
   for (int i = 0; i < n; ++i) w(i) = static_cast<double>(mesh.node_elements[i].size());
   const Eigen::RowVectorXd e = lap.row(4) + 6.0 / (a * a) * fields.row(4);
@@ -41,17 +40,18 @@ TEST(SurfaceLaplacian, ConstantsAreInTheNullSpace) {
   EXPECT_LT(sphere_errors(2, 1.7).constant, 1e-11);  // partition of unity: S 1 = 0 up to rounding
 }
 
-// Measured: max position error 1.5e-1, 3.9e-2, 9.8e-3 (second order, largest at the valence-4
-// vertices); rms Y_2 error 6.0e-2, 3.0e-2, 1.2e-2 (order 1.0 then 1.3: the L2 projection of the
-// weak Laplacian of a quadratic interpolant converges slowly point by point, while the velocity it
-// drives, an integral of it, converges fast: see threed/tests/bending_stability_test.cpp).
-TEST(SurfaceLaplacian, SphereValuesConverge) {
+// Measured: max position error 2.1e-2, 1.0e-2, 5.1e-3; rms Y_2 error 3.1e-2, 1.5e-2, 7.1e-3 (both
+// first order: the cotangent formula is exact for linear fields on each flat triangle, and the
+// flat triangles stand a distance O(h^2) off the sphere). The quadratic elements' own Galerkin
+// operator, used before, had 6.0e-2, 3.0e-2, 1.2e-2 for Y_2.
+TEST(SurfaceLaplacian, SphereValuesConvergeAtFirstOrder) {
   const LaplacianErrors e2 = sphere_errors(2, 1.7), e3 = sphere_errors(3, 1.7), e4 = sphere_errors(4, 1.7);
   std::printf("    max position error: %.2e %.2e %.2e; rms Y_2 error: %.2e %.2e %.2e (levels 2-4)\n", e2.position,
               e3.position, e4.position, e2.harmonic, e3.harmonic, e4.harmonic);
-  EXPECT_GT(std::log2(e3.position / e4.position), 1.8);
-  EXPECT_GT(std::log2(e3.harmonic / e4.harmonic), 1.1);
-  EXPECT_LT(e4.harmonic, 0.02);
+  constexpr double kFirstOrder = 0.9;  // measured orders 1.0 and 1.1
+  EXPECT_GT(std::log2(e3.position / e4.position), kFirstOrder);
+  EXPECT_GT(std::log2(e3.harmonic / e4.harmonic), kFirstOrder);
+  EXPECT_LT(e4.harmonic, 0.01);
 }
 
 }  // namespace

@@ -80,11 +80,11 @@ struct DiscretizationParams {
   /// that grow under material motion there (docs/bending_stability.md) cannot arise.
   NodeMotion node_motion = NodeMotion::material;
   /// 3D: how the last derivative of the bending traction is taken (docs/bending_stability.md).
-  /// nodal: node-wise divergence of q n, as the paper (accurate point by point, but mesh modes
-  /// grow: figure 2 folds at t ~ 1.2 at level 3). weak: kappa_B Delta_s(2 kappa_m) n + B . q with
-  /// the weak Laplace-Beltrami operator (no growing mode about the sphere, long near-sphere runs
-  /// stay bounded; less accurate at the valence-4 vertices, where strongly curved shapes fold
-  /// sooner: figure 2 at t ~ 0.66).
+  /// nodal: node-wise divergence of q n, as the paper (the most accurate at level 3, but mesh
+  /// modes grow: figure 2 folds at t ~ 1.2 at level 3). weak: kappa_B Delta_s(2 kappa_m) n + B . q
+  /// with the cotangent Laplace-Beltrami operator of the flat sub-triangles (no growing mode about
+  /// the sphere; figure 2 relaxes to the sphere at t = 3 at level 3, 0.3 % off axisym at t = 0.75
+  /// against 0.1 % for nodal; runs in shear with elasticity fail sooner than with nodal).
   BendingOperator bending_operator = BendingOperator::nodal;
 };
 

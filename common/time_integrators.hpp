@@ -148,9 +148,11 @@ void TimeStepper::advance_rkc(Eigen::VectorXd& y, double t, double dt, Rhs& rhs)
   const Eigen::VectorXd f0 = eval(rhs, t, y);
   if (steps_since_estimate_ >= refresh_interval_) estimate_spectral_radius(y, f0, t, rhs);
   ++steps_since_estimate_;
-  // Stages: dt rho <= beta(s) ~ 0.653 s^2 for the damping eps = 2/13 (SSV98, eq. 2.8), by their
-  // choice s = 1 + floor(sqrt(1 + 1.54 dt rho)): then s^2 > 1 + 1.54 dt rho, so 0.653 s^2 > dt rho.
-  const int s = std::max(2, 1 + static_cast<int>(std::floor(std::sqrt(1.0 + 1.54 * dt * rho_))));
+  // Stages: dt rho <= beta(s) ~ 0.653 s^2 for the damping eps = 2/13 (SSV98, eq. 2.8). SSV98 take
+  // s = 1 + floor(sqrt(1 + 1.54 dt rho)), which meets it; the ceiling here adds a stage in most
+  // steps (5 % more evaluations), a margin the weak bending operator needs: its Jacobian has complex
+  // eigenvalues, and with the floor the figure-2 run at dt = 0.025 diverges at t = 0.6.
+  const int s = std::max(2, 1 + static_cast<int>(std::ceil(std::sqrt(1.0 + 1.54 * dt * rho_))));
   stages_ = s;
   const double eps = 2.0 / 13.0;
   const double w0 = 1.0 + eps / (s * s);

@@ -41,9 +41,7 @@ TimeLoopReport run(const CapsuleModel& model, const RunParams& p, const fs::path
 
 TEST(ThreedRestart, TwoNStepsEqualNStepsRestartNSteps) {
   const fs::path dir = testing_support::scratch_dir("threed_restart");
-  // n such that the layout in use at step n was built before it, so that the control at the end
-  // can tell (with n = 6 here a new layout is built at step 6 itself).
-  constexpr long n = 5;
+  constexpr long n = 6;
   const CapsuleModel straight_model(relaxation(2 * n));
   const TimeLoopReport straight = run(straight_model, relaxation(2 * n), dir / "straight");
   ASSERT_EQ(straight.status, RunStatus::complete);

@@ -9,6 +9,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include <Eigen/Eigenvalues>
+
 namespace bendcap::threed {
 namespace {
 
@@ -37,7 +39,7 @@ LaplacianErrors sphere_errors(int level, double a) {
 }
 
 TEST(SurfaceLaplacian, ConstantsAreInTheNullSpace) {
-  EXPECT_LT(sphere_errors(2, 1.7).constant, 1e-11);  // partition of unity: S 1 = 0 up to rounding
+  EXPECT_LT(sphere_errors(2, 1.7).constant, 1e-11);  // sums of f_j - f_i: zero up to rounding
 }
 
 // Measured: max position error 2.1e-2, 1.0e-2, 5.1e-3; rms Y_2 error 3.1e-2, 1.5e-2, 7.1e-3 (both
@@ -52,6 +54,26 @@ TEST(SurfaceLaplacian, SphereValuesConvergeAtFirstOrder) {
   EXPECT_GT(std::log2(e3.position / e4.position), kFirstOrder);
   EXPECT_GT(std::log2(e3.harmonic / e4.harmonic), kFirstOrder);
   EXPECT_LT(e4.harmonic, 0.01);
+}
+
+// What the bending operator's stability rests on: A^{-1} L with L symmetric negative semidefinite
+// and A positive diagonal is similar to a symmetric negative semidefinite matrix, so on any mesh
+// its eigenvalues are real and <= 0. Checked on the 1:2:3 ellipsoid at level 2 (258 nodes), whose
+// flat sub-triangles are of many shapes; rounding leaves |Im| and positive parts ~1e-13 of the
+// spectral radius (measured 4e-14 and 0 against 313).
+TEST(SurfaceLaplacian, HasARealNonPositiveSpectrumOnACurvedMesh) {
+  ShapeParams shape;
+  shape.kind = ShapeKind::spheroid;
+  shape.axes = {1.0, 2.0, 3.0};
+  const TriangleMesh mesh = capsule_mesh(shape, 2);
+  const int n = mesh.node_count();
+  const Eigen::MatrixXd lap = laplace_beltrami(mesh, mesh.nodes, Eigen::MatrixXd::Identity(n, n));
+  const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(lap, false).eigenvalues();
+  const double radius = ev.cwiseAbs().maxCoeff();
+  std::printf("    spectral radius %.3e, largest real part %.2e, largest |imaginary part| %.2e\n", radius,
+              ev.real().maxCoeff(), ev.imag().cwiseAbs().maxCoeff());
+  EXPECT_LT(ev.real().maxCoeff(), 1e-10 * radius);
+  EXPECT_LT(ev.imag().cwiseAbs().maxCoeff(), 1e-10 * radius);
 }
 
 }  // namespace

@@ -83,8 +83,9 @@ struct DiscretizationParams {
   /// nodal: node-wise divergence of q n, as the paper (the most accurate at level 3, but mesh
   /// modes grow: figure 2 folds at t ~ 1.2 at level 3). weak: kappa_B Delta_s(2 kappa_m) n + B . q
   /// with the cotangent Laplace-Beltrami operator of the flat sub-triangles (no growing mode about
-  /// the sphere; figure 2 relaxes to the sphere at t = 3 at level 3, 0.3 % off axisym at t = 0.75
-  /// against 0.1 % for nodal; runs in shear with elasticity fail sooner than with nodal).
+  /// the sphere; figure 2 relaxes to the sphere at t = 3 at level 3, but first order: a 1.4 % off
+  /// axisym at t = 0.25 against 0.4 % for nodal; runs in shear with elasticity fail sooner than
+  /// with nodal).
   BendingOperator bending_operator = BendingOperator::nodal;
 };
 

@@ -51,22 +51,21 @@ Eigen::MatrixXd flatten(const std::vector<Eigen::Matrix3d>& tensors) {
 
 NodalFrames nodal_frames(const TriangleMesh& mesh, const Eigen::Matrix3Xd& nodes) {
   const int E = mesh.element_count(), n = mesh.node_count();
-  // Tangents (x_xi, x_eta) and unit element normals at each local node of each element.
-  std::vector<std::array<Eigen::Matrix3d, 6>> frame(E);
+  NodalFrames frames;
+  frames.element.resize(E);
 #pragma omp parallel for schedule(static)
   for (int e = 0; e < E; ++e) {
     const Matrix36 X = element_nodes(mesh, nodes, e);
     for (int l = 0; l < 6; ++l) {
       const auto [x_xi, x_eta] = tangents(X, l);
-      frame[e][l] << x_xi, x_eta, x_xi.cross(x_eta).normalized();
+      frames.element[e][l] << x_xi, x_eta, x_xi.cross(x_eta).normalized();
     }
   }
-  NodalFrames frames;
   frames.normals.resize(3, n);
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    for (const auto& [e, l] : mesh.node_elements[i]) sum += frame[e][l].col(2);
+    for (const auto& [e, l] : mesh.node_elements[i]) sum += frames.element[e][l].col(2);
     frames.normals.col(i) = sum.normalized();
   }
   frames.inverse.resize(E);
@@ -74,8 +73,8 @@ NodalFrames nodal_frames(const TriangleMesh& mesh, const Eigen::Matrix3Xd& nodes
   for (int e = 0; e < E; ++e) {
     for (int l = 0; l < 6; ++l) {
       Eigen::Matrix3d M;
-      M.row(0) = frame[e][l].col(0).transpose();
-      M.row(1) = frame[e][l].col(1).transpose();
+      M.row(0) = frames.element[e][l].col(0).transpose();
+      M.row(1) = frames.element[e][l].col(1).transpose();
       M.row(2) = frames.normals.col(mesh.elements[e][l]).transpose();
       frames.inverse[e][l] = M.inverse();
     }
@@ -173,9 +172,9 @@ MembraneLoads membrane_loads(const TriangleMesh& mesh, const Eigen::Matrix3Xd& n
   for (int i = 0; i < n; ++i) {
     Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
     for (const auto& [e, l] : mesh.node_elements[i]) {
-      const auto [x_xi, x_eta] = tangents(element_nodes(mesh, nodes, e), l);
+      const Eigen::Matrix3d& frame = frames.element[e][l];
       Eigen::Matrix3d deformed;
-      deformed << x_xi, x_eta, Eigen::Vector3d::Zero();
+      deformed << frame.col(0), frame.col(1), Eigen::Vector3d::Zero();
       const Eigen::Matrix3d F = deformed * ref.inverse_frame[e][l];
       const Eigen::Matrix3d V2 = F * F.transpose();  // (4.2)
       const double I1 = V2.trace();
@@ -183,7 +182,7 @@ MembraneLoads membrane_loads(const TriangleMesh& mesh, const Eigen::Matrix3Xd& n
       const double J2 = 0.5 * (I1 * I1 - (V2 * V2).trace());
       const TensionCoefficients c = membrane.coefficients(std::sqrt(J2), I1);
       // P of the element's own tangent plane, the plane of V^2.
-      sum += c.a * projector(x_xi.cross(x_eta).normalized()) + c.b * V2;
+      sum += c.a * projector(frame.col(2)) + c.b * V2;
     }
     L.tau[i] = sum / static_cast<double>(mesh.node_elements[i].size());
   }

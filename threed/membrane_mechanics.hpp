@@ -26,10 +26,13 @@
 
 namespace bendcap::threed {
 
-/// Per element and local node, the inverse of M = [x_xi; x_eta; n] (rows), for a mesh state.
+/// The local frames of a mesh state at every local node of every element.
 struct NodalFrames {
-  Eigen::Matrix3Xd normals;                         ///< [3 x n_nodes] averaged unit node normals
-  std::vector<std::array<Eigen::Matrix3d, 6>> inverse;  ///< per element, per local node: M^{-1}
+  Eigen::Matrix3Xd normals;  ///< [3 x n_nodes] averaged unit node normals n
+  /// Per element, per local node: [x_xi x_eta n_e] (columns), the element's tangents and its own
+  /// unit normal there.
+  std::vector<std::array<Eigen::Matrix3d, 6>> element;
+  std::vector<std::array<Eigen::Matrix3d, 6>> inverse;  ///< per element, per local node: M^{-1}, M = [x_xi; x_eta; n] (rows)
 };
 
 NodalFrames nodal_frames(const TriangleMesh& mesh, const Eigen::Matrix3Xd& nodes);

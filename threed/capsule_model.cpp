@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "common/imposed_flow.hpp"
+#include "threed/orbit_frequency.hpp"
 #include "threed/plane_loads.hpp"
 #include "threed/plane_trace.hpp"
 #include "threed/successive_substitution.hpp"
@@ -184,8 +185,8 @@ ShapeDiagnostics CapsuleModel::diagnostics(const Eigen::VectorXd& state) const {
 }
 
 std::vector<std::string> CapsuleModel::timeseries_columns() const {
-  return {"t", "volume", "area", "a", "b", "D", "D_xy", "theta_xy", "tt_angle", "tt_frequency", "gmres_iterations",
-          "gmres_residual"};
+  return {"t", "volume", "area", "a", "b", "D", "D_xy", "theta_xy", "tt_angle", "tt_frequency", "tt_frequency_orbit",
+          "gmres_iterations", "gmres_residual"};
 }
 
 std::vector<double> CapsuleModel::timeseries_row(double t, const Eigen::VectorXd& state) const {
@@ -212,8 +213,16 @@ std::vector<double> CapsuleModel::timeseries_row(double t, const Eigen::VectorXd
     frequency = 2.0 * std::numbers::pi / (params_.flow.rate * (t - t_star));
     break;
   }
-  return {t,     d.volume, d.area,    d.a, d.b, d.D, m.D_xy, m.theta_xy, angle, frequency, double(last_solve_.iterations),
-          last_solve_.residual};
+  // The same frequency from the motion of every trace point since the last row (simple shear only).
+  Eigen::Matrix2Xd plane(2, static_cast<Eigen::Index>(trace_nodes_.size()));
+  for (size_t i = 0; i < trace_nodes_.size(); ++i) plane.col(static_cast<Eigen::Index>(i)) = nodes.col(trace_nodes_[i]).head<2>();
+  double orbit = 0.0;
+  if (params_.flow.kind == FlowKind::simple_shear && last_row_plane_.cols() == plane.cols())
+    orbit = orbit_frequency(last_row_plane_, plane, t - last_row_t_, trace_centroid(trace), params_.flow.rate);
+  last_row_t_ = t;
+  last_row_plane_ = plane;
+  return {t,     d.volume,  d.area, d.a, d.b, d.D, m.D_xy, m.theta_xy, angle, frequency,
+          orbit, double(last_solve_.iterations), last_solve_.residual};
 }
 
 void CapsuleModel::write_snapshot(const std::filesystem::path& dir, double t, const Eigen::VectorXd& state) const {
@@ -250,6 +259,11 @@ ModelHistory CapsuleModel::save_history() const {
   h["last_solve"] = {double(last_solve_.iterations), last_solve_.residual, last_solve_.converged ? 1.0 : 0.0};
   std::vector<double>& angles = h["tracked_angles"];
   for (const auto& [t, angle] : tracked_angles_) angles.insert(angles.end(), {t, angle});
+  std::vector<double>& plane = h["last_row_plane"];
+  if (last_row_plane_.cols() > 0) {
+    plane.push_back(last_row_t_);
+    plane.insert(plane.end(), last_row_plane_.data(), last_row_plane_.data() + last_row_plane_.size());
+  }
   // The state the quadrature layout was built for: a restart rebuilds it there (LayerPotentials::update).
   std::vector<double>& layout = h["quadrature_layout_nodes"];
   if (layers_) layout.assign(layers_->layout_nodes().data(), layers_->layout_nodes().data() + layers_->layout_nodes().size());
@@ -274,6 +288,17 @@ void CapsuleModel::restore_history(const ModelHistory& history) {
     if (layout->second.size() != 3 * static_cast<size_t>(mesh_.node_count()))
       throw CheckpointError("the checkpoint's 3D model history does not fit this mesh");
     layers_.emplace(integral_.at(Eigen::Map<const Eigen::Matrix3Xd>(layout->second.data(), 3, mesh_.node_count()), targets_));
+  }
+  // Checkpoints written before tt_frequency_orbit have no last row: the first row after it reads 0.
+  const auto plane = history.find("last_row_plane");
+  const Eigen::Index plane_size = 2 * static_cast<Eigen::Index>(trace_nodes_.size());
+  if (plane != history.end() && !plane->second.empty()) {
+    if (plane->second.size() != 1 + static_cast<size_t>(plane_size))
+      throw CheckpointError("the checkpoint's 3D model history does not fit this mesh");
+    last_row_t_ = plane->second[0];
+    last_row_plane_ = Eigen::Map<const Eigen::Matrix2Xd>(plane->second.data() + 1, 2, plane_size / 2);
+  } else {
+    last_row_plane_.resize(2, 0);
   }
   last_velocity_ = Eigen::Map<const Eigen::VectorXd>(u.data(), static_cast<Eigen::Index>(u.size()));
   last_solve_ = {static_cast<int>(solve[0]), solve[1], solve[2] != 0.0};

@@ -57,7 +57,10 @@ class CapsuleModel {
   /// tt_angle: the unwrapped polar angle [rad] about the trace centroid of the material point that
   /// starts on the x-axis at z = 0; tt_frequency: the reduced tank-treading frequency 4 pi / (k T)
   /// from the time T/2 the point took for its last half revolution (0 until it has made one; exact
-  /// once the shape is stationary, by its symmetry under x -> -x); gmres_iterations, gmres_residual of the
+  /// once the shape is stationary, by its symmetry under x -> -x); tt_frequency_orbit: the same
+  /// frequency from the turn of every material point of the z = 0 trace since the last row
+  /// (threed/orbit_frequency.hpp; exact for a stationary shape as the rows get closer; simple shear
+  /// only, 0 otherwise and in the first row); gmres_iterations, gmres_residual of the
   /// last solve (lambda != 1; 0 otherwise). Rows must be requested in time order.
   std::vector<std::string> timeseries_columns() const;
   std::vector<double> timeseries_row(double t, const Eigen::VectorXd& state) const;
@@ -82,7 +85,7 @@ class CapsuleModel {
   std::vector<int> targets_;
   std::vector<int> source_;
   std::vector<bool> mirrored_;
-  std::vector<int> trace_nodes_;  // nodes that start on z = 0 (the loads_z0 snapshot)
+  std::vector<int> trace_nodes_;  // nodes that start on z = 0 (the loads_z0 snapshot, tt_frequency_orbit)
   std::vector<int> plane_nodes_;  // z0 symmetry: nodes on z = 0, whose velocity has no z part
   std::vector<std::array<double, 6>> initial_area_elements_;  // per element and local node, at t = 0
   /// Values at all nodes [3 x n] from values at the targets [3 x T] (mirrored where needed).
@@ -91,6 +94,8 @@ class CapsuleModel {
   Eigen::Matrix3Xd expand(const Eigen::Matrix3Xd& at_targets) const;
   int tracked_node_;                        // material point for tt_angle
   mutable std::vector<std::pair<double, double>> tracked_angles_;  // (t, unwrapped angle) per row
+  mutable double last_row_t_ = 0.0;           // time of the last row
+  mutable Eigen::Matrix2Xd last_row_plane_;   // (x, y) of the trace_nodes_ at the last row (none before)
   mutable std::optional<LayerPotentials> layers_;  // the quadrature of the last state, rebuilt in place
   mutable Eigen::VectorXd last_velocity_;   // GMRES initial guess for the next solve
   mutable SolveReport last_solve_{0, 0.0, true};
@@ -102,7 +107,8 @@ class CapsuleModel {
   // For the time loop's checkpoints and checks (common/time_loop.hpp).
 
   /// The mutable history: "last_velocity" (the GMRES initial guess), "last_solve" (iterations,
-  /// residual, converged), "tracked_angles" (t, angle pairs of the tt_angle rows).
+  /// residual, converged), "tracked_angles" (t, angle pairs of the tt_angle rows), "last_row_plane"
+  /// (t and the trace points of the last row, for tt_frequency_orbit).
   ModelHistory save_history() const;
   /// Restores save_history(); CheckpointError when it does not fit this mesh.
   void restore_history(const ModelHistory& history);

@@ -63,22 +63,27 @@ double decay_rate(const Model& model, IntegratorKind integrator, double t_end, i
 }
 
 // tt_frequency of a capsule turned rigidly about z at angular velocity omega: its tracked point
-// makes a half revolution in pi / omega, so 4 pi / (k T) = 2 omega / k from then on, 0 before.
+// makes a half revolution in pi / omega, so 4 pi / (k T) = 2 omega / k from then on, 0 before;
+// tt_frequency_orbit, from the turn of all trace points between rows, is the same from the second row.
 TEST(ThreedTankTreading, FrequencyOfARigidRotationIsTwiceItsAngularVelocityOverTheShearRate) {
   RunParams p = drop_params(1.0, 1);
   p.shape.axes = {1.0, 2.0, 2.0};
+  p.flow.kind = FlowKind::simple_shear;
   p.flow.rate = 0.5;
   const CapsuleModel model(p);
   const Eigen::Matrix3Xd nodes = Eigen::Map<const Eigen::Matrix3Xd>(model.initial_state().data(), 3, model.mesh().node_count());
   const double omega = 0.8;
   const std::vector<std::string> columns = model.timeseries_columns();
   const auto f_column = std::find(columns.begin(), columns.end(), "tt_frequency") - columns.begin();
+  const auto orbit_column = std::find(columns.begin(), columns.end(), "tt_frequency_orbit") - columns.begin();
   for (int i = 0; i <= 50; ++i) {
     const double t = 0.1 * i;
     const Eigen::Matrix3Xd turned = Eigen::AngleAxisd(-omega * t, Eigen::Vector3d::UnitZ()).toRotationMatrix() * nodes;
-    const double f = model.timeseries_row(t, Eigen::Map<const Eigen::VectorXd>(turned.data(), turned.size()))[f_column];
-    if (omega * t < std::numbers::pi - 1e-9) EXPECT_EQ(f, 0.0) << "t = " << t;
-    else EXPECT_NEAR(f, 2.0 * omega / p.flow.rate, 1e-9) << "t = " << t;  // angles linear in t: interpolation exact
+    const std::vector<double> row = model.timeseries_row(t, Eigen::Map<const Eigen::VectorXd>(turned.data(), turned.size()));
+    if (omega * t < std::numbers::pi - 1e-9) EXPECT_EQ(row[f_column], 0.0) << "t = " << t;
+    else EXPECT_NEAR(row[f_column], 2.0 * omega / p.flow.rate, 1e-9) << "t = " << t;  // angles linear in t: interpolation exact
+    if (i == 0) EXPECT_EQ(row[orbit_column], 0.0);
+    else EXPECT_NEAR(row[orbit_column], 2.0 * omega / p.flow.rate, 1e-9) << "t = " << t;  // a uniform turn: exact
   }
 }
 

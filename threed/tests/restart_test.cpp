@@ -1,8 +1,13 @@
 // A 3D run continued from its checkpoint is the uninterrupted run, bit for bit: the checkpoint's
 // model history holds the state the boundary-integral quadrature layout was built for
-// (LayerPotentials::update keeps a layout over many evaluations) and the GMRES initial guess.
+// (LayerPotentials::update keeps a layout over many evaluations), the GMRES initial guess and the
+// trace points of the last row (tt_frequency_orbit).
 
 #include <gtest/gtest.h>
+
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "common/config.hpp"
 #include "common/tests/scratch_files.hpp"
@@ -14,13 +19,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// The figure-2 spheroid at level 2 under bending, rkc with steps of 0.025, to step `steps`.
+/// The figure-2 spheroid at level 2 under bending in simple shear, rkc with steps of 0.025, to step `steps`.
 RunParams relaxation(long steps) {
   RunParams p;
   p.shape.kind = ShapeKind::spheroid;
   p.shape.axes = {1.0, 2.0, 2.0};
   p.membrane.law = MembraneLawKind::none;
   p.bending.modulus = 1.0;
+  p.flow.kind = FlowKind::simple_shear;  // the trace turns: tt_frequency_orbit is not 0
   p.fluid.viscosity_ratio = 3.0;  // lambda != 1: the GMRES history matters too
   p.discretization.level = 2;
   p.time.integrator = IntegratorKind::rkc;
@@ -56,6 +62,15 @@ TEST(ThreedRestart, TwoNStepsEqualNStepsRestartNSteps) {
   EXPECT_EQ(split.evaluations, straight.evaluations);
   EXPECT_EQ(testing_support::read_all(dir / "split" / "timeseries.csv"),
             testing_support::read_all(dir / "straight" / "timeseries.csv"));
+  // ... including a tt_frequency_orbit that is not 0 (the last column but two).
+  const std::string series = testing_support::read_all(dir / "straight" / "timeseries.csv");
+  const std::string last_row = series.substr(series.rfind('\n', series.size() - 2) + 1);
+  std::vector<std::string> fields;
+  std::stringstream in(last_row);
+  for (std::string field; std::getline(in, field, ',');) fields.push_back(field);
+  ASSERT_EQ(straight_model.timeseries_columns().size(), fields.size());
+  ASSERT_EQ(straight_model.timeseries_columns()[fields.size() - 3], "tt_frequency_orbit");
+  EXPECT_GT(std::stod(fields[fields.size() - 3]), 0.0);
 
   // Without the layout in the history (the GMRES guess kept) the continuation differs: the test can tell.
   ModelHistory without_layout = c.history;

@@ -21,7 +21,10 @@
 //             "section.key" such as discretization.level; the paper's figures):
 //             `columns` against time overlaid, z = 0 traces at `times`, final values against the
 //             parameter (family_check.cpp):
+//             (final values: means over the last drift_window, or over the drift_window that
+//             ends at `window_end`, if given)
 //               final_drift                      |c(t_end) - c(t_end - drift_window)|, first column
+//                                                (t_end = window_end, if given)
 //               monotone_violation               largest step of the final first column against
 //                                                `order` ("decreasing" | "increasing") over the runs
 //                                                (at the time `order_at`, if given)

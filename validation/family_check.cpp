@@ -14,7 +14,9 @@
 //                       column over the times both runs reach, at this run's rows (a family over
 //                       discretization.level: how far the coarser result is from the finer)
 // A run's "final" values (metrics, table, panels) are means over its last drift_window: theta_xy
-// jumps by a few degrees as the longest radius of the trace moves from node to node.
+// jumps by a few degrees as the longest radius of the trace moves from node to node. With
+// `window_end` they are taken over [window_end - drift_window, window_end] instead, final_drift
+// too: for runs that go on past the stretch where they are stationary and clean.
 
 #include <algorithm>
 #include <cmath>
@@ -51,25 +53,26 @@ void keep_points(Series& s, Keep keep) {
   s = std::move(kept);
 }
 
-/// The mean of column c over t in [t_end - window, t_end] (trapezoidal in t).
-double final_mean(const RunData& r, const std::string& c, double window) {
+/// The mean of column c over t in [t1 - window, t1] (trapezoidal in t).
+double window_mean(const RunData& r, const std::string& c, double window, double t1) {
   const auto& t = r.series.column("t");
   const auto& y = r.series.column(c);
-  const double t0 = t.back() - window;
+  const double t0 = t1 - window;
   double integral = 0.0, length = 0.0;
   for (size_t k = 1; k < t.size(); ++k) {
     if (t[k] <= t0) continue;
-    const double a = std::max(t[k - 1], t0), ya = interpolate(t, y, a);
-    integral += 0.5 * (ya + y[k]) * (t[k] - a);
-    length += t[k] - a;
+    const double a = std::max(t[k - 1], t0), b = std::min(t[k], t1);
+    if (b <= a) break;
+    integral += 0.5 * (interpolate(t, y, a) + interpolate(t, y, b)) * (b - a);
+    length += b - a;
   }
-  return length > 0.0 ? integral / length : y.back();
+  return length > 0.0 ? integral / length : interpolate(t, y, t1);
 }
 
 std::string axis_label(const std::string& column) {
   if (column == "D_xy") return "D_xy = (A - B)/(A + B)";
   if (column == "theta_xy") return "theta_xy  [degrees]";
-  if (column == "tt_frequency") return "f = 4 pi / (k T)";
+  if (column == "tt_frequency" || column == "tt_frequency_orbit") return "f = 4 pi / (k T)";
   return column;
 }
 
@@ -90,6 +93,16 @@ void evaluate_family(const Check& check, const Loaded& runs, CheckResult& result
     throw std::runtime_error("family check: order must be \"decreasing\" or \"increasing\" (got \"" + order + "\")");
   const double window = check.number("drift_window", 1.0);
   const std::string time_label = check.text("time_unit", "kt");
+  const double window_end = check.number("window_end", std::nan(""));
+  // The end of a run's "final" window: its end, or window_end.
+  const auto final_time = [&](const RunData& r) {
+    if (std::isnan(window_end)) return r.t_end();
+    if (window_end > r.t_end() + 1e-9)
+      throw std::runtime_error("family check: window_end = " + fmt(window_end) + " is past the end of a run (" +
+                               fmt(r.t_end()) + ")");
+    return window_end;
+  };
+  const auto final_mean = [&](const RunData& r, const std::string& c) { return window_mean(r, c, window, final_time(r)); };
 
   std::vector<std::string> legends;
   std::vector<double> values;
@@ -101,7 +114,7 @@ void evaluate_family(const Check& check, const Loaded& runs, CheckResult& result
   // Stationarity and the order of the final values (or of the values at order_at).
   const double order_at = check.number("order_at", std::nan(""));
   const auto ordered_value = [&](const RunData& r) {
-    if (std::isnan(order_at)) return final_mean(r, columns.front(), window);
+    if (std::isnan(order_at)) return final_mean(r, columns.front());
     if (order_at > r.t_end() + 1e-9)
       throw std::runtime_error("family check: order_at = " + fmt(order_at) + " is past the end of a run (" +
                                fmt(r.t_end()) + ")");
@@ -111,7 +124,8 @@ void evaluate_family(const Check& check, const Loaded& runs, CheckResult& result
   for (size_t i = 0; i < runs.size(); ++i) {
     const auto& t = runs[i].series.column("t");
     const auto& c = runs[i].series.column(columns.front());
-    set_metric(check, result, "final_drift", check.runs[i].label, std::abs(c.back() - interpolate(t, c, t.back() - window)));
+    const double t1 = final_time(runs[i]);
+    set_metric(check, result, "final_drift", check.runs[i].label, std::abs(interpolate(t, c, t1) - interpolate(t, c, t1 - window)));
     if (i == 0) continue;
     const double step = ordered_value(runs[i]) - ordered_value(runs[i - 1]);
     violation = std::max(violation, order == "decreasing" ? step : -step);
@@ -129,12 +143,15 @@ void evaluate_family(const Check& check, const Loaded& runs, CheckResult& result
   }
 
   TextTable finals;
-  finals.caption = "Values at the end of each run: means over its last " + fmt(window, 3) + " of " + time_label;
+  finals.caption = std::isnan(window_end)
+                       ? "Values at the end of each run: means over its last " + fmt(window, 3) + " of " + time_label
+                       : "Values of each run: means over " + time_label + " in [" + fmt(window_end - window, 4) + ", " +
+                             fmt(window_end, 4) + "]";
   finals.header = {"run", symbol_of(parameter), "t end"};
   for (const std::string& c : columns) finals.header.push_back(c);
   for (size_t i = 0; i < runs.size(); ++i) {
     std::vector<std::string> row = {check.runs[i].label, fmt(values[i], 4), fmt(runs[i].t_end(), 4)};
-    for (const std::string& c : columns) row.push_back(fmt(final_mean(runs[i], c, window), 5));
+    for (const std::string& c : columns) row.push_back(fmt(final_mean(runs[i], c), 5));
     finals.rows.push_back(row);
   }
   result.tables.push_back(finals);
@@ -151,10 +168,11 @@ void evaluate_family(const Check& check, const Loaded& runs, CheckResult& result
       Series s{legends[i], runs[i].series.column("t"), runs[i].series.column(c), "-", static_cast<int>(i)};
       // theta_xy is undefined while the z = 0 trace is a circle (a sphere at t = 0): D_xy below
       // 1e-3, where the direction of the longest radius is noise. tt_frequency is 0 until the
-      // tracked point has made its first half revolution: not yet measured.
+      // tracked point has made its first half revolution, tt_frequency_orbit in the first row: not
+      // yet measured.
       if (c == "theta_xy" && runs[i].series.has("D_xy"))
         keep_points(s, [&D_xy = runs[i].series.column("D_xy")](size_t k) { return D_xy[k] >= 1e-3; });
-      if (c == "tt_frequency") keep_points(s, [&s](size_t k) { return s.y[k] > 0.0; });
+      if (c == "tt_frequency" || c == "tt_frequency_orbit") keep_points(s, [&s](size_t k) { return s.y[k] > 0.0; });
       p.series.push_back(std::move(s));
     }
     histories.panels.push_back(p);
@@ -192,11 +210,13 @@ void evaluate_family(const Check& check, const Loaded& runs, CheckResult& result
   against.caption = "Final values against " + symbol_of(parameter);
   for (const std::string& c : columns) {
     Panel p;
-    p.title = c + " at the end (mean over the last " + fmt(window, 3) + " of " + time_label + ")";
+    p.title = std::isnan(window_end) ? c + " at the end (mean over the last " + fmt(window, 3) + " of " + time_label + ")"
+                                     : c + " (mean over " + time_label + " in [" + fmt(window_end - window, 4) + ", " +
+                                           fmt(window_end, 4) + "])";
     p.xlabel = symbol_of(parameter);
     p.ylabel = axis_label(c);
     Series s{c, values, {}, "o-", 0};
-    for (const RunData& r : runs) s.y.push_back(final_mean(r, c, window));
+    for (const RunData& r : runs) s.y.push_back(final_mean(r, c));
     p.series.push_back(s);
     against.panels.push_back(p);
   }

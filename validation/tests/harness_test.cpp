@@ -155,12 +155,9 @@ TEST(HarnessRate, FitRecoversASyntheticDecayRate) {
   EXPECT_TRUE(r.failed());
 }
 
-// Two synthetic shear runs, D_xy settling to 0.30 (kappa_hat = 0) and 0.25 (kappa_hat = 0.01): the
-// family check finds them stationary and ordered, 0.05 apart at most; listed the other way round
-// they violate the expected decrease by 0.05.
-TEST(HarnessFamily, StationarityAndOrderOfTheFinalValues) {
-  const fs::path d = temp_dir("family");
-  Check c = synthetic_check("family", d, {"D_xy"});
+// Two synthetic shear runs to t = 4, D_xy = D_end (1 - e^{-4t}) settling to 0.30 (kappa_hat = 0,
+// label k0) and 0.25 (kappa_hat = 0.01, label k0.01), as runs of the family check c.
+std::map<std::string, RunOutcome> settling_shear_runs(const fs::path& d, Check& c) {
   std::map<std::string, RunOutcome> outcomes;
   for (const auto& [label, D_end, kappa_B] : {std::tuple{"k0", 0.30, 0.0}, std::tuple{"k0.01", 0.25, 0.2}}) {
     std::string ts = "t,volume,area,a,b,D,D_xy,theta_xy\n";
@@ -172,6 +169,15 @@ TEST(HarnessFamily, StationarityAndOrderOfTheFinalValues) {
     c.runs.push_back({label, "3d", d / (std::string(label) + ".toml"), {}});
     outcomes.emplace(c.runs.back().key(), finished(d / label));
   }
+  return outcomes;
+}
+
+// The family check finds the settling runs stationary and ordered, 0.05 apart at most; listed the
+// other way round they violate the expected decrease by 0.05.
+TEST(HarnessFamily, StationarityAndOrderOfTheFinalValues) {
+  const fs::path d = temp_dir("family");
+  Check c = synthetic_check("family", d, {"D_xy"});
+  const std::map<std::string, RunOutcome> outcomes = settling_shear_runs(d, c);
   c.metrics.push_back({"final_drift", "k0", 1e-3, "synthetic"});
   c.metrics.push_back({"monotone_violation", "", 0.0, "synthetic"});
   c.metrics.push_back({"max_difference", "k0.01", 0.06, "synthetic"});
@@ -190,6 +196,26 @@ TEST(HarnessFamily, StationarityAndOrderOfTheFinalValues) {
   r = evaluate_check(c, ctx);
   EXPECT_NEAR(r.metrics.at(1).value, 0.05 * (1.0 - std::exp(-2.0)), 1e-12);
   c.options.insert_or_assign("order_at", 5.0);  // past the runs' end (t = 4)
+  EXPECT_FALSE(evaluate_check(c, ctx).error.empty());
+}
+
+// window_end = 2 (drift_window 1): the drift is |c(2) - c(1)| = 0.3 (e^-4 - e^-8), the final values
+// the means over [1, 2], D_end (1 - (e^-4 - e^-8) / 4) (linear between rows 0.1 apart: within 2e-4).
+TEST(HarnessFamily, WindowEndTakesTheFinalValuesOverTheWindowEndingThere) {
+  const fs::path d = temp_dir("family_window");
+  Check c = synthetic_check("family", d, {"D_xy"});
+  const std::map<std::string, RunOutcome> outcomes = settling_shear_runs(d, c);
+  c.options.insert("window_end", 2.0);
+  c.metrics.push_back({"final_drift", "k0", 1e-3, "synthetic"});
+  const EvalContext ctx{&outcomes, false, ""};
+  CheckResult r = evaluate_check(c, ctx);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_NEAR(r.metrics.at(0).value, 0.3 * (std::exp(-4.0) - std::exp(-8.0)), 1e-12);  // rows at t = 1, 2
+  EXPECT_TRUE(r.failed());  // 5.4e-3: not yet stationary at t = 2
+  ASSERT_FALSE(r.tables.empty());
+  const double mean = 0.3 * (1.0 - (std::exp(-4.0) - std::exp(-8.0)) / 4.0);
+  EXPECT_NEAR(std::stod(r.tables.front().rows.front().back()), mean, 2e-4);
+  c.options.insert_or_assign("window_end", 5.0);  // past the runs' end (t = 4)
   EXPECT_FALSE(evaluate_check(c, ctx).error.empty());
 }
 

@@ -12,6 +12,13 @@ namespace {
 
 using Matrix36 = Eigen::Matrix<double, 3, 6>;
 
+// Every loop over the nodes takes chunks of this many nodes in turn (schedule(static, kNodeChunk)).
+// One partition for all of them: the data a thread writes for its nodes (NodalFrames' slots, the
+// node values) are read again by the same thread, in its own cache. Chunks in turn rather than
+// halves: the mesh numbers its vertices (five or six elements each) before its mid-edge nodes
+// (two), so halving the node range would give one thread twice the work of the other.
+constexpr int kNodeChunk = 32;
+
 // Shape functions and their derivatives at the six local nodes (a constant table).
 const std::array<Matrix36, 6>& shape_at_nodes() {
   static const std::array<Matrix36, 6> table = [] {
@@ -50,33 +57,32 @@ Eigen::MatrixXd flatten(const std::vector<Eigen::Matrix3d>& tensors) {
 }  // namespace
 
 NodalFrames nodal_frames(const TriangleMesh& mesh, const Eigen::Matrix3Xd& nodes) {
-  const int E = mesh.element_count(), n = mesh.node_count();
+  const int n = mesh.node_count();
   NodalFrames frames;
-  frames.element.resize(E);
-#pragma omp parallel for schedule(static)
-  for (int e = 0; e < E; ++e) {
-    const Matrix36 X = element_nodes(mesh, nodes, e);
-    for (int l = 0; l < 6; ++l) {
-      const auto [x_xi, x_eta] = tangents(X, l);
-      frames.element[e][l] << x_xi, x_eta, x_xi.cross(x_eta).normalized();
-    }
-  }
+  frames.first.resize(n + 1);
+  frames.first[0] = 0;
+  for (int i = 0; i < n; ++i) frames.first[i + 1] = frames.first[i] + static_cast<int>(mesh.node_elements[i].size());
+  frames.element.resize(frames.first[n]);
+  frames.inverse.resize(frames.first[n]);
   frames.normals.resize(3, n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static, kNodeChunk)
   for (int i = 0; i < n; ++i) {
+    const std::vector<std::pair<int, int>>& around = mesh.node_elements[i];
+    Eigen::Matrix3d* element = frames.element.data() + frames.first[i];
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    for (const auto& [e, l] : mesh.node_elements[i]) sum += frames.element[e][l].col(2);
-    frames.normals.col(i) = sum.normalized();
-  }
-  frames.inverse.resize(E);
-#pragma omp parallel for schedule(static)
-  for (int e = 0; e < E; ++e) {
-    for (int l = 0; l < 6; ++l) {
+    for (size_t j = 0; j < around.size(); ++j) {
+      const auto [x_xi, x_eta] = tangents(element_nodes(mesh, nodes, around[j].first), around[j].second);
+      element[j] << x_xi, x_eta, x_xi.cross(x_eta).normalized();
+      sum += element[j].col(2);
+    }
+    const Eigen::Vector3d normal = sum.normalized();
+    frames.normals.col(i) = normal;
+    for (size_t j = 0; j < around.size(); ++j) {
       Eigen::Matrix3d M;
-      M.row(0) = frames.element[e][l].col(0).transpose();
-      M.row(1) = frames.element[e][l].col(1).transpose();
-      M.row(2) = frames.normals.col(mesh.elements[e][l]).transpose();
-      frames.inverse[e][l] = M.inverse();
+      M.row(0) = element[j].col(0).transpose();
+      M.row(1) = element[j].col(1).transpose();
+      M.row(2) = normal.transpose();
+      frames.inverse[frames.first[i] + j] = M.inverse();
     }
   }
   return frames;
@@ -87,15 +93,17 @@ Eigen::MatrixXd nodal_surface_gradient(const TriangleMesh& mesh, const NodalFram
   const int n = mesh.node_count();
   Eigen::MatrixXd grad(3 * m, n);
   // Node by node over the elements sharing it (a gather: no two threads write one node).
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static, kNodeChunk)
   for (int i = 0; i < n; ++i) {
     double* G = grad.col(i).data();
     std::fill(G, G + 3 * m, 0.0);
-    for (const auto& [e, l] : mesh.node_elements[i]) {
+    const std::vector<std::pair<int, int>>& around = mesh.node_elements[i];
+    for (size_t j = 0; j < around.size(); ++j) {
+      const auto [e, l] = around[j];
       const std::array<int, 6>& element = mesh.elements[e];
       const Matrix36& N = shape_at_nodes()[l];
       // (3.7) / (5.1): x_xi . G = f_xi, x_eta . G = f_eta, n . G = 0.
-      const Eigen::Matrix3d& Minv = frames.inverse[e][l];
+      const Eigen::Matrix3d& Minv = frames.inverse[frames.first[i] + j];
       for (Eigen::Index c = 0; c < m; ++c) {
         double f_xi = 0.0, f_eta = 0.0;
         for (int k = 0; k < 6; ++k) {
@@ -139,7 +147,7 @@ MembraneLoads membrane_loads(const TriangleMesh& mesh, const Eigen::Matrix3Xd& n
   // Curvature tensor B = grad n (3.7), averaged, then its symmetric tangential part (section 5).
   const Eigen::MatrixXd grad_n = nodal_surface_gradient(mesh, frames, frames.normals);
   L.B.resize(n), L.m.resize(n), L.kappa_m.resize(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static, kNodeChunk)
   for (int i = 0; i < n; ++i) {
     const Eigen::Matrix3d P = projector(L.normals.col(i));
     const Eigen::Matrix3d B = P * gradient_at<3>(grad_n, i) * P;
@@ -155,24 +163,26 @@ MembraneLoads membrane_loads(const TriangleMesh& mesh, const Eigen::Matrix3Xd& n
   if (op == BendingOperator::nodal) {
     // From J = (P . grad) m (5.1), node-wise.
     const Eigen::MatrixXd J = nodal_surface_gradient(mesh, frames, flatten(L.m));
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static, kNodeChunk)
     for (int i = 0; i < n; ++i) L.q.col(i) = projector(L.normals.col(i)) * divergence(gradient_at<9>(J, i));
   } else {
     // With m = kappa_B (B - kappa_m^R P) (4.6), kappa_m^R uniform, and Codazzi's identity
     // [(P . grad) . B] . P = grad_s tr B: q = kappa_B grad_s (2 kappa_m), one node-wise gradient.
     const Eigen::MatrixXd grad_kappa = nodal_surface_gradient(mesh, frames, twice_kappa_m);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static, kNodeChunk)
     for (int i = 0; i < n; ++i) L.q.col(i) = kappa_B * projector(L.normals.col(i)) * gradient_at<1>(grad_kappa, i);
   }
 
   // In-plane tensions (4.3) at each node of each element from F^S = [x_xi x_eta 0] [X_xi X_eta n^R]^{-1},
   // averaged over the elements sharing the node.
   L.tau.resize(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static, kNodeChunk)
   for (int i = 0; i < n; ++i) {
     Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
-    for (const auto& [e, l] : mesh.node_elements[i]) {
-      const Eigen::Matrix3d& frame = frames.element[e][l];
+    const std::vector<std::pair<int, int>>& around = mesh.node_elements[i];
+    for (size_t j = 0; j < around.size(); ++j) {
+      const auto [e, l] = around[j];
+      const Eigen::Matrix3d& frame = frames.element[frames.first[i] + j];
       Eigen::Matrix3d deformed;
       deformed << frame.col(0), frame.col(1), Eigen::Vector3d::Zero();
       const Eigen::Matrix3d F = deformed * ref.inverse_frame[e][l];
@@ -193,7 +203,7 @@ MembraneLoads membrane_loads(const TriangleMesh& mesh, const Eigen::Matrix3Xd& n
     std::vector<Eigen::Matrix3d> T(n);
     for (int i = 0; i < n; ++i) T[i] = L.tau[i] + L.q.col(i) * L.normals.col(i).transpose();
     const Eigen::MatrixXd grad_T = nodal_surface_gradient(mesh, frames, flatten(T));
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static, kNodeChunk)
     for (int i = 0; i < n; ++i) L.df.col(i) = -divergence(gradient_at<9>(grad_T, i));
   } else {
     // = -(P . grad) . tau - (div_s q) n - B . q with div_s q = kappa_B Delta_s (2 kappa_m) by the
@@ -201,14 +211,14 @@ MembraneLoads membrane_loads(const TriangleMesh& mesh, const Eigen::Matrix3Xd& n
     const Eigen::MatrixXd grad_tau = nodal_surface_gradient(mesh, frames, flatten(L.tau));
     const Eigen::MatrixXd laplacian_kappa =
         kappa_B == 0.0 ? Eigen::MatrixXd::Zero(1, n) : laplace_beltrami(mesh, nodes, twice_kappa_m);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static, kNodeChunk)
     for (int i = 0; i < n; ++i)
       L.df.col(i) = -divergence(gradient_at<9>(grad_tau, i)) - kappa_B * laplacian_kappa(0, i) * L.normals.col(i) - L.B[i] * L.q.col(i);
   }
 
   // Principal tensions: the eigenvalues of sym(tau) whose eigenvectors lie in the tangent plane.
   L.principal_tensions.resize(2, n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static, kNodeChunk)
   for (int i = 0; i < n; ++i) {
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(0.5 * (L.tau[i] + L.tau[i].transpose()));
     Eigen::Index normal_like = 0;

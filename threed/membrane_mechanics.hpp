@@ -26,13 +26,14 @@
 
 namespace bendcap::threed {
 
-/// The local frames of a mesh state at every local node of every element.
+/// The local frames of a mesh state at every local node of every element, stored node by node:
+/// slot first[i] + j belongs to node i and its j-th element (e, l) = mesh.node_elements[i][j].
 struct NodalFrames {
   Eigen::Matrix3Xd normals;  ///< [3 x n_nodes] averaged unit node normals n
-  /// Per element, per local node: [x_xi x_eta n_e] (columns), the element's tangents and its own
-  /// unit normal there.
-  std::vector<std::array<Eigen::Matrix3d, 6>> element;
-  std::vector<std::array<Eigen::Matrix3d, 6>> inverse;  ///< per element, per local node: M^{-1}, M = [x_xi; x_eta; n] (rows)
+  std::vector<int> first;    ///< [n_nodes + 1] node i's slots are [first[i], first[i + 1])
+  /// Per slot: [x_xi x_eta n_e] (columns), element e's tangents and its own unit normal at node i.
+  std::vector<Eigen::Matrix3d> element;
+  std::vector<Eigen::Matrix3d> inverse;  ///< per slot: M^{-1}, M = [x_xi; x_eta; n] (rows), n the node normal
 };
 
 NodalFrames nodal_frames(const TriangleMesh& mesh, const Eigen::Matrix3Xd& nodes);

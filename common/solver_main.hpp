@@ -18,6 +18,7 @@
 #include "common/checkpoint.hpp"
 #include "common/cli.hpp"
 #include "common/config.hpp"
+#include "common/heap_tuning.hpp"
 #include "common/interrupt.hpp"
 #include "common/output.hpp"
 #include "common/time_loop.hpp"
@@ -59,6 +60,7 @@ int report_outcome(const TimeLoopReport& report, std::string_view program, const
 template <class MakeModel>
 int solver_main(int argc, const char* const* argv, SolverKind solver, std::string_view program,
                 std::string_view description, MakeModel&& make_model) {
+  keep_freed_memory();
   int exit_code = 0;
   const auto cli = parse_command_line(argc, argv, program, description, &exit_code);
   if (!cli) return exit_code;

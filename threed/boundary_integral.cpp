@@ -248,7 +248,9 @@ bool LayerPotentials::layout_fits(const Eigen::Matrix3Xd& nodes) const {
   };
   const PointField positions = target_positions(nodes, targets_);
   bool fits = true;
-#pragma omp parallel for schedule(static) reduction(&& : fits)
+  // Dynamic: the elements' near targets differ in number (with the z = 0 symmetry the elements
+  // below the plane have few), so halving the element range unbalances the threads.
+#pragma omp parallel for schedule(dynamic, 8) reduction(&& : fits)
   for (int e = 0; e < E; ++e) {
     if (!fits) continue;
     const Eigen::Matrix<double, 3, 6> X = element_nodes(*mesh_, nodes, e), X0 = element_nodes(*mesh_, layout_nodes_, e);
@@ -424,7 +426,7 @@ Eigen::Matrix3Xd LayerPotentials::apply(const Eigen::Matrix3Xd& nodal, bool subt
   const auto target_value = [&](int t) -> Eigen::Vector3d {
     return subtract_target_value ? Eigen::Vector3d(nodal.col(targets_[t])) : Eigen::Vector3d::Zero();
   };
-  PointField at_regular;
+  PointField& at_regular = at_regular_;
   at_regular.resize(regular_.size());
 #pragma omp parallel for schedule(static)
   for (int e = 0; e < E; ++e) interpolate(regular_, e * Q, (e + 1) * Q, element_nodes(*mesh_, nodal, e), at_regular);
@@ -433,11 +435,13 @@ Eigen::Matrix3Xd LayerPotentials::apply(const Eigen::Matrix3Xd& nodal, bool subt
   for (int t = 0; t < T; ++t)
     out.col(t) = sum_over_points<kind>(regular_, at_regular, 0, regular_.size(), nodes_.col(targets_[t]), target_value(t));
   // Corrections per (element, target) slot, then added in element order: thread-count independent.
-  Eigen::Matrix3Xd slots(3, slot_count_);
+  Eigen::Matrix3Xd& slots = slots_;
+  slots.resize(3, slot_count_);
 #pragma omp parallel
   {
-    PointField at_points;
-    TargetBlock block;
+    // Per thread, kept between applications as at_regular_ and slots_ are.
+    thread_local PointField at_points;
+    thread_local TargetBlock block;
 #pragma omp for schedule(dynamic, 4)
     for (int e = 0; e < E; ++e) {
       ElementCorrection& c = corrections_[e];

@@ -145,6 +145,11 @@ class LayerPotentials {
   mutable bool corrections_moved_ = false;  // whether the correction points lie on the surface of nodes_
   int slot_count_ = 0;
   bool within_budget_ = true;
+  // Workspaces of apply(), kept between applications: new memory every time would be new pages,
+  // a page fault per 4 kB on first touch (~16 us each on the project's VM; a lambda = 5 run made
+  // 45 000 of them in 4.5 s).
+  mutable PointField at_regular_;   // the field at the regular points
+  mutable Eigen::Matrix3Xd slots_;  // the corrections per (element, target) slot
 };
 
 /// Points of the rule on a piece of a subdivided element: the regular rule padded with zero weights

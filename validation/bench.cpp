@@ -18,6 +18,7 @@
 #endif
 
 #include "axisym/capsule_model.hpp"
+#include "common/heap_tuning.hpp"
 #include "threed/capsule_model.hpp"
 
 namespace {
@@ -132,6 +133,7 @@ double plain_loop_pairs_per_second(int targets, int sources) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  bendcap::keep_freed_memory();  // as the solver binaries do
   const bool level4 = argc > 1 && std::strcmp(argv[1], "--level4") == 0;
   std::printf("# bendcap-bench %s: one velocity evaluation (= one Euler step), figure-2 spheroid, bending only, "
               "full capsule (no symmetry); medians in ms\n",

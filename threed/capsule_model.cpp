@@ -36,7 +36,7 @@ double signed_area_element(const Eigen::Matrix<double, 3, 6>& X, int k) {
 CapsuleModel::CapsuleModel(const RunParams& params)
     : params_(params),
       mesh_(capsule_mesh(params.shape, params.discretization.level)),
-      integral_(mesh_),
+      integral_(mesh_, BoundaryIntegral::kDefaultRegularOrder, params.discretization.quadrature_points),
       membrane_(MembraneLaw::from_params(params.membrane)),
       bending_(BendingLaw::from_params(params.bending)),
       reference_(membrane_reference(mesh_, mesh_.nodes,

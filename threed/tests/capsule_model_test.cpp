@@ -109,6 +109,34 @@ TEST(ThreedIdentities, SphereUnderUniformTensionStaysStillToDiscretisationAccura
   EXPECT_LT(previous, 5e-4);
 }
 
+// discretization.quadrature_points sets the Gauss points of the singular elements' polar rules:
+// the velocity of a tense 1:2:3 ellipsoid (level 2) converges as they rise, against 8 points
+// (measured gaps, relative to the largest velocity: 1.3e-2, 3.8e-4, 1.1e-5 at 2, 4, 6 points).
+TEST(ThreedQuadrature, SingularGaussPointsOfTheConfigurationConverge) {
+  RunParams p;
+  p.shape.kind = ShapeKind::spheroid;
+  p.shape.axes = {1.0, 2.0, 3.0};
+  p.membrane.law = MembraneLawKind::none;
+  p.membrane.surface_tension = 1.0;
+  p.discretization.level = 2;
+  const auto velocity = [&p](int points) {
+    p.discretization.quadrature_points = points;
+    const CapsuleModel model(p);
+    return Eigen::Matrix3Xd(model.evaluate(model.initial_state()).velocity);
+  };
+  const Eigen::Matrix3Xd reference = velocity(8);
+  double previous = 0.0;
+  for (int points : {2, 4, 6}) {
+    const double gap = (velocity(points) - reference).cwiseAbs().maxCoeff() / reference.cwiseAbs().maxCoeff();
+    std::printf("    %d points: max gap to 8 points %.2e\n", points, gap);
+    if (points > 2) {
+      EXPECT_LT(gap, 0.3 * previous) << points << " points";
+    }
+    previous = gap;
+  }
+  EXPECT_LT(previous, 3e-5);  // 6 points, the default: far below the level-2 discretization error
+}
+
 // Reflection symmetry about z = 0 (the paper's option): the same motion as the full computation,
 // at half the targets; the state stays an exact mirror image. On a symmetric state the full
 // computation is symmetric to rounding (measured gap 8e-16 at lambda = 1) and to the GMRES

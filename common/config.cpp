@@ -253,6 +253,7 @@ const Field fields[] = {
     BENDCAP_FIELD(discretization, symmetry),
     BENDCAP_FIELD(discretization, node_motion),
     BENDCAP_FIELD(discretization, bending_operator),
+    BENDCAP_FIELD(discretization, load_smoothing),
     BENDCAP_FIELD(time, integrator),
     BENDCAP_FIELD(time, dt),
     BENDCAP_FIELD(time, t_end),

@@ -63,8 +63,8 @@ enum class BendingOperator { nodal, weak };
 struct DiscretizationParams {
   int level = 3;              ///< 3D: octahedron subdivisions, 8 * 4^level six-node elements
   int elements = 64;          ///< axisym: meridian elements (marker intervals) from pole to pole
-  /// axisym: Gauss points per element. 3D: accepted (1..8) but not used yet: the 3D rules are
-  /// fixed (the 7-point rule on regular elements, threed/boundary_integral.hpp).
+  /// axisym: Gauss points per element. 3D: Gauss points per polar direction and angular panel on
+  /// the singular elements (threed/boundary_integral.hpp; the regular rule is fixed).
   int quadrature_points = 6;
   double filter = 36.0;       ///< axisym: exponential filter strength alpha (0 disables)
   /// 3D, lambda != 1: how eq. (2.2) is solved each step: restarted GMRES, or the paper's
@@ -87,6 +87,10 @@ struct DiscretizationParams {
   /// axisym at t = 0.25 against 0.4 % for nodal; runs in shear with elasticity fail sooner than
   /// with nodal).
   BendingOperator bending_operator = BendingOperator::nodal;
+  /// 3D: weight alpha in [0, 0.5] of one sweep of neighbour averaging of the traction jump before
+  /// the boundary integral (threed/load_smoothing.hpp): 0 is the paper's scheme; 0.5 removes the
+  /// load's mesh-scale part, whose growth ends long shear runs with material node motion.
+  double load_smoothing = 0.0;
 };
 
 enum class IntegratorKind { euler, rk2, rk4, rkc };

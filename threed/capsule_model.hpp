@@ -88,6 +88,7 @@ class CapsuleModel {
   std::vector<int> trace_nodes_;  // nodes that start on z = 0 (the loads_z0 snapshot, tt_frequency_orbit)
   std::vector<int> plane_nodes_;  // z0 symmetry: nodes on z = 0, whose velocity has no z part
   std::vector<std::array<double, 6>> initial_area_elements_;  // per element and local node, at t = 0
+  std::vector<std::vector<int>> neighbours_;  // with discretization.load_smoothing: element_neighbours
   /// Values at all nodes [3 x n] from values at the targets [3 x T] (mirrored where needed).
   Eigen::Matrix3Xd unfold(const Eigen::Matrix3Xd& at_targets) const;
   /// The node velocities: unfold, with no z part on the plane z = 0.

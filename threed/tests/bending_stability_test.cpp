@@ -106,5 +106,40 @@ TEST(ThreedStabilitySlow, WeakOperatorCarriesTheFigure2SpheroidToTheSphere) {
   EXPECT_LT(std::abs(dv), 1.5e-3);
 }
 
+// In shear with elasticity and material node motion: the stiffest run of figure 3 (G = 0.2,
+// kappa_hat = 0.15, level 3, z = 0, rkc dt = 0.02), whose mesh modes fold an element at kt = 4.08
+// with the paper's scheme, stays stationary to kt = 5 (and 8, measured) with the load smoothed
+// (discretization.load_smoothing = 0.5). Measured: D_xy 0.2659, 0.2656 at kt = 4, 5; volume
+// change 3.4e-5 at kt = 5.
+TEST(ThreedStabilitySlow, LoadSmoothingCarriesTheStiffestFigure3RunPastItsFold) {
+  RunParams p;
+  p.shape.kind = ShapeKind::sphere;
+  p.membrane.law = MembraneLawKind::pozrikidis2001;
+  p.membrane.elastic_modulus = 5.0;  // G = 0.2
+  p.bending.modulus = 0.75;          // kappa_hat = 0.15
+  p.flow.kind = FlowKind::simple_shear;
+  p.discretization.level = 3;
+  p.discretization.symmetry = SymmetryKind::z0;
+  p.discretization.load_smoothing = 0.5;
+  const CapsuleModel model(p);
+  Eigen::VectorXd y = model.initial_state();
+  const double v0 = enclosed_volume(model.mesh(), CapsuleModel::as_nodes(y));
+  TimeStepper stepper(IntegratorKind::rkc);
+  constexpr double dt = 0.02;
+  double D_at_4 = 0.0;
+  for (int s = 0; s < 250; ++s) {
+    stepper.advance(y, s * dt, dt, [&](double, const Eigen::VectorXd& v) { return model.velocity(v); });
+    ASSERT_EQ(model.state_trouble(y), "") << "kt = " << (s + 1) * dt;
+    if (s + 1 == 200) D_at_4 = model.timeseries_row((s + 1) * dt, y)[6];
+  }
+  const double D_at_5 = model.timeseries_row(5.0, y)[6];
+  ASSERT_EQ(model.timeseries_columns()[6], "D_xy");
+  const double dv = enclosed_volume(model.mesh(), CapsuleModel::as_nodes(y)) / v0 - 1.0;
+  std::printf("    D_xy %.4f at kt = 4, %.4f at kt = 5; volume change %+.2e\n", D_at_4, D_at_5, dv);
+  EXPECT_NEAR(D_at_5, D_at_4, 0.002);  // stationary (the unsmoothed run moves by 0.006 from kt = 2 to 3)
+  EXPECT_NEAR(D_at_5, 0.266, 0.01);    // the stationary value, 0.2653-0.2666 from kt = 4 to 8
+  EXPECT_LT(std::abs(dv), 2e-4);
+}
+
 }  // namespace
 }  // namespace bendcap::threed

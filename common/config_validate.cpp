@@ -76,8 +76,8 @@ std::optional<Problem> first_problem(const RunParams& p, SolverKind solver) {
              "an integer in 1.." + std::to_string(max_points) + " for " +
                  std::string(name_of(solver)));
   c.in_range(non_negative(d.filter), "discretization.filter", d.filter, "a number >= 0");
-  c.in_range(d.load_smoothing >= 0.0 && d.load_smoothing <= 0.5, "discretization.load_smoothing", d.load_smoothing,
-             "a number in [0, 0.5]");
+  c.in_range(d.load_smoothing >= 0 && d.load_smoothing <= 64, "discretization.load_smoothing", d.load_smoothing,
+             "an integer in 0..64");
 
   c.in_range(positive(p.time.dt), "time.dt", p.time.dt, "a number > 0");
   c.in_range(non_negative(p.time.t_end), "time.t_end", p.time.t_end, "a number >= 0");
@@ -107,8 +107,8 @@ std::optional<Problem> first_problem(const RunParams& p, SolverKind solver) {
               toml_text(p.discretization.node_motion), "node_motion is a 3D option", "material with axisym");
     c.require(p.discretization.bending_operator == BendingOperator::nodal, "discretization.bending_operator",
               toml_text(p.discretization.bending_operator), "bending_operator is a 3D option", "nodal with axisym");
-    c.require(p.discretization.load_smoothing == 0.0, "discretization.load_smoothing",
-              toml_text(p.discretization.load_smoothing), "load_smoothing is a 3D option", "0.0 with axisym");
+    c.require(p.discretization.load_smoothing == 0, "discretization.load_smoothing",
+              toml_text(p.discretization.load_smoothing), "load_smoothing is a 3D option", "0 with axisym");
   } else {
     // Every shape and flow here is symmetric about z = 0 unless the shape is turned about x or y.
     c.require(p.discretization.symmetry == SymmetryKind::none ||

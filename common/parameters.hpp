@@ -87,10 +87,11 @@ struct DiscretizationParams {
   /// axisym at t = 0.25 against 0.4 % for nodal; runs in shear with elasticity fail sooner than
   /// with nodal).
   BendingOperator bending_operator = BendingOperator::nodal;
-  /// 3D: weight alpha in [0, 0.5] of one sweep of neighbour averaging of the traction jump before
-  /// the boundary integral (threed/load_smoothing.hpp): 0 is the paper's scheme; 0.5 removes the
-  /// load's mesh-scale part, whose growth ends long shear runs with material node motion.
-  double load_smoothing = 0.0;
+  /// 3D: sweeps of neighbour averaging of the traction jump before the boundary integral
+  /// (threed/load_smoothing.hpp): 0 is the paper's scheme; each sweep halves the load's
+  /// mesh-scale part, whose growth ends long shear runs with material node motion. The same
+  /// smoothing length at every level takes 4^(level - 3) sweeps (1 at level 3, 4 at level 4).
+  int load_smoothing = 0;
 };
 
 enum class IntegratorKind { euler, rk2, rk4, rkc };

@@ -43,7 +43,7 @@ CapsuleModel::CapsuleModel(const RunParams& params)
       reference_(membrane_reference(mesh_, mesh_.nodes,
                                     uniform_reference_curvature(params.bending.reference, params.shape.equivalent_radius))),
       trace_nodes_(nodes_on_plane_z0(mesh_)) {
-  if (params.discretization.load_smoothing > 0.0) neighbours_ = element_neighbours(mesh_);
+  if (params.discretization.load_smoothing > 0) neighbours_ = element_neighbours(mesh_);
   const int n = mesh_.node_count();
   initial_area_elements_.resize(mesh_.element_count());
   for (int e = 0; e < mesh_.element_count(); ++e)
@@ -120,8 +120,8 @@ CapsuleEvaluation CapsuleModel::evaluate(const Eigen::VectorXd& state) const {
   if (const std::string folded = state_trouble(state); !folded.empty())
     return refused("velocity evaluation refused at a stage state: " + folded);
   out.loads = membrane_loads(mesh_, nodes, reference_, membrane_, bending_, params_.discretization.bending_operator);
-  if (params_.discretization.load_smoothing > 0.0)
-    out.loads.df = smooth_over_neighbours(neighbours_, params_.discretization.load_smoothing, out.loads.df);
+  for (int sweep = 0; sweep < params_.discretization.load_smoothing; ++sweep)
+    out.loads.df = smooth_over_neighbours(neighbours_, kLoadSmoothingWeight, out.loads.df);
   lap(out.timings.loads);
   const double mu = params_.fluid.viscosity, lambda = params_.fluid.viscosity_ratio;
   Eigen::Matrix3Xd u_inf(3, T);

@@ -109,7 +109,7 @@ TEST(ThreedStabilitySlow, WeakOperatorCarriesTheFigure2SpheroidToTheSphere) {
 // In shear with elasticity and material node motion: the stiffest run of figure 3 (G = 0.2,
 // kappa_hat = 0.15, level 3, z = 0, rkc dt = 0.02), whose mesh modes fold an element at kt = 4.08
 // with the paper's scheme, stays stationary to kt = 5 (and 8, measured) with the load smoothed
-// (discretization.load_smoothing = 0.5). Measured: D_xy 0.2659, 0.2656 at kt = 4, 5; volume
+// (discretization.load_smoothing = 1 sweep). Measured: D_xy 0.2659, 0.2656 at kt = 4, 5; volume
 // change 3.4e-5 at kt = 5.
 TEST(ThreedStabilitySlow, LoadSmoothingCarriesTheStiffestFigure3RunPastItsFold) {
   RunParams p;
@@ -120,7 +120,7 @@ TEST(ThreedStabilitySlow, LoadSmoothingCarriesTheStiffestFigure3RunPastItsFold) 
   p.flow.kind = FlowKind::simple_shear;
   p.discretization.level = 3;
   p.discretization.symmetry = SymmetryKind::z0;
-  p.discretization.load_smoothing = 0.5;
+  p.discretization.load_smoothing = 1;
   const CapsuleModel model(p);
   Eigen::VectorXd y = model.initial_state();
   const double v0 = enclosed_volume(model.mesh(), CapsuleModel::as_nodes(y));

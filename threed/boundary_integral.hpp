@@ -162,10 +162,11 @@ class BoundaryIntegral {
   /// @param mesh            connectivity (node positions of any state are ignored)
   /// @param regular_order   polynomial degree of the triangle rule on regular elements and pieces
   /// @param singular_points Gauss points per polar direction and angular panel on singular elements
-  ///        (discretization.quadrature_points of a run). The default 6 integrates the singular elements of the 1:2:3 ellipsoid at level 3 to
-  ///        4e-7 of the largest single layer (1e-8 with 8, 3e-6 with 5, against 16 points): far
-  ///        below the discretization error there (4e-5 on the sphere identities), at 56 % of the
-  ///        points of 8. The polar points are the largest part of the quadrature (~370 per node).
+  ///        (discretization.quadrature_points of a run). The default 6 integrates the singular
+  ///        elements of the 1:2:3 ellipsoid at level 3 to 4e-7 of the largest single layer (1e-8
+  ///        with 8, 3e-6 with 5, against 16 points): far below the discretization error there
+  ///        (4e-5 on the sphere identities), at 56 % of the points of 8. The polar points are the
+  ///        largest part of the quadrature (~370 per node).
   static constexpr int kDefaultRegularOrder = 5;
   explicit BoundaryIntegral(const TriangleMesh& mesh, int regular_order = kDefaultRegularOrder, int singular_points = 6);
 

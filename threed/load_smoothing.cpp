@@ -23,10 +23,12 @@ Eigen::MatrixXd smooth_over_neighbours(const std::vector<std::vector<int>>& neig
   Eigen::MatrixXd out(f.rows(), n);
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
-    Eigen::VectorXd mean = Eigen::VectorXd::Zero(f.rows());
+    // The neighbours' mean, summed in place (no temporary per node).
+    auto mean = out.col(i);
+    mean.setZero();
     for (int j : neighbours[static_cast<size_t>(i)]) mean += f.col(j);
     mean /= static_cast<double>(neighbours[static_cast<size_t>(i)].size());
-    out.col(i) = f.col(i) + alpha * (mean - f.col(i));
+    mean = f.col(i) + alpha * (mean - f.col(i));
   }
   return out;
 }

@@ -11,6 +11,7 @@
 
 #include "common/imposed_flow.hpp"
 #include "threed/load_smoothing.hpp"
+#include "threed/net_load.hpp"
 #include "threed/orbit_frequency.hpp"
 #include "threed/plane_loads.hpp"
 #include "threed/plane_trace.hpp"
@@ -120,8 +121,14 @@ CapsuleEvaluation CapsuleModel::evaluate(const Eigen::VectorXd& state) const {
   if (const std::string folded = state_trouble(state); !folded.empty())
     return refused("velocity evaluation refused at a stage state: " + folded);
   out.loads = membrane_loads(mesh_, nodes, reference_, membrane_, bending_, params_.discretization.bending_operator);
-  for (int sweep = 0; sweep < params_.discretization.load_smoothing; ++sweep)
-    out.loads.df = smooth_over_neighbours(neighbours_, kLoadSmoothingWeight, out.loads.df);
+  if (params_.discretization.load_smoothing > 0) {
+    // The smoothing keeps the net force and torque of the load (threed/net_load.hpp).
+    const LoadMoments moments = load_moments(mesh_, nodes);
+    const NetLoad net = net_load(moments, out.loads.df);
+    for (int sweep = 0; sweep < params_.discretization.load_smoothing; ++sweep)
+      out.loads.df = smooth_over_neighbours(neighbours_, kLoadSmoothingWeight, out.loads.df);
+    restore_net_load(moments, nodes, net, out.loads.df);
+  }
   lap(out.timings.loads);
   const double mu = params_.fluid.viscosity, lambda = params_.fluid.viscosity_ratio;
   Eigen::Matrix3Xd u_inf(3, T);

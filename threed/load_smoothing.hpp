@@ -10,7 +10,9 @@
 // N(i) the nodes sharing an element with node i, with alpha = kLoadSmoothingWeight = 0.5 (it damps
 // the mesh-scale part most; above 0.5 a sweep overshoots and flips it), change a smooth load by
 // O(sweeps h^2 Delta_s Delta f), the paper's scheme as h -> 0. The smoothing length grows as
-// sqrt(sweeps) h, so 4^(level - 3) sweeps smooth over the same length at every level.
+// sqrt(sweeps) h, so 4^(level - 3) sweeps smooth over the same length at every level. The sweeps
+// do not keep the net force and torque of the load; the solver gives them back afterwards
+// (restore_net_load, threed/net_load.hpp).
 
 #include <Eigen/Core>
 #include <vector>

@@ -16,6 +16,8 @@
 
 #include "axisym/capsule_model.hpp"
 #include "common/time_integrators.hpp"
+#include "threed/load_smoothing.hpp"
+#include "threed/net_load.hpp"
 #include "threed/plane_trace.hpp"
 
 namespace bendcap::threed {
@@ -167,6 +169,45 @@ TEST(ThreedSymmetry, MirroredHalfComputationMatchesTheFullOne) {
       EXPECT_EQ(u_half(2, i), -u_half(2, mirror[i]));
     }
   }
+}
+
+// discretization.load_smoothing moves the traction jump between nodes but keeps its net force and
+// torque (threed/net_load.hpp). A biconcave disk with a flat bending reference has large bending
+// loads at rest; a smooth shear of its nodes breaks the symmetries that would zero the net load
+// by themselves. Measured, in units of the largest load: two sweeps change the load by 0.70 and
+// alone raise its torque from 3.1e-3 to 4.4e-2; with the restoration it stays at 3.1e-3 to rounding.
+TEST(ThreedLoadSmoothing, KeepsTheNetForceAndTorqueOfTheLoad) {
+  RunParams p;
+  p.shape.kind = ShapeKind::biconcave;
+  p.shape.rotation = {10.0, 0.0, -45.0};
+  p.membrane.law = MembraneLawKind::pozrikidis2001;
+  p.membrane.elastic_modulus = 5.0;
+  p.bending.modulus = 0.2;
+  p.discretization.level = 2;
+  const CapsuleModel paper_scheme(p);
+  p.discretization.load_smoothing = 2;
+  const CapsuleModel smoothed(p);
+  Eigen::VectorXd state = paper_scheme.initial_state();
+  for (Eigen::Index i = 0; i < state.size(); i += 3) {
+    const double x = state(i), y = state(i + 1), z = state(i + 2);
+    state.segment<3>(i) += 0.05 * Eigen::Vector3d(std::sin(2.0 * y) + z * z, x * std::cos(3.0 * z), x * y);
+  }
+  const Eigen::Matrix3Xd df = paper_scheme.evaluate(state).loads.df;
+  const Eigen::Matrix3Xd df_smoothed = smoothed.evaluate(state).loads.df;
+  const LoadMoments moments = load_moments(paper_scheme.mesh(), CapsuleModel::as_nodes(state));
+  const std::vector<std::vector<int>> neighbours = element_neighbours(paper_scheme.mesh());
+  const Eigen::Matrix3Xd df_swept = smooth_over_neighbours(
+      neighbours, kLoadSmoothingWeight, smooth_over_neighbours(neighbours, kLoadSmoothingWeight, df));
+  const NetLoad net = net_load(moments, df), net_smoothed = net_load(moments, df_smoothed),
+                net_swept = net_load(moments, df_swept);
+  const double scale = df.cwiseAbs().maxCoeff();
+  std::printf("    change %.2f of the largest load; torque %.2e, swept %.2e, restored %.2e (of it)\n",
+              (df_smoothed - df).cwiseAbs().maxCoeff() / scale, net.torque.norm() / scale,
+              net_swept.torque.norm() / scale, net_smoothed.torque.norm() / scale);
+  EXPECT_GT((df_smoothed - df).cwiseAbs().maxCoeff(), 0.1 * scale);
+  EXPECT_GT((net_swept.torque - net.torque).norm(), 1e-4 * scale);  // what the restoration undoes
+  EXPECT_LT((net_smoothed.force - net.force).norm(), 1e-12 * scale);
+  EXPECT_LT((net_smoothed.torque - net.torque).norm(), 1e-12 * scale);
 }
 
 // Drop l = 2 rate at level 3 within 2 % of 40 (lambda + 1) / ((2 lambda + 3)(19 lambda + 16))

@@ -109,8 +109,8 @@ TEST(ThreedStabilitySlow, WeakOperatorCarriesTheFigure2SpheroidToTheSphere) {
 // In shear with elasticity and material node motion: the stiffest run of figure 3 (G = 0.2,
 // kappa_hat = 0.15, level 3, z = 0, rkc dt = 0.02), whose mesh modes fold an element at kt = 4.08
 // with the paper's scheme, stays stationary to kt = 5 (and 8, measured) with the load smoothed
-// (discretization.load_smoothing = 1 sweep). Measured: D_xy 0.2659, 0.2656 at kt = 4, 5; volume
-// change 3.4e-5 at kt = 5.
+// (discretization.load_smoothing = 1 sweep). Measured: D_xy 0.2658, 0.2653 at kt = 4, 5; volume
+// change 3.5e-5 at kt = 5.
 TEST(ThreedStabilitySlow, LoadSmoothingCarriesTheStiffestFigure3RunPastItsFold) {
   RunParams p;
   p.shape.kind = ShapeKind::sphere;
@@ -137,7 +137,7 @@ TEST(ThreedStabilitySlow, LoadSmoothingCarriesTheStiffestFigure3RunPastItsFold) 
   const double dv = enclosed_volume(model.mesh(), CapsuleModel::as_nodes(y)) / v0 - 1.0;
   std::printf("    D_xy %.4f at kt = 4, %.4f at kt = 5; volume change %+.2e\n", D_at_4, D_at_5, dv);
   EXPECT_NEAR(D_at_5, D_at_4, 0.002);  // stationary (the unsmoothed run moves by 0.006 from kt = 2 to 3)
-  EXPECT_NEAR(D_at_5, 0.266, 0.01);    // the stationary value, 0.2653-0.2666 from kt = 4 to 8
+  EXPECT_NEAR(D_at_5, 0.266, 0.01);    // the stationary value, 0.2647-0.2668 from kt = 4 to 10
   EXPECT_LT(std::abs(dv), 2e-4);
 }
 

@@ -46,12 +46,69 @@ Eigen::Vector3d divergence(const Eigen::Matrix<double, 3, 9>& G) {
   return div;
 }
 
-Eigen::MatrixXd flatten(const std::vector<Eigen::Matrix3d>& tensors) {
-  Eigen::MatrixXd f(9, static_cast<Eigen::Index>(tensors.size()));
-  for (size_t i = 0; i < tensors.size(); ++i)
-    for (int j = 0; j < 3; ++j)
-      for (int k = 0; k < 3; ++k) f(3 * j + k, static_cast<Eigen::Index>(i)) = tensors[i](j, k);
-  return f;
+// A tensor flattened as divergence() reads it: row 3 j + k holds T_jk.
+void store_flat(const Eigen::Matrix3d& T, double* out) {
+  Eigen::Map<Eigen::Matrix3d> flat(out);
+  flat = T.transpose();
+}
+
+// Node i's surface gradient of an m-row field f into G [3 x m] (column-major), from the elements
+// sharing the node: G(r, c) = d f_c / d x_r, tangential.
+void gradient_at_node(const TriangleMesh& mesh, const NodalFrames& frames, const Eigen::Ref<const Eigen::MatrixXd>& field,
+                      int i, double* G) {
+  const Eigen::Index m = field.rows();
+  std::fill(G, G + 3 * m, 0.0);
+  const std::vector<std::pair<int, int>>& around = mesh.node_elements[i];
+  for (size_t j = 0; j < around.size(); ++j) {
+    const auto [e, l] = around[j];
+    const std::array<int, 6>& element = mesh.elements[e];
+    const Matrix36& N = shape_at_nodes()[l];
+    // (3.7) / (5.1): x_xi . G = f_xi, x_eta . G = f_eta, n . G = 0.
+    const Eigen::Matrix3d& Minv = frames.inverse[frames.first[i] + j];
+    for (Eigen::Index c = 0; c < m; ++c) {
+      double f_xi = 0.0, f_eta = 0.0;
+      for (int k = 0; k < 6; ++k) {
+        const double f = field(c, element[k]);
+        f_xi += N(1, k) * f, f_eta += N(2, k) * f;
+      }
+      for (int r = 0; r < 3; ++r) G[3 * c + r] += Minv(r, 0) * f_xi + Minv(r, 1) * f_eta;
+    }
+  }
+  const double count = static_cast<double>(around.size());
+  for (Eigen::Index k = 0; k < 3 * m; ++k) G[k] /= count;
+}
+
+// In-plane tensions (4.3) at node i from F^S = [x_xi x_eta 0] [X_xi X_eta n^R]^{-1} at the node
+// in each element sharing it, averaged over them.
+Eigen::Matrix3d in_plane_tension(const TriangleMesh& mesh, const NodalFrames& frames, const MembraneReference& ref,
+                                 const MembraneLaw& membrane, int i) {
+  Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
+  const std::vector<std::pair<int, int>>& around = mesh.node_elements[i];
+  for (size_t j = 0; j < around.size(); ++j) {
+    const auto [e, l] = around[j];
+    const Eigen::Matrix3d& frame = frames.element[frames.first[i] + j];
+    Eigen::Matrix3d deformed;
+    deformed << frame.col(0), frame.col(1), Eigen::Vector3d::Zero();
+    const Eigen::Matrix3d F = deformed * ref.inverse_frame[e][l];
+    const Eigen::Matrix3d V2 = F * F.transpose();  // (4.2)
+    const double I1 = V2.trace();
+    // lambda_1^2 lambda_2^2 = second invariant of V^2 (its third eigenvalue is zero).
+    const double J2 = 0.5 * (I1 * I1 - (V2 * V2).trace());
+    const TensionCoefficients c = membrane.coefficients(std::sqrt(J2), I1);
+    // P of the element's own tangent plane, the plane of V^2.
+    sum += c.a * projector(frame.col(2)) + c.b * V2;
+  }
+  return sum / static_cast<double>(around.size());
+}
+
+// The eigenvalues of sym(tau) whose eigenvectors lie in the tangent plane of normal n, larger first.
+Eigen::Vector2d principal_tensions(const Eigen::Matrix3d& tau, const Eigen::Vector3d& n) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(0.5 * (tau + tau.transpose()));
+  Eigen::Index normal_like = 0;
+  (eig.eigenvectors().transpose() * n).cwiseAbs().maxCoeff(&normal_like);
+  // The other two eigenvalues, in ascending order (the solver sorts them).
+  const Eigen::Index lower = normal_like == 0 ? 1 : 0, upper = normal_like == 2 ? 1 : 2;
+  return {eig.eigenvalues()(upper), eig.eigenvalues()(lower)};
 }
 
 }  // namespace
@@ -88,37 +145,6 @@ NodalFrames nodal_frames(const TriangleMesh& mesh, const Eigen::Matrix3Xd& nodes
   return frames;
 }
 
-Eigen::MatrixXd nodal_surface_gradient(const TriangleMesh& mesh, const NodalFrames& frames, const Eigen::MatrixXd& field) {
-  const Eigen::Index m = field.rows();
-  const int n = mesh.node_count();
-  Eigen::MatrixXd grad(3 * m, n);
-  // Node by node over the elements sharing it (a gather: no two threads write one node).
-#pragma omp parallel for schedule(static, kNodeChunk)
-  for (int i = 0; i < n; ++i) {
-    double* G = grad.col(i).data();
-    std::fill(G, G + 3 * m, 0.0);
-    const std::vector<std::pair<int, int>>& around = mesh.node_elements[i];
-    for (size_t j = 0; j < around.size(); ++j) {
-      const auto [e, l] = around[j];
-      const std::array<int, 6>& element = mesh.elements[e];
-      const Matrix36& N = shape_at_nodes()[l];
-      // (3.7) / (5.1): x_xi . G = f_xi, x_eta . G = f_eta, n . G = 0.
-      const Eigen::Matrix3d& Minv = frames.inverse[frames.first[i] + j];
-      for (Eigen::Index c = 0; c < m; ++c) {
-        double f_xi = 0.0, f_eta = 0.0;
-        for (int k = 0; k < 6; ++k) {
-          const double f = field(c, element[k]);
-          f_xi += N(1, k) * f, f_eta += N(2, k) * f;
-        }
-        for (int r = 0; r < 3; ++r) G[3 * c + r] += Minv(r, 0) * f_xi + Minv(r, 1) * f_eta;
-      }
-    }
-    const double count = static_cast<double>(mesh.node_elements[i].size());
-    for (Eigen::Index k = 0; k < 3 * m; ++k) G[k] /= count;
-  }
-  return grad;
-}
-
 MembraneReference membrane_reference(const TriangleMesh& mesh, const Eigen::Matrix3Xd& reference_nodes,
                                      double kappa_m_reference) {
   MembraneReference ref;
@@ -139,94 +165,78 @@ MembraneReference membrane_reference(const TriangleMesh& mesh, const Eigen::Matr
 
 MembraneLoads membrane_loads(const TriangleMesh& mesh, const Eigen::Matrix3Xd& nodes, const MembraneReference& ref,
                              const MembraneLaw& membrane, const BendingLaw& bending, BendingOperator op) {
+  // After the frames three passes over the nodes, each a gather of what the one before stored at
+  // the neighbours (the normals' gradient, then the moments', then the tensions'); whatever a node
+  // needs of itself alone is done in the pass that has it (one barrier per pass on all threads).
   const int n = mesh.node_count();
   const NodalFrames frames = nodal_frames(mesh, nodes);
   MembraneLoads L;
   L.normals = frames.normals;
+  L.B.resize(n), L.m.resize(n), L.kappa_m.resize(n), L.tau.resize(n);
+  L.q.resize(3, n), L.df.resize(3, n), L.principal_tensions.resize(2, n);
+  Eigen::MatrixXd m_flat(9, n);        // the moments flattened (row 3 j + k: m_jk), for their gradient
+  Eigen::MatrixXd tension_flat(9, n);  // tau + q n (nodal operator) or tau (weak), flattened
 
-  // Curvature tensor B = grad n (3.7), averaged, then its symmetric tangential part (section 5).
-  const Eigen::MatrixXd grad_n = nodal_surface_gradient(mesh, frames, frames.normals);
-  L.B.resize(n), L.m.resize(n), L.kappa_m.resize(n);
+  // Curvature tensor B = grad n (3.7), averaged, then its symmetric tangential part (section 5);
+  // mean curvature (3.6), moments (4.6); in-plane tensions (4.3) and their principal values.
+  const Eigen::Ref<const Eigen::MatrixXd> normals(frames.normals);
 #pragma omp parallel for schedule(static, kNodeChunk)
   for (int i = 0; i < n; ++i) {
+    Eigen::Matrix3d grad_n;
+    gradient_at_node(mesh, frames, normals, i, grad_n.data());
     const Eigen::Matrix3d P = projector(L.normals.col(i));
-    const Eigen::Matrix3d B = P * gradient_at<3>(grad_n, i) * P;
+    const Eigen::Matrix3d B = P * grad_n * P;
     L.B[i] = 0.5 * (B + B.transpose());
-    L.kappa_m(i) = 0.5 * L.B[i].trace();  // (3.6)
-    L.m[i] = bending.moment_tensor(L.B[i], P, ref.kappa_m);  // (4.6)
+    L.kappa_m(i) = 0.5 * L.B[i].trace();
+    L.m[i] = bending.moment_tensor(L.B[i], P, ref.kappa_m);
+    store_flat(L.m[i], m_flat.col(i).data());
+    L.tau[i] = in_plane_tension(mesh, frames, ref, membrane, i);
+    store_flat(L.tau[i], tension_flat.col(i).data());
+    L.principal_tensions.col(i) = principal_tensions(L.tau[i], L.normals.col(i));
   }
 
   // Transverse shear q = [(P . grad) . m] . P (3.10).
   const double kappa_B = bending.modulus;
   const Eigen::RowVectorXd twice_kappa_m = 2.0 * L.kappa_m.transpose();
-  L.q.resize(3, n);
   if (op == BendingOperator::nodal) {
-    // From J = (P . grad) m (5.1), node-wise.
-    const Eigen::MatrixXd J = nodal_surface_gradient(mesh, frames, flatten(L.m));
+    // From J = (P . grad) m (5.1), node-wise; then tau + q n for (3.9).
 #pragma omp parallel for schedule(static, kNodeChunk)
-    for (int i = 0; i < n; ++i) L.q.col(i) = projector(L.normals.col(i)) * divergence(gradient_at<9>(J, i));
+    for (int i = 0; i < n; ++i) {
+      Eigen::Matrix<double, 3, 9> J;
+      gradient_at_node(mesh, frames, m_flat, i, J.data());
+      L.q.col(i) = projector(L.normals.col(i)) * divergence(J);
+      store_flat(L.tau[i] + L.q.col(i) * L.normals.col(i).transpose(), tension_flat.col(i).data());
+    }
   } else {
     // With m = kappa_B (B - kappa_m^R P) (4.6), kappa_m^R uniform, and Codazzi's identity
     // [(P . grad) . B] . P = grad_s tr B: q = kappa_B grad_s (2 kappa_m), one node-wise gradient.
-    const Eigen::MatrixXd grad_kappa = nodal_surface_gradient(mesh, frames, twice_kappa_m);
 #pragma omp parallel for schedule(static, kNodeChunk)
-    for (int i = 0; i < n; ++i) L.q.col(i) = kappa_B * projector(L.normals.col(i)) * gradient_at<1>(grad_kappa, i);
-  }
-
-  // In-plane tensions (4.3) at each node of each element from F^S = [x_xi x_eta 0] [X_xi X_eta n^R]^{-1},
-  // averaged over the elements sharing the node.
-  L.tau.resize(n);
-#pragma omp parallel for schedule(static, kNodeChunk)
-  for (int i = 0; i < n; ++i) {
-    Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
-    const std::vector<std::pair<int, int>>& around = mesh.node_elements[i];
-    for (size_t j = 0; j < around.size(); ++j) {
-      const auto [e, l] = around[j];
-      const Eigen::Matrix3d& frame = frames.element[frames.first[i] + j];
-      Eigen::Matrix3d deformed;
-      deformed << frame.col(0), frame.col(1), Eigen::Vector3d::Zero();
-      const Eigen::Matrix3d F = deformed * ref.inverse_frame[e][l];
-      const Eigen::Matrix3d V2 = F * F.transpose();  // (4.2)
-      const double I1 = V2.trace();
-      // lambda_1^2 lambda_2^2 = second invariant of V^2 (its third eigenvalue is zero).
-      const double J2 = 0.5 * (I1 * I1 - (V2 * V2).trace());
-      const TensionCoefficients c = membrane.coefficients(std::sqrt(J2), I1);
-      // P of the element's own tangent plane, the plane of V^2.
-      sum += c.a * projector(frame.col(2)) + c.b * V2;
+    for (int i = 0; i < n; ++i) {
+      Eigen::Vector3d grad_kappa;
+      gradient_at_node(mesh, frames, twice_kappa_m, i, grad_kappa.data());
+      L.q.col(i) = kappa_B * projector(L.normals.col(i)) * grad_kappa;
     }
-    L.tau[i] = sum / static_cast<double>(mesh.node_elements[i].size());
   }
 
   // Delta f = -(P . grad) . (tau + q n) (3.9).
-  L.df.resize(3, n);
   if (op == BendingOperator::nodal) {
-    std::vector<Eigen::Matrix3d> T(n);
-    for (int i = 0; i < n; ++i) T[i] = L.tau[i] + L.q.col(i) * L.normals.col(i).transpose();
-    const Eigen::MatrixXd grad_T = nodal_surface_gradient(mesh, frames, flatten(T));
 #pragma omp parallel for schedule(static, kNodeChunk)
-    for (int i = 0; i < n; ++i) L.df.col(i) = -divergence(gradient_at<9>(grad_T, i));
+    for (int i = 0; i < n; ++i) {
+      Eigen::Matrix<double, 3, 9> grad_T;
+      gradient_at_node(mesh, frames, tension_flat, i, grad_T.data());
+      L.df.col(i) = -divergence(grad_T);
+    }
   } else {
     // = -(P . grad) . tau - (div_s q) n - B . q with div_s q = kappa_B Delta_s (2 kappa_m) by the
     // weak Laplace-Beltrami operator, whose symmetry keeps every mode about the sphere from growing.
-    const Eigen::MatrixXd grad_tau = nodal_surface_gradient(mesh, frames, flatten(L.tau));
     const Eigen::MatrixXd laplacian_kappa =
         kappa_B == 0.0 ? Eigen::MatrixXd::Zero(1, n) : laplace_beltrami(mesh, nodes, twice_kappa_m);
 #pragma omp parallel for schedule(static, kNodeChunk)
-    for (int i = 0; i < n; ++i)
-      L.df.col(i) = -divergence(gradient_at<9>(grad_tau, i)) - kappa_B * laplacian_kappa(0, i) * L.normals.col(i) - L.B[i] * L.q.col(i);
-  }
-
-  // Principal tensions: the eigenvalues of sym(tau) whose eigenvectors lie in the tangent plane.
-  L.principal_tensions.resize(2, n);
-#pragma omp parallel for schedule(static, kNodeChunk)
-  for (int i = 0; i < n; ++i) {
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(0.5 * (L.tau[i] + L.tau[i].transpose()));
-    Eigen::Index normal_like = 0;
-    (eig.eigenvectors().transpose() * L.normals.col(i)).cwiseAbs().maxCoeff(&normal_like);
-    // The other two eigenvalues, in ascending order (the solver sorts them).
-    const Eigen::Index lower = normal_like == 0 ? 1 : 0, upper = normal_like == 2 ? 1 : 2;
-    L.principal_tensions(0, i) = eig.eigenvalues()(upper);
-    L.principal_tensions(1, i) = eig.eigenvalues()(lower);
+    for (int i = 0; i < n; ++i) {
+      Eigen::Matrix<double, 3, 9> grad_tau;
+      gradient_at_node(mesh, frames, tension_flat, i, grad_tau.data());
+      L.df.col(i) = -divergence(grad_tau) - kappa_B * laplacian_kappa(0, i) * L.normals.col(i) - L.B[i] * L.q.col(i);
+    }
   }
   return L;
 }

@@ -38,17 +38,6 @@ struct NodalFrames {
 
 NodalFrames nodal_frames(const TriangleMesh& mesh, const Eigen::Matrix3Xd& nodes);
 
-/// Surface gradient of a nodal field f [m x n_nodes], averaged over the elements sharing each
-/// node: column j [3 m] holds node j's [3 x m] matrix G (column-major) with G(i, c) = d f_c / d x_i
-/// (tangential); gradient_at(grad, j) views it.
-Eigen::MatrixXd nodal_surface_gradient(const TriangleMesh& mesh, const NodalFrames& frames, const Eigen::MatrixXd& field);
-
-/// Node j's [3 x m] gradient in the result of nodal_surface_gradient for an m-row field.
-template <int m>
-Eigen::Map<const Eigen::Matrix<double, 3, m>> gradient_at(const Eigen::MatrixXd& grad, int j) {
-  return Eigen::Map<const Eigen::Matrix<double, 3, m>>(grad.col(j).data());
-}
-
 /// The reference configuration of the elastic tensions: per element and local node the inverse
 /// of [X_xi X_eta n^R] (columns, n^R the element's unit normal there), so that
 /// F^S = [x_xi x_eta 0] times it (4.1).

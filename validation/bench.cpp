@@ -1,7 +1,8 @@
 // bendcap-bench: what one time step costs, part by part, for both solvers, on the figure-2
 // spheroid under bending (lambda = 1 and 5), with 1 and 2 OpenMP threads; and how close the 3D
 // Stokeslet sums come to a plain loop over the same number of pairs. Medians over repeated
-// velocity evaluations (one explicit-Euler step each).
+// velocity evaluations (one explicit-Euler step each); the thread counts take turns in rounds
+// (compare_threads), so that the speed-up compares evaluations made seconds apart.
 //   bendcap-bench            axisym 64, 128, 256 elements; 3D levels 2 and 3
 //   bendcap-bench --level4   also 3D level 4
 
@@ -11,6 +12,7 @@
 #include <cstdio>
 #include <cstring>
 #include <random>
+#include <string>
 #include <vector>
 
 #ifdef _OPENMP
@@ -59,43 +61,92 @@ double ms_since(clock_type::time_point start) {
   return std::chrono::duration<double, std::milli>(clock_type::now() - start).count();
 }
 
-struct ThreedFigures {
-  double loads, quadrature, single_layer, solve, step;  // median ms
-  int iterations;
+/// The wall times [ms] of one velocity evaluation, part by part (axisym: step only).
+struct Sample {
+  double loads = 0.0, quadrature = 0.0, single_layer = 0.0, solve = 0.0, step = 0.0;
+  int iterations = 0;
 };
 
-/// With new_layout, every evaluation alternates between the state and the state scaled by 1.1 (all
-/// distances changed by 10 %: every evaluation builds a new quadrature layout); otherwise the state
-/// moves by 1e-9 of its velocity after each evaluation (the layout is kept and moved).
-ThreedFigures threed_step(const bendcap::threed::CapsuleModel& model, int minimum, double budget_s, bool new_layout) {
+/// The samples at 1 and 2 threads, and the speed-up of each round.
+struct ThreadComparison {
+  std::vector<Sample> samples[2];
+  std::vector<double> speedups;
+  /// The median over the samples at 1 (threads = 1) or 2 threads of one part.
+  double median_of(int threads, double Sample::*part) const {
+    std::vector<double> v;
+    for (const Sample& x : samples[threads - 1]) v.push_back(x.*part);
+    return median(v);
+  }
+};
+
+/// Rounds of kBlock evaluations at 1 thread, then kBlock at 2, each block after one evaluation
+/// that is not timed (it warms the caches for its thread count), at least min_rounds and until
+/// budget_s is spent. The speed-up of a round is the ratio of its two blocks' median steps: this
+/// VM's speed drifts by 10-15 % from one minute to the next, and blocks seconds apart see the
+/// same machine where whole minute-long series at one thread count, then the other, do not.
+template <class Evaluate>
+ThreadComparison compare_threads(int min_rounds, double budget_s, Evaluate&& evaluate) {
+  constexpr int kBlock = 4;
+  ThreadComparison c;
+  const auto budget = clock_type::now() + std::chrono::duration<double>(budget_s);
+  for (int round = 0; round < min_rounds || (round < 40 && clock_type::now() < budget); ++round) {
+    double block_median[2];
+    for (int threads : {1, 2}) {
+      set_threads(threads);
+      evaluate();
+      std::vector<double> steps;
+      for (int k = 0; k < kBlock; ++k) {
+        c.samples[threads - 1].push_back(evaluate());
+        steps.push_back(c.samples[threads - 1].back().step);
+      }
+      block_median[threads - 1] = median(steps);
+    }
+    c.speedups.push_back(block_median[0] / block_median[1]);
+  }
+  return c;
+}
+
+/// A 3D model's evaluations: with new_layout, every evaluation alternates between the state and the
+/// state scaled by 1.1 (all distances changed by 10 %: every evaluation builds a new quadrature
+/// layout); otherwise the state moves by 1e-9 of its velocity after each evaluation (the layout is
+/// kept and moved).
+ThreadComparison threed_step(const bendcap::threed::CapsuleModel& model, int min_rounds, double budget_s,
+                             bool new_layout) {
   Eigen::VectorXd state = model.initial_state();
-  std::vector<double> loads, quadrature, single_layer, solve, step;
-  int iterations = 0;
   long evaluation = 0;
-  repeat(minimum, budget_s, [&] {
+  return compare_threads(min_rounds, budget_s, [&] {
     const Eigen::VectorXd evaluated = new_layout && ++evaluation % 2 == 0 ? Eigen::VectorXd(1.1 * state) : state;
     const auto start = clock_type::now();
     const bendcap::threed::CapsuleEvaluation ev = model.evaluate(evaluated);
-    step.push_back(ms_since(start));
-    loads.push_back(1e3 * ev.timings.loads);
-    quadrature.push_back(1e3 * ev.timings.quadrature);
-    single_layer.push_back(1e3 * ev.timings.single_layer);
-    solve.push_back(1e3 * ev.timings.solve);
-    iterations = ev.solve.iterations;
+    Sample x;
+    x.step = ms_since(start);
+    x.loads = 1e3 * ev.timings.loads;
+    x.quadrature = 1e3 * ev.timings.quadrature;
+    x.single_layer = 1e3 * ev.timings.single_layer;
+    x.solve = 1e3 * ev.timings.solve;
+    x.iterations = ev.solve.iterations;
     state += 1e-9 * Eigen::Map<const Eigen::VectorXd>(ev.velocity.data(), ev.velocity.size());
+    return x;
   });
-  return {median(loads), median(quadrature), median(single_layer), median(solve), median(step), iterations};
 }
 
-double axisym_step(const bendcap::axisym::CapsuleModel& model, int minimum, double budget_s) {
+ThreadComparison axisym_step(const bendcap::axisym::CapsuleModel& model, int min_rounds, double budget_s) {
   Eigen::VectorXd state = model.initial_state();
-  std::vector<double> step;
-  repeat(minimum, budget_s, [&] {
+  return compare_threads(min_rounds, budget_s, [&] {
     const auto start = clock_type::now();
     state += 1e-9 * model.velocity(state);
-    step.push_back(ms_since(start));
+    Sample x;
+    x.step = ms_since(start);
+    return x;
   });
-  return median(step);
+}
+
+/// "1.85 (1.71-1.97)": the median speed-up over the rounds and its range.
+std::string speedup_text(const std::vector<double>& speedups) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.2f (%.2f-%.2f)", median(speedups),
+                *std::min_element(speedups.begin(), speedups.end()), *std::max_element(speedups.begin(), speedups.end()));
+  return text;
 }
 
 /// Stokeslet pairs per second of a plain loop: targets x sources, structure of arrays, one thread.
@@ -142,8 +193,9 @@ int main(int argc, char** argv) {
   // evaluations of a run do: LayerPotentials::update); "new": a layout built for the state, at
   // lambda = 1 only (the alternating states would spoil the GMRES initial guess at lambda = 5; a new
   // layout there costs the same extra quadrature time as at lambda = 1).
-  std::printf("\n## 3D\n%6s %6s %7s %5s %7s %7s %9s %8s %8s %10s %9s %8s\n", "level", "lambda", "threads", "nodes",
-              "layout", "loads", "quadrat.", "single", "solve", "iterations", "step", "speedup");
+  std::printf("\n## 3D\n%6s %6s %7s %5s %7s %7s %9s %8s %8s %10s %9s  %s\n", "level", "lambda", "threads", "nodes",
+              "layout", "loads", "quadrat.", "single", "solve", "iterations", "step",
+              "speed-up of 2 threads: median over rounds (range)");
   for (int level = 2; level <= (level4 ? 4 : 3); ++level) {
     for (double lambda : {1.0, 5.0}) {
       bendcap::RunParams p = figure2(lambda);
@@ -151,14 +203,13 @@ int main(int argc, char** argv) {
       const bendcap::threed::CapsuleModel model(p);
       for (bool new_layout : {false, true}) {
         if (new_layout && lambda != 1.0) continue;
-        double one_thread = 0.0;
+        const ThreadComparison c = threed_step(model, 3, level == 4 ? 20.0 : 8.0, new_layout);
         for (int threads : {1, 2}) {
-          set_threads(threads);
-          const ThreedFigures f = threed_step(model, 3, level == 4 ? 10.0 : 4.0, new_layout);
-          if (threads == 1) one_thread = f.step;
-          std::printf("%6d %6.1f %7d %5d %7s %7.2f %9.2f %8.2f %8.2f %10d %9.2f %8.2f\n", level, lambda, threads,
-                      model.mesh().node_count(), new_layout ? "new" : "moved", f.loads, f.quadrature, f.single_layer,
-                      f.solve, f.iterations, f.step, one_thread / f.step);
+          std::printf("%6d %6.1f %7d %5d %7s %7.2f %9.2f %8.2f %8.2f %10d %9.2f  %s\n", level, lambda, threads,
+                      model.mesh().node_count(), new_layout ? "new" : "moved", c.median_of(threads, &Sample::loads),
+                      c.median_of(threads, &Sample::quadrature), c.median_of(threads, &Sample::single_layer),
+                      c.median_of(threads, &Sample::solve), c.samples[threads - 1].back().iterations,
+                      c.median_of(threads, &Sample::step), threads == 2 ? speedup_text(c.speedups).c_str() : "");
         }
       }
     }
@@ -187,19 +238,17 @@ int main(int argc, char** argv) {
                 layers.pair_count(), production, plain, production / plain);
   }
 
-  std::printf("\n## axisym\n%8s %6s %7s %9s %8s\n", "elements", "lambda", "threads", "step", "speedup");
+  std::printf("\n## axisym\n%8s %6s %7s %9s  %s\n", "elements", "lambda", "threads", "step",
+              "speed-up of 2 threads: median over rounds (range)");
   for (double lambda : {1.0, 5.0}) {
     for (int elements : {64, 128, 256}) {
       bendcap::RunParams p = figure2(lambda);
       p.discretization.elements = elements;
       const bendcap::axisym::CapsuleModel model(p);
-      double one_thread = 0.0;
-      for (int threads : {1, 2}) {
-        set_threads(threads);
-        const double step = axisym_step(model, 5, 2.0);
-        if (threads == 1) one_thread = step;
-        std::printf("%8d %6.1f %7d %9.3f %8.2f\n", elements, lambda, threads, step, one_thread / step);
-      }
+      const ThreadComparison c = axisym_step(model, 5, 4.0);
+      for (int threads : {1, 2})
+        std::printf("%8d %6.1f %7d %9.3f  %s\n", elements, lambda, threads, c.median_of(threads, &Sample::step),
+                    threads == 2 ? speedup_text(c.speedups).c_str() : "");
     }
   }
   return 0;

@@ -8,8 +8,8 @@
 namespace bendcap::threed {
 
 LoadMoments load_moments(const TriangleMesh& mesh, const Eigen::Matrix3Xd& nodes) {
-  // Degree 8: the shape function (2) times x (2) times the area element of a curved element
-  // (degree 2 in each component of the normal); the torque of a smooth field comes out to 1e-12.
+  // Degree 8: the shape function times x is of degree 4, x_xi x x_eta of degree 2 in each
+  // component; only the norm of the latter is not a polynomial.
   static const TriangleRule rule = triangle_rule(8);
   const int n = mesh.node_count();
   LoadMoments m;

@@ -30,7 +30,7 @@ struct NetLoad {
   Eigen::Vector3d torque = Eigen::Vector3d::Zero();
 };
 
-/// The moments of the mesh with node positions `nodes` [3 x n], by an element rule of degree 8.
+/// The moments of the mesh with node positions `nodes` [3 x n], by an element rule of degree 5.
 LoadMoments load_moments(const TriangleMesh& mesh, const Eigen::Matrix3Xd& nodes);
 
 /// The net force and torque of f [3 x n].

@@ -89,7 +89,8 @@ struct DiscretizationParams {
   BendingOperator bending_operator = BendingOperator::nodal;
   /// 3D: sweeps of neighbour averaging of the traction jump before the boundary integral
   /// (threed/load_smoothing.hpp): 0 is the paper's scheme; each sweep halves the load's
-  /// mesh-scale part, whose growth ends long shear runs with material node motion. The same
+  /// mesh-scale part, whose growth ends long shear runs with material node motion; afterwards
+  /// the load gets back its net force and torque (threed/net_load.hpp). The same
   /// smoothing length at every level takes 4^(level - 3) sweeps (1 at level 3, 4 at level 4).
   int load_smoothing = 0;
 };

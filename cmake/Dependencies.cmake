@@ -1,6 +1,7 @@
 # Third-party packages, all from Debian (scripts/install_deps.sh installs them).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GSL REQUIRED)
+find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Math
 find_package(tomlplusplus REQUIRED)
 find_package(OpenMP)
 find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)

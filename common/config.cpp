@@ -58,7 +58,8 @@ constexpr Spelling<LinearSolverKind> linear_solvers[] = {
 constexpr Spelling<SymmetryKind> symmetries[] = {BENDCAP_SPELL(SymmetryKind, none), BENDCAP_SPELL(SymmetryKind, z0)};
 constexpr Spelling<NodeMotion> node_motions[] = {BENDCAP_SPELL(NodeMotion, material), BENDCAP_SPELL(NodeMotion, normal)};
 constexpr Spelling<BendingOperator> bending_operators[] = {BENDCAP_SPELL(BendingOperator, nodal),
-                                                           BENDCAP_SPELL(BendingOperator, weak)};
+                                                           BENDCAP_SPELL(BendingOperator, weak),
+                                                           BENDCAP_SPELL(BendingOperator, spectral)};
 constexpr Spelling<SolverKind> solvers[] = {BENDCAP_SPELL(SolverKind, axisym),
                                             BENDCAP_SPELL(SolverKind, threed)};
 #undef BENDCAP_SPELL
@@ -254,6 +255,7 @@ const Field fields[] = {
     BENDCAP_FIELD(discretization, node_motion),
     BENDCAP_FIELD(discretization, bending_operator),
     BENDCAP_FIELD(discretization, load_smoothing),
+    BENDCAP_FIELD(discretization, harmonic_degree),
     BENDCAP_FIELD(time, integrator),
     BENDCAP_FIELD(time, dt),
     BENDCAP_FIELD(time, t_end),

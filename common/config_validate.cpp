@@ -78,6 +78,8 @@ std::optional<Problem> first_problem(const RunParams& p, SolverKind solver) {
   c.in_range(non_negative(d.filter), "discretization.filter", d.filter, "a number >= 0");
   c.in_range(d.load_smoothing >= 0 && d.load_smoothing <= 64, "discretization.load_smoothing", d.load_smoothing,
              "an integer in 0..64");
+  c.in_range(d.harmonic_degree >= 0 && d.harmonic_degree <= 200, "discretization.harmonic_degree",
+             d.harmonic_degree, "an integer in 0..200 (0: chosen by the level)");
 
   c.in_range(positive(p.time.dt), "time.dt", p.time.dt, "a number > 0");
   c.in_range(non_negative(p.time.t_end), "time.t_end", p.time.t_end, "a number >= 0");
@@ -107,6 +109,8 @@ std::optional<Problem> first_problem(const RunParams& p, SolverKind solver) {
               toml_text(p.discretization.node_motion), "node_motion is a 3D option", "material with axisym");
     c.require(p.discretization.bending_operator == BendingOperator::nodal, "discretization.bending_operator",
               toml_text(p.discretization.bending_operator), "bending_operator is a 3D option", "nodal with axisym");
+    c.require(p.discretization.harmonic_degree == 0, "discretization.harmonic_degree",
+              toml_text(p.discretization.harmonic_degree), "harmonic_degree is a 3D option", "0 with axisym");
     c.require(p.discretization.load_smoothing == 0, "discretization.load_smoothing",
               toml_text(p.discretization.load_smoothing), "load_smoothing is a 3D option", "0 with axisym");
   } else {
@@ -120,6 +124,16 @@ std::optional<Problem> first_problem(const RunParams& p, SolverKind solver) {
               "discretization.node_motion", toml_text(p.discretization.node_motion),
               "normal node motion loses the material points the elastic tensions need",
               "material, or membrane.law = \"none\" / elastic_modulus = 0");
+    const DiscretizationParams& d3 = p.discretization;
+    const long nodes = 16L * (1L << (2 * std::clamp(d3.level, 0, 5))) + 2;  // threed/mesh.hpp
+    c.require(d3.harmonic_degree == 0 || d3.bending_operator == BendingOperator::spectral,
+              "discretization.harmonic_degree", toml_text(d3.harmonic_degree),
+              "harmonic_degree is used only by the spectral bending_operator", "0, or bending_operator = \"spectral\"");
+    c.require(long(d3.harmonic_degree + 1) * (d3.harmonic_degree + 1) <= nodes, "discretization.harmonic_degree",
+              toml_text(d3.harmonic_degree),
+              "(degree + 1)^2 coefficients need at least as many nodes (" + std::to_string(nodes) + " at level " +
+                  std::to_string(d3.level) + ")",
+              "0 (chosen by the level)");
     c.require(p.bending.law == BendingLawKind::cartesian, "bending.law", toml_text(p.bending.law),
               std::string(name_of(p.bending.law)) + " is an axisym law", "cartesian with threed");
     c.require(p.bending.reference != BendingReference::initial, "bending.reference",

@@ -58,7 +58,7 @@ struct FlowParams {
 enum class LinearSolverKind { gmres, successive_substitution };
 enum class SymmetryKind { none, z0 };
 enum class NodeMotion { material, normal };
-enum class BendingOperator { nodal, weak };
+enum class BendingOperator { nodal, weak, spectral };
 
 struct DiscretizationParams {
   int level = 3;              ///< 3D: octahedron subdivisions, 8 * 4^level six-node elements
@@ -86,7 +86,13 @@ struct DiscretizationParams {
   /// the sphere; figure 2 relaxes to the sphere at t = 3 at level 3, but first order: a 1.4 % off
   /// axisym at t = 0.25 against 0.4 % for nodal; runs in shear with elasticity fail sooner than
   /// with nodal).
+  /// spectral: every load from a spherical-harmonic series of the surface in material coordinates,
+  /// the traction jump in Galerkin form (threed/spectral_mechanics.hpp; no mode above the series'
+  /// degree carries a load).
   BendingOperator bending_operator = BendingOperator::nodal;
+  /// 3D, bending_operator = spectral: the degree L of the series; 0 picks the largest L with
+  /// (L + 1)^2 <= nodes / 2 (10, 21, 44 at levels 2, 3, 4).
+  int harmonic_degree = 0;
   /// 3D: sweeps of neighbour averaging of the traction jump before the boundary integral
   /// (threed/load_smoothing.hpp): 0 is the paper's scheme; each sweep halves the load's
   /// mesh-scale part, whose growth ends long shear runs with material node motion; afterwards

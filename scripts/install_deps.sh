@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config
-  libeigen3-dev libgsl-dev
+  libeigen3-dev libgsl-dev libboost-dev
   libgtest-dev libgmock-dev
   libtomlplusplus-dev libcli11-dev
   python3 python3-matplotlib python3-numpy

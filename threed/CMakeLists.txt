@@ -21,7 +21,8 @@ if(BENDCAP_BUILD_TESTS)
   if(BENDCAP_THREED_TESTS)
     add_executable(bendcap_threed_tests ${BENDCAP_THREED_TESTS})
     # bendcap::axisym: the cross-solver tests compare the two solvers.
-    target_link_libraries(bendcap_threed_tests PRIVATE bendcap::threed bendcap::axisym bendcap::warnings GTest::gtest_main)
+    target_link_libraries(bendcap_threed_tests PRIVATE bendcap::threed bendcap::axisym bendcap::warnings Boost::headers
+                          GTest::gtest_main)
     target_compile_definitions(bendcap_threed_tests PRIVATE BENDCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     # Test suites whose name ends in "Slow" carry the ctest label "slow" (excluded by scripts/test.sh).
     gtest_discover_tests(bendcap_threed_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-*Slow.*"

@@ -45,6 +45,11 @@ CapsuleModel::CapsuleModel(const RunParams& params)
                                     uniform_reference_curvature(params.bending.reference, params.shape.equivalent_radius))),
       trace_nodes_(nodes_on_plane_z0(mesh_)) {
   if (params.discretization.load_smoothing > 0) neighbours_ = element_neighbours(mesh_);
+  if (params.discretization.bending_operator == BendingOperator::spectral) {
+    const int degree = params.discretization.harmonic_degree > 0 ? params.discretization.harmonic_degree
+                                                                 : SpectralMechanics::default_degree(mesh_.node_count());
+    spectral_.emplace(unit_sphere_mesh(params.discretization.level).nodes, mesh_.nodes, degree, reference_.kappa_m);
+  }
   const int n = mesh_.node_count();
   initial_area_elements_.resize(mesh_.element_count());
   for (int e = 0; e < mesh_.element_count(); ++e)
@@ -120,7 +125,7 @@ CapsuleEvaluation CapsuleModel::evaluate(const Eigen::VectorXd& state) const {
   if (!state.allFinite()) return refused("velocity evaluation refused: a stage state is not finite");
   if (const std::string folded = state_trouble(state); !folded.empty())
     return refused("velocity evaluation refused at a stage state: " + folded);
-  out.loads = membrane_loads(mesh_, nodes, reference_, membrane_, bending_, params_.discretization.bending_operator);
+  out.loads = loads_of(nodes);
   if (params_.discretization.load_smoothing > 0) {
     // The smoothing keeps the net force and torque of the load (threed/net_load.hpp).
     const LoadMoments moments = load_moments(mesh_, nodes);
@@ -171,6 +176,11 @@ CapsuleEvaluation CapsuleModel::evaluate(const Eigen::VectorXd& state) const {
   last_solve_ = out.solve;
   out.velocity = expand(Eigen::Map<const Eigen::Matrix3Xd>(u.data(), 3, T));
   return out;
+}
+
+MembraneLoads CapsuleModel::loads_of(const Eigen::Matrix3Xd& nodes) const {
+  if (spectral_) return spectral_->loads(nodes, membrane_, bending_);
+  return membrane_loads(mesh_, nodes, reference_, membrane_, bending_, params_.discretization.bending_operator);
 }
 
 Eigen::VectorXd CapsuleModel::velocity(const Eigen::VectorXd& state) const {
@@ -243,7 +253,7 @@ void CapsuleModel::write_snapshot(const std::filesystem::path& dir, double t, co
   const std::vector<Eigen::Vector2d> trace = z0_trace(mesh_, nodes);
   write_trace_csv(dir / ("trace_z0_" + std::string(stamp) + ".csv"), trace);
   write_plane_loads_csv(dir / ("loads_z0_" + std::string(stamp) + ".csv"), nodes,
-                        membrane_loads(mesh_, nodes, reference_, membrane_, bending_, params_.discretization.bending_operator),
+                        loads_of(nodes),
                         trace_nodes_, trace_centroid(trace));
   if (!params_.output.vtk) return;
   const CapsuleEvaluation ev = evaluate(state);

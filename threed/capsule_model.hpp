@@ -17,6 +17,7 @@
 #include "threed/gmres.hpp"
 #include "threed/membrane_mechanics.hpp"
 #include "threed/mesh.hpp"
+#include "threed/spectral_mechanics.hpp"
 
 namespace bendcap::threed {
 
@@ -80,6 +81,9 @@ class CapsuleModel {
   MembraneLaw membrane_;
   BendingLaw bending_;
   MembraneReference reference_;
+  std::optional<SpectralMechanics> spectral_;  // with discretization.bending_operator = spectral
+  /// The membrane loads of a state by the configured operator.
+  MembraneLoads loads_of(const Eigen::Matrix3Xd& nodes) const;
   // Targets of the boundary integrals: every node, or with z0 symmetry those with z >= 0; each
   // node's velocity is that of target source_[j] (times diag(1, 1, -1) when mirrored_[j]).
   std::vector<int> targets_;

@@ -101,7 +101,8 @@ Eigen::Matrix3d in_plane_tension(const TriangleMesh& mesh, const NodalFrames& fr
   return sum / static_cast<double>(around.size());
 }
 
-// The eigenvalues of sym(tau) whose eigenvectors lie in the tangent plane of normal n, larger first.
+}  // namespace
+
 Eigen::Vector2d principal_tensions(const Eigen::Matrix3d& tau, const Eigen::Vector3d& n) {
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(0.5 * (tau + tau.transpose()));
   Eigen::Index normal_like = 0;
@@ -110,8 +111,6 @@ Eigen::Vector2d principal_tensions(const Eigen::Matrix3d& tau, const Eigen::Vect
   const Eigen::Index lower = normal_like == 0 ? 1 : 0, upper = normal_like == 2 ? 1 : 2;
   return {eig.eigenvalues()(upper), eig.eigenvalues()(lower)};
 }
-
-}  // namespace
 
 NodalFrames nodal_frames(const TriangleMesh& mesh, const Eigen::Matrix3Xd& nodes) {
   const int n = mesh.node_count();

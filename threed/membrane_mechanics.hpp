@@ -61,6 +61,9 @@ struct MembraneLoads {
   Eigen::Matrix3Xd df;                    ///< traction jump (3.9)
 };
 
+/// The eigenvalues of sym(tau) whose eigenvectors lie in the tangent plane of normal n, larger first.
+Eigen::Vector2d principal_tensions(const Eigen::Matrix3d& tau, const Eigen::Vector3d& n);
+
 MembraneLoads membrane_loads(const TriangleMesh& mesh, const Eigen::Matrix3Xd& nodes, const MembraneReference& ref,
                              const MembraneLaw& membrane, const BendingLaw& bending,
                              BendingOperator op = BendingOperator::nodal);

@@ -2,6 +2,7 @@
 // [Pozrikidis2001]: the curvature tensor from (3.7), averaged over elements and symmetrised).
 
 #include "threed/membrane_mechanics.hpp"
+#include "threed/spectral_mechanics.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,14 +15,19 @@ namespace {
 
 // Largest error of the two tangential eigenvalues of B against exact principal curvatures
 // (k1 >= k2) at every node of a 1:2:3 ellipsoid mesh (x^2/a^2 + y^2/b^2 + z^2/c^2 = 1).
-double ellipsoid_curvature_error(int level) {
+// The node-wise scheme of the paper, or the spectral one at its default degree.
+double ellipsoid_curvature_error(int level, bool spectral = false) {
   ShapeParams shape;
   shape.kind = ShapeKind::spheroid;
   shape.axes = {1.0, 2.0, 3.0};
   const TriangleMesh mesh = capsule_mesh(shape, level);
   const double s = 1.0 / std::cbrt(6.0), a = s, b = 2 * s, c = 3 * s;
-  const MembraneLoads L = membrane_loads(mesh, mesh.nodes, membrane_reference(mesh, mesh.nodes, 0.0),
-                                         MembraneLaw{}, BendingLaw{BendingLawKind::cartesian, 1.0, 0.0});
+  const BendingLaw bending{BendingLawKind::cartesian, 1.0, 0.0};
+  const MembraneLoads L =
+      spectral ? SpectralMechanics(unit_sphere_mesh(level).nodes, mesh.nodes,
+                                   SpectralMechanics::default_degree(mesh.node_count()), 0.0)
+                     .loads(mesh.nodes, MembraneLaw{}, bending)
+               : membrane_loads(mesh, mesh.nodes, membrane_reference(mesh, mesh.nodes, 0.0), MembraneLaw{}, bending);
   double err = 0.0;
   for (int i = 0; i < mesh.node_count(); ++i) {
     const Eigen::Vector3d p = mesh.nodes.col(i);
@@ -48,6 +54,17 @@ TEST(ThreedCurvature, EllipsoidPrincipalCurvaturesConvergeWithLevel) {
   EXPECT_LT(e3, e2);
   EXPECT_GT(std::log2(e3 / e4), 1.2);
   EXPECT_LT(e4, 0.03 * 5.45);
+}
+
+// The spectral scheme converges faster than any power: the errors at levels 2, 3, 4 (degrees 10,
+// 21, 44) fall by more than the nodal scheme's order 1.55 would give.
+TEST(ThreedCurvature, SpectralEllipsoidCurvaturesConvergeFasterThanNodal) {
+  const double e2 = ellipsoid_curvature_error(2, true), e3 = ellipsoid_curvature_error(3, true),
+               e4 = ellipsoid_curvature_error(4, true);
+  std::printf("    spectral, 1:2:3 ellipsoid max curvature error: level 2 %.3e, 3 %.3e, 4 %.3e\n", e2, e3, e4);
+  EXPECT_LT(e3, 0.3 * e2);
+  EXPECT_LT(e4, 0.1 * e3);
+  EXPECT_LT(e3, ellipsoid_curvature_error(3));
 }
 
 TEST(ThreedCurvature, SphereHasIsotropicCurvatureAndNoTransverseShear) {

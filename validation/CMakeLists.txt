@@ -40,6 +40,11 @@ if(BENDCAP_BUILD_TESTS)
   add_test(NAME Validation.UnknownSuiteIsBadUsage
            COMMAND sh -c "\"$0\" --suite no-such-suite --out \"$1\" 2> \"$1.err\"; [ $? -eq 2 ] && grep -q 'unknown suite or check' \"$1.err\""
                    $<TARGET_FILE:bendcap-validate> ${PROJECT_BINARY_DIR}/validation-selftest-unknown)
+  # The bad suite corpus (data/cases/bad/suites/) and bad --var: exit 2 before any run, nothing written.
+  add_test(NAME Validation.BadSuitesAreRefusedBeforeAnyRun
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/bad_suites_test.sh $<TARGET_FILE:bendcap-validate>
+                   ${PROJECT_SOURCE_DIR}/data/cases/bad/suites)
   set_tests_properties(Validation.FailingCheckExitsNonZero Validation.MissingCaseFileIsBadUsage Validation.UnknownSuiteIsBadUsage
+                       Validation.BadSuitesAreRefusedBeforeAnyRun
                        PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1)
 endif()

@@ -44,6 +44,29 @@ namespace {
   throw UsageError(file.string() + ": " + what);
 }
 
+// Check names and run labels name folders and files under the harness's --out
+// (OUT/runs/CHECK-LABEL, OUT/figures/CHECK_*.png): plain names only, so that none can leave it.
+bool is_plain_name(const std::string& s) {
+  const auto plain = [](char ch) {
+    return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '-' || ch == '_' ||
+           ch == '.';
+  };
+  return !s.empty() && s.front() != '.' && std::all_of(s.begin(), s.end(), plain);
+}
+
+const char* const kPlainName = "letters, digits, '-', '_' and '.', not starting with '.'";
+
+// True when p, resolved canonically (symbolic links, "..", an absolute path), lies inside root.
+bool resolves_inside(const fs::path& p, const fs::path& root) {
+  std::error_code ec;
+  const fs::path r = fs::weakly_canonical(root, ec);
+  if (ec) return false;
+  const fs::path c = fs::weakly_canonical(p, ec);
+  if (ec) return false;
+  const auto [ri, ci] = std::mismatch(r.begin(), r.end(), c.begin(), c.end());
+  return ri == r.end() && ci != c.end();
+}
+
 // Replaces ${name} by vars[name]; an unknown name is an error.
 std::string substitute(const std::string& s, const std::map<std::string, std::string>& vars, const fs::path& file) {
   std::string out;
@@ -77,15 +100,31 @@ RunSpec read_run(const toml::table& t, const SuiteContext& ctx, const std::map<s
   r.solver = t["solver"].value_or(std::string());
   const std::string case_name = t["case"].value_or(std::string());
   if (r.label.empty() || case_name.empty()) fail(file, "check " + check + ": every run needs label and case");
+  if (!is_plain_name(r.label))
+    fail(file, "check " + check + ": run label \"" + r.label + "\" is not a plain name (" + kPlainName +
+                   "): it names the run's folder OUT/runs/" + check + "-LABEL");
   if (r.solver != "axisym" && r.solver != "3d")
     fail(file, "check " + check + ", run " + r.label + ": solver must be \"axisym\" or \"3d\" (got \"" + r.solver + "\")");
   r.case_file = ctx.data_dir / "cases" / case_name;
+  if (!resolves_inside(r.case_file, ctx.data_dir / "cases"))
+    fail(file, "check " + check + ", run " + r.label + ": case = \"" + case_name + "\" leaves " +
+                   (ctx.data_dir / "cases").string() + " (give a path relative to it)");
   if (!fs::is_regular_file(r.case_file))
     fail(file, "check " + check + ", run " + r.label + ": case file " + r.case_file.string() + " does not exist");
   if (const toml::array* sets = t["set"].as_array())
     for (const toml::node& s : *sets) r.sets.push_back(substitute(s.value_or(std::string()), vars, file));
   r.sets.insert(r.sets.end(), ctx.set_all.begin(), ctx.set_all.end());
   return r;
+}
+
+// The data files a check names: --regenerate-golden writes the golden file, so it must stay in data/golden/.
+void check_data_files(const Check& c, const SuiteContext& ctx, const fs::path& file) {
+  if (c.kind == "golden") {
+    const std::string golden = c.text("golden", c.name + ".csv");
+    const fs::path dir = ctx.data_dir / "golden";
+    if (!resolves_inside(dir / golden, dir))
+      fail(file, "check " + c.name + ": golden = \"" + golden + "\" leaves " + dir.string() + " (give a file name in it)");
+  }
 }
 
 const std::set<std::string> kKinds = {"pair", "rate", "reference", "steady", "golden", "family", "profile", "identity"};
@@ -142,7 +181,10 @@ std::vector<Check> load_suite(const SuiteContext& ctx, const std::string& name_o
     c.title = substitute((*t)["title"].value_or(c.name), vars, file);
     c.description = substitute((*t)["description"].value_or(std::string()), vars, file);
     if (c.name.empty()) fail(file, "a [[check]] has no name");
+    if (!is_plain_name(c.name))
+      fail(file, "check name \"" + c.name + "\" is not a plain name (" + kPlainName + "): it names folders and files under OUT");
     if (!kKinds.count(c.kind)) fail(file, "check " + c.name + ": unknown kind \"" + c.kind + "\"");
+    check_data_files(c, ctx, file);
     if (const toml::array* runs = (*t)["runs"].as_array())
       for (const toml::node& r : *runs)
         if (const toml::table* rt = r.as_table()) c.runs.push_back(read_run(*rt, ctx, vars, file, c.name));

@@ -8,6 +8,7 @@
 //   level3d = 2
 //   [[check]]
 //   name = "fig2-spheroid"        # unique over all suites; --suite NAME selects it alone
+//                                 # names and run labels are plain: letters, digits, - _ ., not starting with .
 //   kind = "pair"                 # pair | rate | reference | steady | golden | identity
 //   title = "..."
 //   runs = [ { label = "axisym", solver = "axisym", case = "axisym/fig2_spheroid.toml", set = [...] }, ... ]
@@ -36,7 +37,7 @@ class UsageError : public std::runtime_error {
 
 /// One solver run: the binary (axisym | 3d), the case file and overrides, as the CLI takes them.
 struct RunSpec {
-  std::string label;                    ///< short name, unique within the check ("axisym", "3d-L2")
+  std::string label;                    ///< short plain name, unique within the check ("axisym", "3d-L2")
   std::string solver;                   ///< "axisym" or "3d"
   std::filesystem::path case_file;      ///< absolute path of the TOML case
   std::vector<std::string> sets;        ///< "section.key=value" overrides, ${vars} substituted
@@ -80,7 +81,8 @@ struct SuiteContext {
 std::vector<std::string> list_suites(const SuiteContext& ctx);
 
 /// Loads a suite file (a name in data/suites/ or a path ending in .toml) and returns its checks.
-/// Throws UsageError naming the file and what is wrong (a missing case file included).
+/// Throws UsageError naming the file and what is wrong (a missing case file included, a case
+/// path that resolves outside data/cases/, a check name or run label that is not a plain name).
 std::vector<Check> load_suite(const SuiteContext& ctx, const std::string& name_or_path);
 
 /// Resolves each selector (a suite name, a suite file path, or the name of one check in any suite)

@@ -52,6 +52,31 @@ Check synthetic_check(const std::string& kind, const fs::path& dir, std::initial
   return c;
 }
 
+// A fresh directory that is removed again when the test ends.
+struct ScratchDir {
+  fs::path path;
+  explicit ScratchDir(const std::string& name) : path(temp_dir(name)) {}
+  ~ScratchDir() { fs::remove_all(path); }
+};
+
+// A suite of one check with one run, as TOML text (`extra` goes into the [[check]] table).
+std::string one_check_suite(const std::string& check, const std::string& label, const std::string& case_path,
+                            const std::string& extra = "", const std::string& kind = "identity") {
+  return "[[check]]\nname = '" + check + "'\nkind = \"" + kind + "\"\n" + extra + "runs = [{ label = '" + label +
+         "', solver = \"axisym\", case = '" + case_path + "' }]\n"
+         "[[check.metric]]\nname = \"final_D\"\ntolerance = 1.0\nreason = \"r\"\n";
+}
+
+// The message of the UsageError that loading `suite` throws ("" if it loads).
+std::string load_error(const SuiteContext& ctx, const fs::path& suite) {
+  try {
+    load_suite(ctx, suite.string());
+  } catch (const UsageError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 SuiteContext repo_context() {
   SuiteContext ctx;
   ctx.data_dir = fs::path(BENDCAP_SOURCE_DIR) / "data";
@@ -103,6 +128,45 @@ TEST(HarnessSuite, BadSuitesAreUsageErrorsNamingTheProblem) {
         "runs = [{ label = \"a\", solver = \"axisym\", case = \"axisym/drop_l2.toml\" }]\n"
         "[[check.metric]]\nname = \"final_D\"\ntolerance = 1.0\n");
   EXPECT_THROW(load_suite(ctx, (d / "no_reason.toml").string()), UsageError);
+}
+
+// Labels and check names name folders under --out: only plain names load. Case paths resolve
+// canonically inside data/cases/ (a "..", an absolute path or a symbolic link out is refused).
+TEST(HarnessSuite, NamesAndCasePathsCannotLeaveTheirFolders) {
+  const ScratchDir d("escapes");
+  SuiteContext ctx;
+  ctx.data_dir = d.path / "data";
+  write(ctx.data_dir / "cases" / "axisym" / "ok.toml", "");
+  write(d.path / "outside.toml", "");
+  fs::create_symlink(d.path / "outside.toml", ctx.data_dir / "cases" / "link.toml");
+  const fs::path suite = d.path / "suite.toml";
+  for (const char* label : {"/../../../../../../victim", "../victim", "a/b", ".hidden", "a b", "x*"}) {
+    write(suite, one_check_suite("c", label, "axisym/ok.toml"));
+    const std::string e = load_error(ctx, suite);
+    EXPECT_NE(e.find(suite.string()), std::string::npos) << e;
+    EXPECT_NE(e.find("run label \"" + std::string(label) + "\" is not a plain name"), std::string::npos) << e;
+  }
+  for (const char* name : {"../c", "c/d", ".c"}) {
+    write(suite, one_check_suite(name, "a", "axisym/ok.toml"));
+    EXPECT_NE(load_error(ctx, suite).find("is not a plain name"), std::string::npos) << name;
+  }
+  for (const char* label : {"k0.15-smoothed", "L2", "a_b", "3d"}) {
+    write(suite, one_check_suite("c-1.x", label, "axisym/ok.toml"));
+    EXPECT_EQ(load_error(ctx, suite), "") << label;
+  }
+  const std::string outside = (d.path / "outside.toml").string();
+  for (const std::string& case_path : {std::string("../../outside.toml"), outside, std::string("link.toml"),
+                                       std::string("axisym/../../../outside.toml")}) {
+    write(suite, one_check_suite("c", "a", case_path));
+    const std::string e = load_error(ctx, suite);
+    EXPECT_NE(e.find("case = \"" + case_path + "\" leaves"), std::string::npos) << e;
+  }
+  write(suite, one_check_suite("c", "a", "axisym/../axisym/ok.toml"));  // ".." that stays inside
+  EXPECT_EQ(load_error(ctx, suite), "");
+  // --regenerate-golden writes the golden file: it stays inside data/golden/.
+  write(suite, one_check_suite("c", "a", "axisym/ok.toml", "golden = '../../escaped.csv'\n", "golden"));
+  const std::string e = load_error(ctx, suite);
+  EXPECT_NE(e.find("golden = \"../../escaped.csv\" leaves"), std::string::npos) << e;
 }
 
 TEST(HarnessData, CsvAndInterpolation) {

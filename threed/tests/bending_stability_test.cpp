@@ -3,14 +3,16 @@
 // its normal and taking the normal velocity at node i gives the Jacobian J_ij = n_i . du_i/dh_j.
 // No mode may grow (every eigenvalue with non-positive real part), and the l = 2 harmonic must
 // decay at the rate s_2 = 72/35 kappa_B/(mu a^3) of Lamb's solution
-// (docs/bending_mode_theory.md). The weak bending operator meets this; the nodal one (the paper's,
-// the default) does not: dozens of growing mesh modes, the largest at +0.29 at level 2.
+// (docs/bending_mode_theory.md). The weak and spectral bending operators meet this; the nodal one
+// (the paper's, the default) does not: dozens of growing mesh modes, the largest at +0.29 at level 2.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
+
+#include <Eigen/Eigenvalues>
 
 #include "common/time_integrators.hpp"
 #include "threed/capsule_model.hpp"
@@ -19,20 +21,26 @@
 namespace bendcap::threed {
 namespace {
 
-TEST(ThreedStability, WeakBendingOperatorHasNoGrowingModeAboutTheSphereAndDecaysAtTheL2Rate) {
+// The sphere with bending alone (flat reference, E_s = 0, lambda = 1) at a level and operator.
+RunParams bending_sphere(int level, BendingOperator op) {
   RunParams p;
   p.shape.kind = ShapeKind::sphere;
   p.membrane.law = MembraneLawKind::none;
   p.bending.modulus = 1.0;
-  p.discretization.level = 2;
-  p.discretization.bending_operator = BendingOperator::weak;
-  const CapsuleModel model(p);
+  p.discretization.level = level;
+  p.discretization.bending_operator = op;
+  return p;
+}
+
+// The Jacobian J_ij = n_i . du_i/dh_j of the normal velocities in the normal node displacements
+// about the initial state, by one-sided differences: the velocity is smooth in the node positions,
+// and h = 1e-6 keeps the difference error (~h s^2) and the rounding error (~1e-16 / h) far below
+// the tolerances.
+Eigen::MatrixXd normal_jacobian(const CapsuleModel& model) {
   const Eigen::VectorXd y0 = model.initial_state();
   const int n = model.mesh().node_count();
   const Eigen::Matrix3Xd normals = CapsuleModel::as_nodes(y0).colwise().normalized();
   const Eigen::VectorXd u0 = model.velocity(y0);
-  // One-sided differences: the velocity is smooth in the node positions, and h = 1e-6 keeps the
-  // difference error (~h s^2) and the rounding error (~1e-16 / h) far below the tolerances.
   constexpr double h = 1e-6;
   Eigen::MatrixXd J(n, n);
   for (int j = 0; j < n; ++j) {
@@ -41,6 +49,29 @@ TEST(ThreedStability, WeakBendingOperatorHasNoGrowingModeAboutTheSphereAndDecays
     const Eigen::VectorXd du = (model.velocity(y) - u0) / h;
     for (int i = 0; i < n; ++i) J(i, j) = normals.col(i).dot(du.segment<3>(3 * i));
   }
+  return J;
+}
+
+// Zonal harmonics about z of degree 2, 3, 4 at the node normals of the unit sphere (unnormalised).
+Eigen::VectorXd zonal_harmonic(const Eigen::Matrix3Xd& normals, int l) {
+  Eigen::VectorXd w(normals.cols());
+  for (Eigen::Index i = 0; i < w.size(); ++i) {
+    const double z = normals(2, i);
+    w(i) = l == 2 ? 3 * z * z - 1 : l == 3 ? 5 * z * z * z - 3 * z : 35 * z * z * z * z - 30 * z * z + 3;
+  }
+  return w;
+}
+
+// Lamb's rate of the bending mode Y_l at lambda = 1 (docs/bending_mode_theory.md), kappa_B/(mu a^3).
+double lamb_bending_rate(int l) {
+  return double(l - 1) * l * (l + 1) * (l + 2) * (2 * l * l + 2 * l - 3) / ((2 * l - 1) * (2 * l + 1) * (2 * l + 3));
+}
+
+TEST(ThreedStability, WeakBendingOperatorHasNoGrowingModeAboutTheSphereAndDecaysAtTheL2Rate) {
+  const CapsuleModel model(bending_sphere(2, BendingOperator::weak));
+  const Eigen::MatrixXd J = normal_jacobian(model);
+  const int n = model.mesh().node_count();
+  const Eigen::Matrix3Xd normals = CapsuleModel::as_nodes(model.initial_state()).colwise().normalized();
   // The linearised dynamics dw/dt = J w, by explicit Euler at a step far below its limit 2 / rho
   // (rho ~ 242 at level 2): a random perturbation must not grow, and the surface
   // harmonic Y_2 = x y must decay at s_2. (Eigenvalues of this non-normal J, by Eigen's
@@ -63,11 +94,71 @@ TEST(ThreedStability, WeakBendingOperatorHasNoGrowingModeAboutTheSphereAndDecays
   // runs at 2.016 between t = 0.2 and 0.6 (2.0 % below).
   constexpr double kNeutralTolerance = 0.03;  // 1.5 % of s_2, a tenth of the nodal operator's +0.29
   constexpr double kL2Tolerance = 0.09;  // the level-2 mesh error of the rate (7.1 %)
-  constexpr double s2 = 72.0 / 35.0;
+  const double s2 = lamb_bending_rate(2);
   std::printf("    level 2: growth of a random perturbation %+.4f per unit time; Y_2 rate %.4f (theory %.4f)\n", growth,
               rate, s2);
   EXPECT_LT(growth, kNeutralTolerance);
   EXPECT_NEAR(rate / s2, 1.0, kL2Tolerance);
+}
+
+// The spectral operator about the sphere: no eigenvalue of the linearised normal dynamics with a
+// real part above +1e-3 (the modes above the series' degree carry no load: eigenvalue 0), and the
+// zonal modes l = 2, 3, 4 decay at Lamb's rates (Rayleigh quotients, exact for eigenvectors).
+// The same criterion fails for the paper's node-wise operator, whose largest real part is positive
+// and of order one (asserted, so that the test can tell the two apart).
+TEST(ThreedStability, SpectralOperatorHasNoGrowingModeAboutTheSphereAndLambsRates) {
+  constexpr double kMaxRealPart = 1e-3;  // kappa_B / (mu a^3): the acceptance bound of a neutral mode
+  const auto rightmost = [](const Eigen::MatrixXd& J) {
+    return Eigen::EigenSolver<Eigen::MatrixXd>(J, false).eigenvalues().real().maxCoeff();
+  };
+  const CapsuleModel model(bending_sphere(2, BendingOperator::spectral));
+  const Eigen::MatrixXd J = normal_jacobian(model);
+  const double spectral_max = rightmost(J);
+  const double nodal_max = rightmost(normal_jacobian(CapsuleModel(bending_sphere(2, BendingOperator::nodal))));
+  std::printf("    level 2: largest real part spectral %+.2e, nodal %+.3f\n", spectral_max, nodal_max);
+  EXPECT_LT(spectral_max, kMaxRealPart);
+  EXPECT_GT(nodal_max, 100 * kMaxRealPart);
+  const Eigen::Matrix3Xd normals = CapsuleModel::as_nodes(model.initial_state()).colwise().normalized();
+  // Level 2 (degree 10): the l = 2..4 rates within 1.5 % (the boundary-element error of level 2).
+  constexpr double kRateTolerance = 0.015;
+  for (int l = 2; l <= 4; ++l) {
+    const Eigen::VectorXd w = zonal_harmonic(normals, l);
+    const double rate = -w.dot(J * w) / w.squaredNorm();
+    std::printf("    l = %d: rate %.4f, Lamb %.4f (%+.2f %%)\n", l, rate, lamb_bending_rate(l),
+                100 * (rate / lamb_bending_rate(l) - 1));
+    EXPECT_NEAR(rate / lamb_bending_rate(l), 1.0, kRateTolerance) << "l = " << l;
+  }
+}
+
+// The elastic operator alone (law (4.5), E_s = 1, material node motion) about its reference
+// sphere, with every node displacement component: the full 3n x 3n Jacobian of the velocities. No
+// eigenvalue with a real part above +1e-3 E_s/(mu a) with the spectral operator (its tensions are
+// the Galerkin projection of a hyperelastic law, symmetric, against the symmetric single layer);
+// the node-wise operator has growing modes.
+TEST(ThreedStability, SpectralElasticOperatorHasNoGrowingModeAboutTheSphere) {
+  const auto rightmost = [](BendingOperator op) {
+    RunParams p;
+    p.shape.kind = ShapeKind::sphere;
+    p.membrane.law = MembraneLawKind::pozrikidis2001;
+    p.membrane.elastic_modulus = 1.0;
+    p.discretization.level = 2;
+    p.discretization.bending_operator = op;
+    const CapsuleModel model(p);
+    const Eigen::VectorXd y0 = model.initial_state(), u0 = model.velocity(y0);
+    constexpr double h = 1e-6;
+    Eigen::MatrixXd J(y0.size(), y0.size());
+    for (Eigen::Index j = 0; j < y0.size(); ++j) {
+      Eigen::VectorXd y = y0;
+      y(j) += h;
+      J.col(j) = (model.velocity(y) - u0) / h;
+    }
+    return Eigen::EigenSolver<Eigen::MatrixXd>(J, false).eigenvalues().real().maxCoeff();
+  };
+  constexpr double kMaxRealPart = 1e-3;  // E_s / (mu a)
+  const double spectral_max = rightmost(BendingOperator::spectral), nodal_max = rightmost(BendingOperator::nodal);
+  std::printf("    law (4.5), level 2: largest real part spectral %+.2e, nodal %+.3e\n", spectral_max, nodal_max);
+  EXPECT_LT(spectral_max, kMaxRealPart);
+  EXPECT_GT(nodal_max, kMaxRealPart);  // measured +1.7e-3 at level 2, growing with the level
 }
 
 // Far from the sphere: the figure-2 spheroid of [Pozrikidis2001] (1:2:2, bending alone, flat

@@ -1,15 +1,76 @@
 #include "common/output.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
+#include <chrono>
 #include <cmath>
+#include <cstring>
+#include <sstream>
 #include <system_error>
+#include <thread>
 
 namespace bendcap {
 
 namespace fs = std::filesystem;
 
-void prepare_output_dir(const fs::path& dir, bool overwrite) {
+namespace {
+
+/// "pid N on HOST" from the lock file open at fd, as its holder wrote it. The holder writes it
+/// just after taking the lock: wait for it a moment.
+std::string lock_holder(int fd) {
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    char buf[512] = {};
+    const ssize_t n = pread(fd, buf, sizeof buf - 1, 0);
+    std::istringstream in(std::string(buf, n > 0 ? static_cast<std::size_t>(n) : 0));
+    long pid = 0;
+    std::string host;
+    if (in >> pid >> host) return "pid " + std::to_string(pid) + " on " + host;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return "pid not recorded";
+}
+
+}  // namespace
+
+OutputDirLock::OutputDirLock(const fs::path& dir) {
+  const fs::path file = dir / kOutputLockFile;
+  fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) {
+    throw OutputError("output directory " + dir.string() + " is not writable (cannot create " + file.string() +
+                      ": " + std::strerror(errno) + ")");
+  }
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int err = errno;
+    const std::string holder = err == EWOULDBLOCK ? lock_holder(fd_) : "";
+    ::close(fd_);
+    if (err == EWOULDBLOCK) {
+      throw OutputError("output directory " + dir.string() + " is in use by another run (" + holder + ", holding " +
+                        file.string() + "); wait for it to end or choose another --out");
+    }
+    throw OutputError("cannot lock " + file.string() + ": " + std::strerror(err));
+  }
+  char host[256] = "unknown";
+  gethostname(host, sizeof host - 1);
+  const std::string text = std::to_string(::getpid()) + " " + host + "\n";
+  if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, text.data(), text.size(), 0) != static_cast<ssize_t>(text.size())) {
+    const int err = errno;
+    ::close(fd_);
+    throw OutputError("cannot write " + file.string() + ": " + std::strerror(err));
+  }
+}
+
+OutputDirLock::OutputDirLock(OutputDirLock&& other) noexcept : fd_(other.fd_) { other.fd_ = -1; }
+
+OutputDirLock::~OutputDirLock() {
+  if (fd_ >= 0) ::close(fd_);  // closing the last descriptor releases the flock
+}
+
+OutputDirLock prepare_output_dir(const fs::path& dir, bool overwrite) {
   const std::string name = dir.string();
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
@@ -17,13 +78,19 @@ void prepare_output_dir(const fs::path& dir, bool overwrite) {
   }
   fs::create_directories(dir, ec);
   if (ec) throw OutputError("cannot create output directory " + name + ": " + ec.message());
-  if (!overwrite && !fs::is_empty(dir, ec)) {
+  // The lock first: two runs started at once must not both find the directory empty.
+  OutputDirLock lock(dir);
+  const fs::directory_iterator entries(dir, ec);
+  if (ec) throw OutputError("cannot read output directory " + name + ": " + ec.message());
+  const auto is_output = [](const fs::directory_entry& e) { return e.path().filename() != kOutputLockFile; };
+  if (!overwrite && std::any_of(fs::begin(entries), fs::end(entries), is_output)) {
     throw OutputError("output directory " + name + " is not empty (use --overwrite)");
   }
   // Being able to create the directory does not mean being able to write into it: try.
   const fs::path probe = dir / ".bendcap-write-test";
   if (!std::ofstream(probe)) throw OutputError("output directory " + name + " is not writable");
   fs::remove(probe, ec);
+  return lock;
 }
 
 void write_file_atomic(const fs::path& path, std::string_view contents) {

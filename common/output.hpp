@@ -20,11 +20,33 @@ class OutputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Prepares an output directory: creates it (with parents). If it exists and is non-empty and
-/// !overwrite, throws "output directory DIR is not empty (use --overwrite)". With overwrite the
-/// existing files are kept (and overwritten one by one as the run writes them). A location that
-/// cannot be created or written is an OutputError naming it.
-void prepare_output_dir(const std::filesystem::path& dir, bool overwrite);
+/// The lock file of an output directory (DIR/.bendcap.lock): it holds "PID HOST" of the run that
+/// holds the lock. It stays after the run; a directory holding nothing else counts as empty.
+inline constexpr std::string_view kOutputLockFile = ".bendcap.lock";
+
+/// An exclusive lock on an output directory for the lifetime of the object:
+/// flock(LOCK_EX | LOCK_NB) on DIR/.bendcap.lock. The kernel releases it when the process ends,
+/// however it ends, so the lock file of a dead run never blocks. Move-only.
+class OutputDirLock {
+ public:
+  /// Takes the lock (creating the lock file) and writes this process's pid and host into it.
+  /// OutputError "output directory DIR is in use by another run (pid N on HOST, ...)" when another
+  /// process holds it; OutputError naming the file when it cannot be created.
+  explicit OutputDirLock(const std::filesystem::path& dir);
+  OutputDirLock(OutputDirLock&& other) noexcept;
+  OutputDirLock& operator=(OutputDirLock&&) = delete;
+  ~OutputDirLock();
+
+ private:
+  int fd_ = -1;
+};
+
+/// Prepares an output directory: creates it (with parents), locks it (OutputDirLock), then, if it
+/// is non-empty (the lock file aside) and !overwrite, throws "output directory DIR is not empty
+/// (use --overwrite)". With overwrite the existing files are kept (and overwritten one by one as
+/// the run writes them). A location that cannot be created or written is an OutputError naming
+/// it. The run holds the returned lock for as long as it writes into DIR.
+[[nodiscard]] OutputDirLock prepare_output_dir(const std::filesystem::path& dir, bool overwrite);
 
 /// Writes a whole file atomically: to "path.tmp", then renames it to path, so that a crash never
 /// leaves a half-written file under the final name.

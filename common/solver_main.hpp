@@ -65,6 +65,7 @@ int solver_main(int argc, const char* const* argv, SolverKind solver, std::strin
   const auto cli = parse_command_line(argc, argv, program, description, &exit_code);
   if (!cli) return exit_code;
   std::optional<RunParams> running;  // set once summary.json says "running"
+  std::optional<OutputDirLock> lock;  // the output directory is this run's until it returns
   try {
     std::optional<RunCheckpoint> resume;
     if (!cli->restart.empty()) resume = read_checkpoint(cli->restart);
@@ -77,7 +78,7 @@ int solver_main(int argc, const char* const* argv, SolverKind solver, std::strin
     // A restart may continue in the checkpoint's own directory without --overwrite.
     std::error_code ec;
     const bool same_dir = resume && std::filesystem::equivalent(cli->out, std::filesystem::absolute(cli->restart).parent_path(), ec);
-    prepare_output_dir(cli->out, cli->overwrite || same_dir);
+    lock.emplace(prepare_output_dir(cli->out, cli->overwrite || same_dir));
     remove_stale_outputs(cli->out, resume.has_value());
     auto model = make_model(params);
     if (resume) {

@@ -1,7 +1,7 @@
 # End-to-end tests of the solver binaries' long-run machinery (README "Long runs"): restart bit
-# for bit, interruption by a signal, the diagnosis of an unstable run, bad invocations. Each runs
-# a tiny case for a few steps (a second or two). Included from the top-level CMakeLists.txt once
-# the binaries are defined.
+# for bit, interruption by a signal, the diagnosis of an unstable run, bad invocations, two runs
+# into one directory. Each runs a tiny case for a few steps (a second or two). Included from the
+# top-level CMakeLists.txt once the binaries are defined.
 set(_tests ${PROJECT_SOURCE_DIR}/common/tests)
 set(_axisym_case ${PROJECT_SOURCE_DIR}/data/cases/axisym/fig2_spheroid.toml)
 set(_threed_case ${PROJECT_SOURCE_DIR}/data/cases/threed/fig2_spheroid.toml)
@@ -27,6 +27,9 @@ bendcap_cli_test(AxisymCli.UnstableRunStopsWithDiagnosis unstable_run_test.sh be
                  -- --set time.integrator=euler --set time.dt=1e-2 --set discretization.elements=32)
 bendcap_cli_test(AxisymCli.BadInvocations bad_invocations_test.sh bendcap-axisym ${_axisym_case}
                  -- --set discretization.elements=16)
+# Two runs at once into one directory: the directory lock lets one run (exit 0), refuses the other (2).
+bendcap_cli_test(AxisymCli.ConcurrentRunsIntoOneDirectoryOneIsRefused concurrent_runs_test.sh bendcap-axisym
+                 ${_axisym_case} 1024 -- --set discretization.elements=16)
 
 if(TARGET bendcap-3d)
   # 3D: level 0 or 1 (8 or 32 elements); lambda = 5 so that the GMRES warm start carries over the

@@ -6,6 +6,8 @@
 
 #include "common/tests/scratch_files.hpp"
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -112,16 +114,18 @@ TEST(WriteCsv, WritesHeaderAndRowsAtomically) {
 
 TEST(OutputDir, CreatesMissingParents) {
   const fs::path dir = scratch_dir() / "a" / "b" / "run";
-  prepare_output_dir(dir, false);
+  const OutputDirLock lock = prepare_output_dir(dir, false);
   EXPECT_TRUE(fs::is_directory(dir));
-  EXPECT_TRUE(fs::is_empty(dir));  // the write probe is gone
+  // the write probe is gone, the lock file stays
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
+  EXPECT_TRUE(fs::exists(dir / kOutputLockFile));
 }
 
 TEST(OutputDir, RefusesANonEmptyDirectoryWithoutOverwrite) {
   const fs::path dir = scratch_dir();
   std::ofstream(dir / "old.csv") << "t\n";
   try {
-    prepare_output_dir(dir, false);
+    (void)prepare_output_dir(dir, false);
     FAIL() << "accepted a non-empty directory";
   } catch (const OutputError& e) {
     EXPECT_EQ(std::string(e.what()), "output directory " + dir.string() + " is not empty (use --overwrite)");
@@ -131,8 +135,33 @@ TEST(OutputDir, RefusesANonEmptyDirectoryWithoutOverwrite) {
 TEST(OutputDir, AcceptsANonEmptyDirectoryWithOverwrite) {
   const fs::path dir = scratch_dir();
   std::ofstream(dir / "old.csv") << "t\n";
-  EXPECT_NO_THROW(prepare_output_dir(dir, true));
+  EXPECT_NO_THROW((void)prepare_output_dir(dir, true));
   EXPECT_TRUE(fs::exists(dir / "old.csv"));  // nothing is deleted
+}
+
+// One run at a time per directory: a second lock is refused, naming the holder's pid, while the
+// first is held; the lock file of a finished (or dead) holder blocks nothing and is no output.
+TEST(OutputDir, IsLockedForOneRunAtATime) {
+  const fs::path dir = scratch_dir();
+  {
+    const OutputDirLock held = prepare_output_dir(dir, false);
+    try {
+      (void)prepare_output_dir(dir, true);
+      FAIL() << "locked twice";
+    } catch (const OutputError& e) {
+      const std::string expected = "output directory " + dir.string() + " is in use by another run (pid " +
+                                   std::to_string(::getpid()) + " on ";
+      EXPECT_EQ(std::string(e.what()).rfind(expected, 0), 0u) << e.what();
+    }
+    EXPECT_THROW(OutputDirLock{dir}, OutputError);
+  }
+  EXPECT_NO_THROW((void)prepare_output_dir(dir, false));
+  std::ofstream(dir / kOutputLockFile) << "999999 elsewhere\n";  // left by a run that is gone
+  {
+    const OutputDirLock held = prepare_output_dir(dir, false);
+    EXPECT_EQ(read_all(dir / kOutputLockFile).rfind(std::to_string(::getpid()) + " ", 0), 0u);
+  }
+  fs::remove_all(dir);
 }
 
 TEST(OutputDir, UncreatableLocationIsAnErrorNamingIt) {
@@ -140,12 +169,12 @@ TEST(OutputDir, UncreatableLocationIsAnErrorNamingIt) {
   std::ofstream(file) << "x";
   const fs::path dir = file / "run";
   try {
-    prepare_output_dir(dir, false);
+    (void)prepare_output_dir(dir, false);
     FAIL() << "created a directory under a file";
   } catch (const OutputError& e) {
     EXPECT_NE(std::string(e.what()).find(dir.string()), std::string::npos) << e.what();
   }
-  EXPECT_THROW(prepare_output_dir(file, true), OutputError);  // exists, not a directory
+  EXPECT_THROW((void)prepare_output_dir(file, true), OutputError);  // exists, not a directory
 }
 
 TEST(Json, EscapesStrings) {

@@ -127,6 +127,12 @@ void check_data_files(const Check& c, const SuiteContext& ctx, const fs::path& f
   }
 }
 
+// A suite by name (data/suites/NAME.toml) or a path ending in .toml, relative to `base`.
+fs::path suite_file(const SuiteContext& ctx, const std::string& name_or_path, const fs::path& base) {
+  if (name_or_path.ends_with(".toml")) return base / name_or_path;
+  return ctx.data_dir / "suites" / (name_or_path + ".toml");
+}
+
 const std::set<std::string> kKinds = {"pair", "rate", "reference", "steady", "golden", "family", "profile", "identity"};
 
 }  // namespace
@@ -141,10 +147,21 @@ std::vector<std::string> list_suites(const SuiteContext& ctx) {
   return names;
 }
 
-std::vector<Check> load_suite(const SuiteContext& ctx, const std::string& name_or_path) {
-  const bool is_path = name_or_path.ends_with(".toml");
-  const fs::path file = is_path ? fs::path(name_or_path) : ctx.data_dir / "suites" / (name_or_path + ".toml");
+namespace {
+
+// Loads one suite file and, first, the suites it includes. `chain` holds the files being loaded,
+// the outermost first: a file already in it closes an include cycle. A file loaded before through
+// another include (a diamond; `loaded` holds canonical paths) adds nothing again.
+std::vector<Check> load_suite_file(const SuiteContext& ctx, const fs::path& file, std::vector<fs::path>& chain,
+                                   std::set<fs::path>& loaded) {
   if (!fs::is_regular_file(file)) throw UsageError("no suite file " + file.string());
+  const auto same_file = [&](const fs::path& p) { return fs::equivalent(p, file); };
+  if (const auto first = std::find_if(chain.begin(), chain.end(), same_file); first != chain.end()) {
+    std::string cycle;
+    for (auto it = first; it != chain.end(); ++it) cycle += it->string() + " -> ";
+    fail(chain.back(), "include cycle: " + cycle + file.string());
+  }
+  if (!loaded.insert(fs::weakly_canonical(file)).second) return {};
   toml::table doc;
   try {
     doc = toml::parse_file(file.string());
@@ -160,14 +177,18 @@ std::vector<Check> load_suite(const SuiteContext& ctx, const std::string& name_o
     if (vars.count(k)) vars[k] = v;
 
   std::vector<Check> checks;
-  if (const toml::array* inc = doc["include"].as_array())  // include = ["quick"]: those checks first
+  chain.push_back(file);
+  const toml::array* inc = doc["include"].as_array();
+  if (inc)  // include = ["quick"]: those checks first
     for (const toml::node& n : *inc) {
       const std::string name = n.value_or(std::string());
-      if (name == file.stem().string()) fail(file, "a suite cannot include itself");
-      for (Check& c : load_suite(ctx, name)) checks.push_back(std::move(c));
+      if (name.empty()) fail(file, "include lists a suite name that is empty or not a string");
+      for (Check& c : load_suite_file(ctx, suite_file(ctx, name, file.parent_path()), chain, loaded))
+        checks.push_back(std::move(c));
     }
+  chain.pop_back();
   const toml::array* list = doc["check"].as_array();
-  if ((!list || list->empty()) && checks.empty()) fail(file, "no [[check]] tables (and no include)");
+  if ((!list || list->empty()) && (!inc || inc->empty())) fail(file, "no [[check]] tables (and no include)");
   if (!list) return checks;  // a suite made of included suites only
   for (const toml::node& node : *list) {
     const toml::table* t = node.as_table();
@@ -209,6 +230,14 @@ std::vector<Check> load_suite(const SuiteContext& ctx, const std::string& name_o
     checks.push_back(std::move(c));
   }
   return checks;
+}
+
+}  // namespace
+
+std::vector<Check> load_suite(const SuiteContext& ctx, const std::string& name_or_path) {
+  std::vector<fs::path> chain;
+  std::set<fs::path> loaded;
+  return load_suite_file(ctx, suite_file(ctx, name_or_path, {}), chain, loaded);
 }
 
 std::vector<Check> select_checks(const SuiteContext& ctx, const std::vector<std::string>& selectors) {

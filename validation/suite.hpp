@@ -3,7 +3,8 @@
 // its kind, the solver runs it needs (a case file from data/cases/ with --set overrides) and the
 // metrics it asserts, each with a tolerance and the reason for that tolerance.
 //
-//   include = ["quick"]           # optional: the checks of other suites come first
+//   include = ["quick"]           # optional: the checks of other suites come first (names in
+//                                 # data/suites/, or .toml paths relative to this file); no cycles
 //   [vars]                        # ${name} in --set strings, titles, descriptions is replaced
 //   level3d = 2
 //   [[check]]
@@ -82,7 +83,8 @@ std::vector<std::string> list_suites(const SuiteContext& ctx);
 
 /// Loads a suite file (a name in data/suites/ or a path ending in .toml) and returns its checks.
 /// Throws UsageError naming the file and what is wrong (a missing case file included, a case
-/// path that resolves outside data/cases/, a check name or run label that is not a plain name).
+/// path that resolves outside data/cases/, a check name or run label that is not a plain name, an
+/// include cycle, shown file by file).
 std::vector<Check> load_suite(const SuiteContext& ctx, const std::string& name_or_path);
 
 /// Resolves each selector (a suite name, a suite file path, or the name of one check in any suite)

@@ -169,6 +169,32 @@ TEST(HarnessSuite, NamesAndCasePathsCannotLeaveTheirFolders) {
   EXPECT_NE(e.find("golden = \"../../escaped.csv\" leaves"), std::string::npos) << e;
 }
 
+// Includes that come back to a file being loaded are refused with the cycle, file by file, at
+// any length; a suite included twice along different paths (a diamond) is no cycle.
+TEST(HarnessSuite, IncludeCyclesAreUsageErrorsShowingTheCycle) {
+  const ScratchDir d("include_cycle");
+  const SuiteContext ctx = repo_context();
+  const std::string check = one_check_suite("c", "a", "axisym/drop_l2.toml");
+  const fs::path a = d.path / "a.toml", b = d.path / "b.toml", c = d.path / "c.toml", self = d.path / "self.toml";
+  write(a, "include = [\"b.toml\"]\n" + check);
+  write(b, "include = [\"c.toml\"]\n");
+  write(c, "include = [\"a.toml\"]\n");
+  write(self, "include = [\"self.toml\"]\n");
+  EXPECT_EQ(load_error(ctx, a), c.string() + ": include cycle: " + a.string() + " -> " + b.string() + " -> " + c.string() +
+                                    " -> " + a.string());
+  EXPECT_EQ(load_error(ctx, b), a.string() + ": include cycle: " + b.string() + " -> " + c.string() + " -> " + a.string() +
+                                    " -> " + b.string());
+  EXPECT_EQ(load_error(ctx, self), self.string() + ": include cycle: " + self.string() + " -> " + self.string());
+  write(a, "include = [\"b.toml\", \"c.toml\"]\n");  // a -> b -> c and a -> c
+  write(b, "include = [\"c.toml\"]\n" + check);
+  write(c, one_check_suite("d", "a", "axisym/drop_l2.toml"));
+  EXPECT_EQ(load_error(ctx, a), "");
+  EXPECT_EQ(load_suite(ctx, a.string()).size(), 2u);  // c's check once
+  write(b, "include = [\"c.toml\"]\n");  // b adds nothing but c, which a loads again
+  write(a, "include = [\"c.toml\", \"b.toml\"]\n");
+  EXPECT_EQ(load_suite(ctx, a.string()).size(), 1u);
+}
+
 TEST(HarnessData, CsvAndInterpolation) {
   const fs::path d = temp_dir("csv");
   write(d / "t.csv", "# source line\nt,D\n0,1\n1,3\n2,7\n");

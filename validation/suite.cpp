@@ -1,6 +1,7 @@
 #include "validation/suite.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 #include <sstream>
 
@@ -117,13 +118,36 @@ RunSpec read_run(const toml::table& t, const SuiteContext& ctx, const std::map<s
   return r;
 }
 
-// The data files a check names: --regenerate-golden writes the golden file, so it must stay in data/golden/.
+// The data files a check names exist, inside their folders of data/ (--regenerate-golden writes
+// the golden file, which need not exist then).
 void check_data_files(const Check& c, const SuiteContext& ctx, const fs::path& file) {
-  if (c.kind == "golden") {
-    const std::string golden = c.text("golden", c.name + ".csv");
-    const fs::path dir = ctx.data_dir / "golden";
-    if (!resolves_inside(dir / golden, dir))
-      fail(file, "check " + c.name + ": golden = \"" + golden + "\" leaves " + dir.string() + " (give a file name in it)");
+  const auto check_file = [&](const std::string& key, const std::string& name, bool must_exist) {
+    const fs::path dir = ctx.data_dir / key;  // data/reference/, data/golden/
+    const std::string where = "check " + c.name + ": " + key + " = \"" + name + "\"";
+    if (!resolves_inside(dir / name, dir)) fail(file, where + " leaves " + dir.string() + " (give a file name in it)");
+    if (must_exist && !fs::is_regular_file(dir / name))
+      fail(file, where + ": no file " + (dir / name).string() + (key == "golden" ? " (make it with --regenerate-golden)" : ""));
+  };
+  if (c.kind == "reference") {
+    if (c.text("reference").empty()) fail(file, "check " + c.name + ": give the published curve, reference = \"FILE.csv\"");
+    check_file("reference", c.text("reference"), true);
+  }
+  if (c.kind == "golden") check_file("golden", c.text("golden", c.name + ".csv"), !ctx.regenerate_golden);
+}
+
+// Every check name once, and each run folder OUT/runs/CHECK-LABEL written by one run only: the
+// first check that needs a run names its folder (distinct_runs); two different runs there would
+// overwrite each other's outputs, and each check would read the other's.
+void check_unique(const std::vector<Check>& checks, const std::string& where) {
+  std::map<std::string, std::string> suite_of;  // check name -> its suite file
+  std::set<std::string> keys, folders;
+  for (const Check& c : checks) {
+    if (const auto [it, fresh] = suite_of.emplace(c.name, c.suite); !fresh)
+      throw UsageError(where + ": check " + c.name + " is defined twice (suites " + it->second + " and " + c.suite + ")");
+    for (const RunSpec& r : c.runs)
+      if (keys.insert(r.key()).second && !folders.insert(c.name + "-" + r.label).second)
+        throw UsageError(where + ": check " + c.name + ", run " + r.label + ": another run writes the same folder OUT/runs/" +
+                         c.name + "-" + r.label + " (rename the check or the label)");
   }
 }
 
@@ -197,6 +221,7 @@ std::vector<Check> load_suite_file(const SuiteContext& ctx, const fs::path& file
     c.suite = file.stem().string();
     c.options = *t;
     c.data_dir = ctx.data_dir;
+    for (const auto& [k, v] : vars) c.var_names.insert(k);
     c.name = (*t)["name"].value_or(std::string());
     c.kind = (*t)["kind"].value_or(std::string());
     c.title = substitute((*t)["title"].value_or(c.name), vars, file);
@@ -207,13 +232,19 @@ std::vector<Check> load_suite_file(const SuiteContext& ctx, const fs::path& file
     if (!kKinds.count(c.kind)) fail(file, "check " + c.name + ": unknown kind \"" + c.kind + "\"");
     check_data_files(c, ctx, file);
     if (const toml::array* runs = (*t)["runs"].as_array())
-      for (const toml::node& r : *runs)
-        if (const toml::table* rt = r.as_table()) c.runs.push_back(read_run(*rt, ctx, vars, file, c.name));
+      for (const toml::node& r : *runs) {
+        const toml::table* rt = r.as_table();
+        if (!rt) fail(file, "check " + c.name + ": every entry of runs must be a table { label, solver, case }");
+        c.runs.push_back(read_run(*rt, ctx, vars, file, c.name));
+        if (std::count_if(c.runs.begin(), c.runs.end(), [&](const RunSpec& o) { return o.label == c.runs.back().label; }) > 1)
+          fail(file, "check " + c.name + ": two runs labelled \"" + c.runs.back().label +
+                         "\" (a label names the run's folder and its metrics: one per run)");
+      }
     if (c.runs.empty()) fail(file, "check " + c.name + ": no runs");
     if (const toml::array* metrics = (*t)["metric"].as_array())
       for (const toml::node& m : *metrics) {
         const toml::table* mt = m.as_table();
-        if (!mt) continue;
+        if (!mt) fail(file, "check " + c.name + ": every [[check.metric]] must be a table");
         MetricSpec s;
         s.name = (*mt)["name"].value_or(std::string());
         s.run = (*mt)["run"].value_or(std::string());
@@ -222,6 +253,11 @@ std::vector<Check> load_suite_file(const SuiteContext& ctx, const fs::path& file
         if (s.name.empty() || !tol) fail(file, "check " + c.name + ": every metric needs name and tolerance");
         if (s.reason.empty()) fail(file, "check " + c.name + ", metric " + s.name + ": give the tolerance's reason");
         s.tolerance = *tol;
+        if (!std::isfinite(s.tolerance) || s.tolerance < 0) {
+          std::ostringstream got;
+          got << s.tolerance;
+          fail(file, "check " + c.name + ", metric " + s.name + ": tolerance must be a finite number >= 0 (got " + got.str() + ")");
+        }
         if (!s.run.empty() && std::none_of(c.runs.begin(), c.runs.end(), [&](const RunSpec& r) { return r.label == s.run; }))
           fail(file, "check " + c.name + ", metric " + s.name + ": no run labelled " + s.run);
         c.metrics.push_back(s);
@@ -237,7 +273,10 @@ std::vector<Check> load_suite_file(const SuiteContext& ctx, const fs::path& file
 std::vector<Check> load_suite(const SuiteContext& ctx, const std::string& name_or_path) {
   std::vector<fs::path> chain;
   std::set<fs::path> loaded;
-  return load_suite_file(ctx, suite_file(ctx, name_or_path, {}), chain, loaded);
+  const fs::path file = suite_file(ctx, name_or_path, {});
+  std::vector<Check> checks = load_suite_file(ctx, file, chain, loaded);
+  check_unique(checks, file.string());
+  return checks;
 }
 
 std::vector<Check> select_checks(const SuiteContext& ctx, const std::vector<std::string>& selectors) {
@@ -268,6 +307,16 @@ std::vector<Check> select_checks(const SuiteContext& ctx, const std::vector<std:
       for (const std::string& s : suites) known += (known.empty() ? "" : ", ") + s;
       throw UsageError("unknown suite or check \"" + sel + "\" (suites: " + known + "; --list shows the checks)");
     }
+  }
+  check_unique(out, "the selected checks");
+  std::set<std::string> defined;
+  for (const Check& c : out) defined.insert(c.var_names.begin(), c.var_names.end());
+  for (const auto& [name, value] : ctx.var_overrides) {
+    if (defined.count(name)) continue;
+    std::string known;
+    for (const std::string& d : defined) known += (known.empty() ? "" : ", ") + d;
+    throw UsageError("--var " + name + "=" + value + ": no selected suite defines " + name + " under [vars] (" +
+                     (known.empty() ? "they define none" : "defined: " + known) + ")");
   }
   return out;
 }

@@ -22,6 +22,7 @@
 
 #include <filesystem>
 #include <map>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -63,6 +64,7 @@ struct Check {
   std::vector<RunSpec> runs;
   std::vector<MetricSpec> metrics;
   toml::table options;                  ///< the whole [[check]] table, for kind-specific keys
+  std::set<std::string> var_names;      ///< the names its suite file defines under [vars]
   std::filesystem::path data_dir;       ///< data/ (reference and golden files are relative to it)
 
   double number(const std::string& key, double fallback) const;
@@ -76,19 +78,24 @@ struct SuiteContext {
   std::filesystem::path data_dir;                   ///< data/ (cases/, suites/, reference/, golden/)
   std::map<std::string, std::string> var_overrides; ///< --var NAME=VALUE, replacing [vars] values
   std::vector<std::string> set_all;                 ///< --set-all k=v: appended to every run's overrides
+  bool regenerate_golden = false;                   ///< --regenerate-golden: golden files may be missing
 };
 
 /// The suite names available in data/suites/ (file stems), sorted.
 std::vector<std::string> list_suites(const SuiteContext& ctx);
 
 /// Loads a suite file (a name in data/suites/ or a path ending in .toml) and returns its checks.
-/// Throws UsageError naming the file and what is wrong (a missing case file included, a case
-/// path that resolves outside data/cases/, a check name or run label that is not a plain name, an
-/// include cycle, shown file by file).
+/// The whole suite is checked before anything runs: throws UsageError naming the file and what is
+/// wrong (a missing case file included, a case path that resolves outside data/cases/, a check
+/// name or run label that is not a plain name, an include cycle, shown file by file, a check name
+/// defined twice, two runs labelled alike in a check or writing one run folder, a negative or
+/// non-finite tolerance, a missing reference or golden file).
 std::vector<Check> load_suite(const SuiteContext& ctx, const std::string& name_or_path);
 
 /// Resolves each selector (a suite name, a suite file path, or the name of one check in any suite)
-/// to checks, in order, without duplicates. Throws UsageError for an unknown selector.
+/// to checks, in order, without duplicates. Throws UsageError for an unknown selector, for two
+/// runs of the selection that would write one run folder, and for a --var that no selected
+/// suite defines under [vars].
 std::vector<Check> select_checks(const SuiteContext& ctx, const std::vector<std::string>& selectors);
 
 }  // namespace bendcap::validation

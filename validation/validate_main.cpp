@@ -112,6 +112,7 @@ int main(int argc, char** argv) {
   SuiteContext ctx;
   ctx.data_dir = data_dir;
   ctx.set_all = set_all;
+  ctx.regenerate_golden = regenerate;
   for (const std::string& v : vars) {
     const size_t eq = v.find('=');
     if (eq == std::string::npos || eq == 0) {

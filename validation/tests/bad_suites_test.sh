@@ -33,5 +33,9 @@ for bad in "$bad_dir"/*.toml; do
 done
 [ $corpus -gt 0 ] || { echo "FAIL: no bad suite files in $bad_dir"; exit 1; }
 
+# --var must name a [vars] value of a selected suite.
+expect "--var levle3d=2: no selected suite defines levle3d under [vars]" --suite quick --var levle3d=2
+expect "--var level3d=2: no selected suite defines level3d" --suite paper-fig5 --var level3d=2
+
 echo "bendcap-validate bad suites: $passed passed, $failed failed"
 [ $failed -eq 0 ]

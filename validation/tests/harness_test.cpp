@@ -195,6 +195,59 @@ TEST(HarnessSuite, IncludeCyclesAreUsageErrorsShowingTheCycle) {
   EXPECT_EQ(load_suite(ctx, a.string()).size(), 1u);
 }
 
+// Everything a run could trip over later is refused at load time, before any solver starts.
+TEST(HarnessSuite, DuplicatesAndBadValuesAreUsageErrorsAtLoadTime) {
+  const ScratchDir d("load_time");
+  SuiteContext ctx = repo_context();
+  const fs::path suite = d.path / "suite.toml";
+  const auto expect_error = [&](const std::string& text, const std::string& what) {
+    write(suite, text);
+    const std::string e = load_error(ctx, suite);
+    EXPECT_EQ(e.rfind(suite.string() + ": ", 0), 0u) << e;
+    EXPECT_NE(e.find(what), std::string::npos) << e;
+  };
+  const std::string run = "{ label = \"a\", solver = \"axisym\", case = \"axisym/drop_l2.toml\" }";
+  const std::string metric = "[[check.metric]]\nname = \"final_D\"\ntolerance = 1.0\nreason = \"r\"\n";
+  expect_error("[[check]]\nname = \"c\"\nkind = \"identity\"\nruns = [" + run + ", " + run + "]\n" + metric,
+               "check c: two runs labelled \"a\"");
+  expect_error(one_check_suite("c", "a", "axisym/drop_l2.toml") + one_check_suite("c", "b", "axisym/bending_l2.toml"),
+               "check c is defined twice");
+  // check "x" run "y-z" and check "x-y" run "z": both OUT/runs/x-y-z, different runs
+  expect_error(one_check_suite("x", "y-z", "axisym/drop_l2.toml") + one_check_suite("x-y", "z", "axisym/bending_l2.toml"),
+               "check x-y, run z: another run writes the same folder OUT/runs/x-y-z");
+  write(suite, one_check_suite("x", "y-z", "axisym/drop_l2.toml") + one_check_suite("x-y", "z", "axisym/drop_l2.toml"));
+  EXPECT_EQ(load_error(ctx, suite), "");  // the same run, shared: one folder
+  for (const char* tolerance : {"-1e-3", "nan", "inf", "-inf"})
+    expect_error("[[check]]\nname = \"c\"\nkind = \"identity\"\nruns = [" + run + "]\n[[check.metric]]\nname = \"final_D\"\n"
+                 "tolerance = " + std::string(tolerance) + "\nreason = \"r\"\n",
+                 "check c, metric final_D: tolerance must be a finite number >= 0");
+  expect_error(one_check_suite("c", "a", "axisym/drop_l2.toml", "reference = \"no_such.csv\"\n", "reference"),
+               "check c: reference = \"no_such.csv\": no file");
+  expect_error(one_check_suite("c", "a", "axisym/drop_l2.toml", "", "reference"), "give the published curve");
+  const std::string golden = one_check_suite("c", "a", "axisym/drop_l2.toml", "golden = \"no_such.csv\"\n", "golden");
+  expect_error(golden, "check c: golden = \"no_such.csv\": no file");
+  ctx.regenerate_golden = true;  // it is about to be made
+  write(suite, golden);
+  EXPECT_EQ(load_error(ctx, suite), "");
+}
+
+// --var must name a [vars] value of a selected suite.
+TEST(HarnessSuite, AVarNoSelectedSuiteDefinesIsAUsageError) {
+  SuiteContext ctx = repo_context();
+  ctx.var_overrides["level3d"] = "2";
+  EXPECT_FALSE(select_checks(ctx, {"quick"}).empty());
+  EXPECT_FALSE(select_checks(ctx, {"fig2-spheroid"}).empty());
+  ctx.var_overrides["levle3d"] = "2";
+  try {
+    select_checks(ctx, {"quick"});
+    FAIL() << "accepted --var levle3d";
+  } catch (const UsageError& e) {
+    EXPECT_EQ(std::string(e.what()), "--var levle3d=2: no selected suite defines levle3d under [vars] (defined: level3d)");
+  }
+  ctx.var_overrides.erase("levle3d");
+  EXPECT_THROW(select_checks(ctx, {"paper-fig5"}), UsageError);  // defines no level3d
+}
+
 TEST(HarnessData, CsvAndInterpolation) {
   const fs::path d = temp_dir("csv");
   write(d / "t.csv", "# source line\nt,D\n0,1\n1,3\n2,7\n");

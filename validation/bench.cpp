@@ -238,6 +238,33 @@ int main(int argc, char** argv) {
                 layers.pair_count(), production, plain, production / plain);
   }
 
+  std::printf("\n## 3D membrane loads, one thread: the paper's node-wise operator against the spectral one\n"
+              "%6s %6s %7s %10s %10s %8s %12s %11s\n", "level", "nodes", "degree", "nodal", "spectral", "ratio",
+              "spectral/step", "setup [s]");
+  set_threads(1);
+  for (int level = 2; level <= (level4 ? 4 : 3); ++level) {
+    bendcap::RunParams p = figure2(1.0);
+    p.discretization.level = level;
+    const bendcap::threed::CapsuleModel nodal(p);
+    p.discretization.bending_operator = bendcap::BendingOperator::spectral;
+    const auto setup_start = clock_type::now();
+    const bendcap::threed::CapsuleModel spectral(p);
+    const double setup_s = 1e-3 * ms_since(setup_start);
+    const Eigen::VectorXd y = nodal.initial_state();
+    // Interleaved: one evaluation of each in turn, so that a drift of the machine's speed touches both.
+    std::vector<double> nodal_ms, spectral_ms, step_ms;
+    repeat(3, level == 4 ? 20.0 : 6.0, [&] {
+      nodal_ms.push_back(1e3 * nodal.evaluate(y).timings.loads);
+      const auto start = clock_type::now();
+      spectral_ms.push_back(1e3 * spectral.evaluate(y).timings.loads);
+      step_ms.push_back(ms_since(start));
+    });
+    std::printf("%6d %6d %7d %10.2f %10.2f %8.2f %12.2f %11.2f\n", level, nodal.mesh().node_count(),
+                bendcap::threed::SpectralMechanics::default_degree(nodal.mesh().node_count()), median(nodal_ms),
+                median(spectral_ms), median(spectral_ms) / median(nodal_ms), median(spectral_ms) / median(step_ms),
+                setup_s);
+  }
+
   std::printf("\n## axisym\n%8s %6s %7s %9s  %s\n", "elements", "lambda", "threads", "step",
               "speed-up of 2 threads: median over rounds (range)");
   for (double lambda : {1.0, 5.0}) {

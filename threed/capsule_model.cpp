@@ -125,7 +125,7 @@ CapsuleEvaluation CapsuleModel::evaluate(const Eigen::VectorXd& state) const {
   if (!state.allFinite()) return refused("velocity evaluation refused: a stage state is not finite");
   if (const std::string folded = state_trouble(state); !folded.empty())
     return refused("velocity evaluation refused at a stage state: " + folded);
-  out.loads = loads_of(nodes);
+  out.loads = loads_of(nodes, SpectralMechanics::Fields::traction);
   if (params_.discretization.load_smoothing > 0) {
     // The smoothing keeps the net force and torque of the load (threed/net_load.hpp).
     const LoadMoments moments = load_moments(mesh_, nodes);
@@ -178,8 +178,8 @@ CapsuleEvaluation CapsuleModel::evaluate(const Eigen::VectorXd& state) const {
   return out;
 }
 
-MembraneLoads CapsuleModel::loads_of(const Eigen::Matrix3Xd& nodes) const {
-  if (spectral_) return spectral_->loads(nodes, membrane_, bending_);
+MembraneLoads CapsuleModel::loads_of(const Eigen::Matrix3Xd& nodes, SpectralMechanics::Fields fields) const {
+  if (spectral_) return spectral_->loads(nodes, membrane_, bending_, fields);
   return membrane_loads(mesh_, nodes, reference_, membrane_, bending_, params_.discretization.bending_operator);
 }
 
@@ -252,24 +252,25 @@ void CapsuleModel::write_snapshot(const std::filesystem::path& dir, double t, co
   std::snprintf(stamp, sizeof stamp, "t%.4f", t);
   const std::vector<Eigen::Vector2d> trace = z0_trace(mesh_, nodes);
   write_trace_csv(dir / ("trace_z0_" + std::string(stamp) + ".csv"), trace);
-  write_plane_loads_csv(dir / ("loads_z0_" + std::string(stamp) + ".csv"), nodes,
-                        loads_of(nodes),
-                        trace_nodes_, trace_centroid(trace));
+  const MembraneLoads loads = loads_of(nodes, SpectralMechanics::Fields::all);
+  write_plane_loads_csv(dir / ("loads_z0_" + std::string(stamp) + ".csv"), nodes, loads, trace_nodes_,
+                        trace_centroid(trace));
   if (!params_.output.vtk) return;
+  // The velocity and the traction jump that drives it (smoothed, with load_smoothing) from evaluate().
   const CapsuleEvaluation ev = evaluate(state);
   const int n = mesh_.node_count();
   auto vector_field = [&](std::string name, const Eigen::Matrix3Xd& v) {
     return NodeField{std::move(name), 3, std::vector<double>(v.data(), v.data() + v.size())};
   };
-  NodeField kappa{"mean_curvature", 1, std::vector<double>(ev.loads.kappa_m.data(), ev.loads.kappa_m.data() + n)};
+  NodeField kappa{"mean_curvature", 1, std::vector<double>(loads.kappa_m.data(), loads.kappa_m.data() + n)};
   NodeField tensions{"principal_tensions", 3, std::vector<double>(3 * n, 0.0)};
   for (int i = 0; i < n; ++i) {
-    tensions.values[3 * i] = ev.loads.principal_tensions(0, i);
-    tensions.values[3 * i + 1] = ev.loads.principal_tensions(1, i);
+    tensions.values[3 * i] = loads.principal_tensions(0, i);
+    tensions.values[3 * i + 1] = loads.principal_tensions(1, i);
   }
   write_vtu(dir / ("capsule_" + std::string(stamp) + ".vtu"), mesh_, nodes,
             {vector_field("velocity", ev.velocity), vector_field("traction_jump", ev.loads.df),
-             vector_field("transverse_shear", ev.loads.q), vector_field("normal", ev.loads.normals), kappa, tensions});
+             vector_field("transverse_shear", loads.q), vector_field("normal", loads.normals), kappa, tensions});
 }
 
 // ---- Checkpoints and checks of the time loop ------------------------------------------------

@@ -82,8 +82,9 @@ class CapsuleModel {
   BendingLaw bending_;
   MembraneReference reference_;
   std::optional<SpectralMechanics> spectral_;  // with discretization.bending_operator = spectral
-  /// The membrane loads of a state by the configured operator.
-  MembraneLoads loads_of(const Eigen::Matrix3Xd& nodes) const;
+  /// The membrane loads of a state by the configured operator; the spectral one fills only the
+  /// traction jump and the normals unless all fields are asked for.
+  MembraneLoads loads_of(const Eigen::Matrix3Xd& nodes, SpectralMechanics::Fields fields) const;
   // Targets of the boundary integrals: every node, or with z0 symmetry those with z >= 0; each
   // node's velocity is that of target source_[j] (times diag(1, 1, -1) when mirrored_[j]).
   std::vector<int> targets_;

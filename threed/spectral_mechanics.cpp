@@ -71,7 +71,7 @@ Eigen::MatrixXd SpectralMechanics::fit(const Eigen::Matrix3Xd& nodes) const {
 }
 
 MembraneLoads SpectralMechanics::loads(const Eigen::Matrix3Xd& nodes, const MembraneLaw& membrane,
-                                       const BendingLaw& bending) const {
+                                       const BendingLaw& bending, Fields wanted) const {
   const SphericalHarmonics& sh = harmonics_;
   const int Q = sh.grid_size();
   const Eigen::MatrixXd a = fit(nodes);
@@ -79,9 +79,10 @@ MembraneLoads SpectralMechanics::loads(const Eigen::Matrix3Xd& nodes, const Memb
   const Eigen::MatrixXd x_tt = sh.synthesize(a, Derivative::theta_theta), x_tp = sh.synthesize(a, Derivative::theta_phi),
                         x_pp = sh.synthesize(a, Derivative::phi_phi);
 
-  // Columns of the grid fields that go to the nodes: n (0-2), B (3-11), q (12-14), tau (15-23),
-  // h = dA/dOmega (24).
-  constexpr int kNormal = 0, kB = 3, kQ = 12, kTau = 15, kArea = 24, kFields = 25;
+  // Columns of the grid fields that go to the nodes: n (0-2), h = dA/dOmega (3), then with
+  // Fields::all B (4-12), q (13-15), tau (16-24).
+  constexpr int kNormal = 0, kArea = 3, kB = 4, kQ = 13, kTau = 16, kFields = 25;
+  const int projected = wanted == Fields::all ? kFields : kB;
   Eigen::MatrixXd fields(Q, kFields);
   Eigen::MatrixXd dual_t(Q, 3), dual_p(Q, 3);  // x^theta, x^phi
   Eigen::MatrixXd twice_kappa(Q, 1);
@@ -132,16 +133,21 @@ MembraneLoads SpectralMechanics::loads(const Eigen::Matrix3Xd& nodes, const Memb
   const Eigen::MatrixXd df_h = sh.analyze(W_t, Derivative::theta) + sh.analyze(W_p, Derivative::phi);
 
   // Everything at the nodes: the series of Delta f h and of the grid fields, evaluated there.
-  const Eigen::MatrixXd at_nodes = basis_ * sh.analyze(fields, Derivative::value);
+  const Eigen::MatrixXd at_nodes = basis_ * sh.analyze(fields.leftCols(projected), Derivative::value);
   const Eigen::MatrixXd df_h_nodes = basis_ * df_h;
   const int n = static_cast<int>(nodes.cols());
   MembraneLoads L;
-  L.normals.resize(3, n), L.q.resize(3, n), L.df.resize(3, n), L.principal_tensions.resize(2, n);
+  L.normals.resize(3, n), L.df.resize(3, n);
+  for (int i = 0; i < n; ++i) {
+    L.normals.col(i) = at_nodes.block<1, 3>(i, kNormal).transpose().normalized();
+    L.df.col(i) = df_h_nodes.row(i).transpose() / at_nodes(i, kArea);
+  }
+  if (wanted == Fields::traction) return L;
+  L.q.resize(3, n), L.principal_tensions.resize(2, n);
   L.B.resize(n), L.m.resize(n), L.tau.resize(n), L.kappa_m.resize(n);
   for (int i = 0; i < n; ++i) {
-    const Eigen::Vector3d normal = at_nodes.block<1, 3>(i, kNormal).transpose().normalized();
+    const Eigen::Vector3d normal = L.normals.col(i);
     const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - normal * normal.transpose();
-    L.normals.col(i) = normal;
     const Eigen::Matrix3d B = P * load(at_nodes, i, kB) * P;
     L.B[i] = 0.5 * (B + B.transpose());
     L.kappa_m(i) = 0.5 * L.B[i].trace();
@@ -149,7 +155,6 @@ MembraneLoads SpectralMechanics::loads(const Eigen::Matrix3Xd& nodes, const Memb
     L.q.col(i) = P * at_nodes.block<1, 3>(i, kQ).transpose();
     L.tau[i] = load(at_nodes, i, kTau);
     L.principal_tensions.col(i) = principal_tensions(L.tau[i], normal);
-    L.df.col(i) = df_h_nodes.row(i).transpose() / at_nodes(i, kArea);
   }
   return L;
 }

@@ -31,6 +31,10 @@ namespace bendcap::threed {
 
 class SpectralMechanics {
  public:
+  /// What loads() fills: the traction jump and the normals only (what a time step needs), or also
+  /// B, kappa_m, m, q, tau and the principal tensions (snapshots).
+  enum class Fields { traction, all };
+
   /// material [3 x n]: the unit-sphere label of each node; reference [3 x n]: the stress-free node
   /// positions; degree L of the series; kappa_m_reference of the bending law (4.6).
   SpectralMechanics(const Eigen::Matrix3Xd& material, const Eigen::Matrix3Xd& reference, int degree,
@@ -46,9 +50,11 @@ class SpectralMechanics {
   /// The least-squares coefficients [size x 3] of the series through the nodes [3 x n].
   Eigen::MatrixXd fit(const Eigen::Matrix3Xd& nodes) const;
 
-  /// The loads at the nodes of the state `nodes` [3 x n]: Delta f as above; the normal, B,
-  /// kappa_m, m, q and tau are the grid fields projected onto degree L and evaluated at the nodes.
-  MembraneLoads loads(const Eigen::Matrix3Xd& nodes, const MembraneLaw& membrane, const BendingLaw& bending) const;
+  /// The loads at the nodes of the state `nodes` [3 x n]: Delta f as above; the normal (and with
+  /// Fields::all B, kappa_m, m, q and tau) are the grid fields projected onto degree L and
+  /// evaluated at the nodes. With Fields::traction the other members are left empty.
+  MembraneLoads loads(const Eigen::Matrix3Xd& nodes, const MembraneLaw& membrane, const BendingLaw& bending,
+                      Fields fields = Fields::all) const;
 
  private:
   SphericalHarmonics harmonics_;

@@ -107,8 +107,9 @@ std::optional<Problem> first_problem(const RunParams& p, SolverKind solver) {
               toml_text(p.discretization.symmetry), "symmetry is a 3D option", "none with axisym");
     c.require(p.discretization.node_motion == NodeMotion::material, "discretization.node_motion",
               toml_text(p.discretization.node_motion), "node_motion is a 3D option", "material with axisym");
-    c.require(p.discretization.bending_operator == BendingOperator::nodal, "discretization.bending_operator",
-              toml_text(p.discretization.bending_operator), "bending_operator is a 3D option", "nodal with axisym");
+    c.require(p.discretization.bending_operator == DiscretizationParams{}.bending_operator,
+              "discretization.bending_operator", toml_text(p.discretization.bending_operator),
+              "bending_operator is a 3D option", "no bending_operator with axisym");
     c.require(p.discretization.harmonic_degree == 0, "discretization.harmonic_degree",
               toml_text(p.discretization.harmonic_degree), "harmonic_degree is a 3D option", "0 with axisym");
     c.require(p.discretization.load_smoothing == 0, "discretization.load_smoothing",

@@ -79,17 +79,14 @@ struct DiscretizationParams {
   /// on the shape alone; the mesh then does not drift tangentially, and the tangential mesh modes
   /// that grow under material motion there (docs/bending_stability.md) cannot arise.
   NodeMotion node_motion = NodeMotion::material;
-  /// 3D: how the last derivative of the bending traction is taken (docs/bending_stability.md).
-  /// nodal: node-wise divergence of q n, as the paper (the most accurate at level 3, but mesh
-  /// modes grow: figure 2 folds at t ~ 1.2 at level 3). weak: kappa_B Delta_s(2 kappa_m) n + B . q
-  /// with the cotangent Laplace-Beltrami operator of the flat sub-triangles (no growing mode about
-  /// the sphere; figure 2 relaxes to the sphere at t = 3 at level 3, but first order: a 1.4 % off
-  /// axisym at t = 0.25 against 0.4 % for nodal; runs in shear with elasticity fail sooner than
-  /// with nodal).
+  /// 3D: how the membrane loads are computed from the shape (docs/bending_stability.md).
   /// spectral: every load from a spherical-harmonic series of the surface in material coordinates,
   /// the traction jump in Galerkin form (threed/spectral_mechanics.hpp; no mode above the series'
-  /// degree carries a load).
-  BendingOperator bending_operator = BendingOperator::nodal;
+  /// degree carries a load, none grows). nodal: the paper's node-wise derivatives (mesh modes
+  /// grow: figure 2 folds at t ~ 1.2 at level 3). weak: nodal with the last derivative,
+  /// kappa_B Delta_s(2 kappa_m), by the cotangent Laplacian of the flat sub-triangles (stable near
+  /// the sphere only, first order).
+  BendingOperator bending_operator = BendingOperator::spectral;
   /// 3D, bending_operator = spectral: the degree L of the series; 0 picks the largest L with
   /// (L + 1)^2 <= nodes / 2 (10, 21, 44 at levels 2, 3, 4).
   int harmonic_degree = 0;

@@ -23,9 +23,14 @@ inline double bending_l2_rate(double lambda, double kappa_B, double mu, double a
   return 24.0 * (7.0 * lambda + 8.0) / ((2.0 * lambda + 3.0) * (19.0 * lambda + 16.0)) * kappa_B / (mu * a * a * a);
 }
 
-/// Small-deformation Taylor parameter of a spherical capsule in simple shear with the law (4.5):
-/// D = (25/4) G, G = mu k a / E_s, independent of lambda (Barthes-Biesel & Rallison 1981).
-inline double small_deformation_D(double mu, double k, double a, double E_s) { return 6.25 * mu * k * a / E_s; }
+/// Small-deformation Taylor parameter of a spherical capsule in simple shear with the law (4.5)
+/// and the bending law (4.6) (flat or spherical reference alike):
+///   D = (25/4) G / (1 + 24 kappa_hat),  G = mu k a / E_s,  kappa_hat = kappa_B / (a^2 E_s),
+/// independent of lambda, first order in G (docs/small_deformation_bending.md; kappa_B = 0:
+/// Barthes-Biesel & Rallison 1981).
+inline double small_deformation_D(double mu, double k, double a, double E_s, double kappa_B) {
+  return 6.25 * mu * k * a / (E_s * (1.0 + 24.0 * kappa_B / (a * a * E_s)));
+}
 
 /// The theory value named in a suite file ("drop_l2", "bending_l2" — rates; "bending_plus_tension_l2"
 /// — their sum; "small_deformation_shear" — D), evaluated with the run's parameters.
@@ -39,7 +44,8 @@ inline double theory_value(const std::string& name, const RunData& run) {
   if (name == "bending_l2") return bending_l2_rate(lambda, kappa_B, mu, a);
   if (name == "bending_plus_tension_l2") return drop_l2_rate(lambda, gamma, mu, a) + bending_l2_rate(lambda, kappa_B, mu, a);
   if (name == "small_deformation_shear")
-    return small_deformation_D(mu, run.param("flow", "rate", 1.0), a, run.param("membrane", "elastic_modulus", 0.0));
+    return small_deformation_D(mu, run.param("flow", "rate", 1.0), a, run.param("membrane", "elastic_modulus", 0.0),
+                               kappa_B);
   throw std::runtime_error("unknown theory \"" + name + "\"");
 }
 
@@ -48,7 +54,7 @@ inline std::string theory_formula(const std::string& name) {
   if (name == "drop_l2") return "s = 40(λ+1)/((2λ+3)(19λ+16)) γ/(μa)";
   if (name == "bending_l2") return "s = 24(7λ+8)/((2λ+3)(19λ+16)) κ_B/(μa³)";
   if (name == "bending_plus_tension_l2") return "s = [24(7λ+8) κ_B/a² + 40(λ+1) γ]/((2λ+3)(19λ+16)μa)";
-  if (name == "small_deformation_shear") return "D = (25/4) G, G = μka/E_s";
+  if (name == "small_deformation_shear") return "D = (25/4) G / (1 + 24 κ̂), G = μka/E_s, κ̂ = κ_B/(a²E_s)";
   return name;
 }
 

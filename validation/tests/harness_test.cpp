@@ -269,7 +269,9 @@ TEST(HarnessTheory, RatesMatchTheirClosedForms) {
   EXPECT_NEAR(drop_l2_rate(1.0, 1.0, 1.0, 1.0), 16.0 / 35.0, 1e-15);
   EXPECT_NEAR(bending_l2_rate(1.0, 1.0, 1.0, 1.0), 72.0 / 35.0, 1e-15);
   EXPECT_NEAR(bending_l2_rate(5.0, 1.0, 1.0, 1.0), 344.0 / 481.0, 1e-15);
-  EXPECT_NEAR(small_deformation_D(1.0, 1.0, 1.0, 200.0), 0.03125, 1e-15);
+  EXPECT_NEAR(small_deformation_D(1.0, 1.0, 1.0, 200.0, 0.0), 0.03125, 1e-15);
+  // kappa_hat = 0.0375: D / G = 125/38 (docs/small_deformation_bending.md's table).
+  EXPECT_NEAR(small_deformation_D(1.0, 1.0, 1.0, 200.0, 7.5), 0.005 * 125.0 / 38.0, 1e-15);
 }
 
 // A synthetic run directory with D = D0 exp(-s t): the rate check recovers s exactly and a

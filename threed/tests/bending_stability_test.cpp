@@ -197,12 +197,13 @@ TEST(ThreedStabilitySlow, WeakOperatorCarriesTheFigure2SpheroidToTheSphere) {
   EXPECT_LT(std::abs(dv), 1.5e-3);
 }
 
-// In shear with elasticity and material node motion: the stiffest run of figure 3 (G = 0.2,
-// kappa_hat = 0.15, level 3, z = 0, rkc dt = 0.02), whose mesh modes fold an element at kt = 4.08
-// with the paper's scheme, stays stationary to kt = 5 (and 8, measured) with the load smoothed
-// (discretization.load_smoothing = 1 sweep). Measured: D_xy 0.2658, 0.2653 at kt = 4, 5; volume
-// change 3.5e-5 at kt = 5.
-TEST(ThreedStabilitySlow, LoadSmoothingCarriesTheStiffestFigure3RunPastItsFold) {
+// The stiffest run of figure 3 (G = 0.2, kappa_hat = 0.15, level 3, z = 0, rkc dt = 0.02, material
+// node motion) to kt = 5 with an operator and a number of smoothing sweeps: D_xy at kt = 4 and 5
+// and the volume change. Asserts that no element degenerates on the way.
+struct StiffShearRun {
+  double D_at_4 = 0.0, D_at_5 = 0.0, volume_change = 0.0;
+};
+StiffShearRun stiffest_figure3_run(BendingOperator op, int smoothing) {
   RunParams p;
   p.shape.kind = ShapeKind::sphere;
   p.membrane.law = MembraneLawKind::pozrikidis2001;
@@ -211,25 +212,45 @@ TEST(ThreedStabilitySlow, LoadSmoothingCarriesTheStiffestFigure3RunPastItsFold) 
   p.flow.kind = FlowKind::simple_shear;
   p.discretization.level = 3;
   p.discretization.symmetry = SymmetryKind::z0;
-  p.discretization.load_smoothing = 1;
+  p.discretization.bending_operator = op;
+  p.discretization.load_smoothing = smoothing;
   const CapsuleModel model(p);
   Eigen::VectorXd y = model.initial_state();
   const double v0 = enclosed_volume(model.mesh(), CapsuleModel::as_nodes(y));
   TimeStepper stepper(IntegratorKind::rkc);
   constexpr double dt = 0.02;
-  double D_at_4 = 0.0;
+  StiffShearRun run;
+  EXPECT_EQ(model.timeseries_columns()[6], "D_xy");
   for (int s = 0; s < 250; ++s) {
     stepper.advance(y, s * dt, dt, [&](double, const Eigen::VectorXd& v) { return model.velocity(v); });
-    ASSERT_EQ(model.state_trouble(y), "") << "kt = " << (s + 1) * dt;
-    if (s + 1 == 200) D_at_4 = model.timeseries_row((s + 1) * dt, y)[6];
+    EXPECT_EQ(model.state_trouble(y), "") << "kt = " << (s + 1) * dt;
+    if (!model.state_trouble(y).empty()) return run;
+    if (s + 1 == 200) run.D_at_4 = model.timeseries_row((s + 1) * dt, y)[6];
   }
-  const double D_at_5 = model.timeseries_row(5.0, y)[6];
-  ASSERT_EQ(model.timeseries_columns()[6], "D_xy");
-  const double dv = enclosed_volume(model.mesh(), CapsuleModel::as_nodes(y)) / v0 - 1.0;
-  std::printf("    D_xy %.4f at kt = 4, %.4f at kt = 5; volume change %+.2e\n", D_at_4, D_at_5, dv);
-  EXPECT_NEAR(D_at_5, D_at_4, 0.002);  // stationary (the unsmoothed run moves by 0.006 from kt = 2 to 3)
-  EXPECT_NEAR(D_at_5, 0.266, 0.01);    // the stationary value, 0.2647-0.2668 from kt = 4 to 10
-  EXPECT_LT(std::abs(dv), 2e-4);
+  run.D_at_5 = model.timeseries_row(5.0, y)[6];
+  run.volume_change = enclosed_volume(model.mesh(), CapsuleModel::as_nodes(y)) / v0 - 1.0;
+  std::printf("    D_xy %.4f at kt = 4, %.4f at kt = 5; volume change %+.2e\n", run.D_at_4, run.D_at_5, run.volume_change);
+  return run;
+}
+
+// With the paper's scheme the mesh modes fold an element at kt = 4.08; one sweep of load
+// smoothing keeps the run stationary to kt = 5 (and 8, measured). Measured: D_xy 0.2658, 0.2653 at
+// kt = 4, 5; volume change 3.5e-5 at kt = 5.
+TEST(ThreedStabilitySlow, LoadSmoothingCarriesTheStiffestFigure3RunPastItsFold) {
+  const StiffShearRun run = stiffest_figure3_run(BendingOperator::nodal, 1);
+  EXPECT_NEAR(run.D_at_5, run.D_at_4, 0.002);  // stationary (the unsmoothed run moves by 0.006 from kt = 2 to 3)
+  EXPECT_NEAR(run.D_at_5, 0.266, 0.01);        // the stationary value, 0.2647-0.2668 from kt = 4 to 10
+  EXPECT_LT(std::abs(run.volume_change), 2e-4);
+}
+
+// The spectral operator needs no smoothing: stationary to kt = 5 (kt = 20 in the suite
+// spectral-stability). Measured: D_xy 0.2632, 0.2632 at kt = 4, 5 (the smoothed node-wise run:
+// 0.2655); volume change 2.0e-5.
+TEST(ThreedStabilitySlow, SpectralOperatorCarriesTheStiffestFigure3RunWithoutSmoothing) {
+  const StiffShearRun run = stiffest_figure3_run(BendingOperator::spectral, 0);
+  EXPECT_NEAR(run.D_at_5, run.D_at_4, 5e-4);  // stationary: it moves by 3e-5 from kt = 5 to 10
+  EXPECT_NEAR(run.D_at_5, 0.2632, 0.002);
+  EXPECT_LT(std::abs(run.volume_change), 1e-4);
 }
 
 }  // namespace

@@ -1,9 +1,6 @@
 # bendcap::threed — the 3D boundary-element solver on six-node curved triangles, and bendcap-3d.
 file(GLOB BENDCAP_THREED_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER BENDCAP_THREED_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
-if(NOT BENDCAP_THREED_SOURCES)
-  return()  # the 3D solver is being written
-endif()
 add_library(bendcap_threed STATIC ${BENDCAP_THREED_SOURCES})
 add_library(bendcap::threed ALIAS bendcap_threed)
 target_link_libraries(bendcap_threed PUBLIC bendcap::common PRIVATE bendcap::warnings)

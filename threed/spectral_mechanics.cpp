@@ -1,6 +1,7 @@
 #include "threed/spectral_mechanics.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -51,7 +52,10 @@ SpectralMechanics::SpectralMechanics(const Eigen::Matrix3Xd& material, const Eig
     throw std::invalid_argument("the spherical-harmonic degree " + std::to_string(degree) + " needs " +
                                 std::to_string(harmonics_.size()) + " coefficients, more than the " +
                                 std::to_string(material.cols()) + " nodes");
-  gram_.compute(basis_.transpose() * basis_);
+  // The Gram matrix basis^T basis, its lower half only (what LLT reads): half the work of a product.
+  Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(harmonics_.size(), harmonics_.size());
+  gram.selfadjointView<Eigen::Lower>().rankUpdate(basis_.transpose());
+  gram_.compute(gram);
   if (gram_.info() != Eigen::Success)
     throw std::invalid_argument("the nodes do not determine a spherical-harmonic series of degree " + std::to_string(degree));
   const Eigen::MatrixXd A = fit(reference);

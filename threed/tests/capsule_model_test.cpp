@@ -211,8 +211,9 @@ TEST(ThreedLoadSmoothing, KeepsTheNetForceAndTorqueOfTheLoad) {
 }
 
 // Drop l = 2 rate at level 3 within 2 % of 40 (lambda + 1) / ((2 lambda + 3)(19 lambda + 16))
-// (issue acceptance; measured +1.1 % at lambda = 1, +0.5 % at lambda = 5 with eps = 0.02, whose
-// own nonlinear shift is -0.8 %, measured with the axisymmetric solver).
+// (issue acceptance; measured -0.83 % at lambda = 1, -0.78 % at lambda = 5 with eps = 0.02, whose
+// own nonlinear shift is -0.8 %, measured with the axisymmetric solver; the paper's node-wise
+// scheme: +1.1 %, +0.5 %).
 TEST(ThreedRelaxationSlow, DropL2RateWithinTwoPercentAtLevel3) {
   for (double lambda : {1.0, 5.0}) {
     const double theory = 40.0 * (lambda + 1.0) / ((2.0 * lambda + 3.0) * (19.0 * lambda + 16.0));
@@ -223,7 +224,8 @@ TEST(ThreedRelaxationSlow, DropL2RateWithinTwoPercentAtLevel3) {
 }
 
 // Bending alone, flat reference: the l = 2 rate 72/35 kappa_B / (mu a^3) of
-// docs/bending_mode_theory.md within 2 % (measured -0.8 %).
+// docs/bending_mode_theory.md within 2 % (measured -1.27 %, the node-wise scheme -0.8 %; the
+// nonlinear shift at eps = 0.02 is about -0.8 %).
 TEST(ThreedRelaxationSlow, BendingL2RateWithinTwoPercentAtLevel3) {
   RunParams p = drop_params(1.0, 3);
   p.membrane.surface_tension = 0.0;
@@ -294,8 +296,8 @@ TEST(ThreedShearSlow, DeformationFollowsRamanujanPozrikidis1998) {
 
 // Small deformation: D = (25/4) G for law (4.5) (Barthes-Biesel & Rallison 1981) within 3 %.
 // At G = 0.005 the capsule is steady from kt ~ 0.4 (elastic relaxation is fast); D_xy is the mean
-// over kt in [0.5, 1] (measured 0.03115, -0.3 %). Run longer at level 3, D_xy drifts upward after
-// kt ~ 1 (0.0353 at kt = 2): see the note in the README.
+// over kt in [0.5, 1] (measured 0.03126, +0.02 %; the node-wise scheme: 0.03115, and its D_xy
+// drifts upward after kt ~ 1, where the spectral one stays steady to kt = 10).
 TEST(ThreedShearSlow, SmallDeformationMatchesBarthesBiesel) {
   const double G = 0.005;
   const auto history = shear_history(G, 3, 1.0, 0.005);
@@ -310,7 +312,9 @@ TEST(ThreedShearSlow, SmallDeformationMatchesBarthesBiesel) {
 
 // Mesh convergence from level 2 to 4 (issue acceptance), for one relaxation and one shear case:
 // the drop rate against the axisymmetric solver at the same eps = 0.02 (the nonlinear reference,
-// spectrally accurate), and D_xy(kt = 0.5) at G = 0.1 against the level-4 value.
+// spectrally accurate), and D_xy(kt = 0.5) at G = 0.1 against the level-4 value. Measured: rate
+// errors 2.2e-3, 8.0e-5, 1.4e-5 at levels 2, 3, 4 (the node-wise scheme: 0.15, 1.9e-2, 2.7e-3);
+// D_xy 0.20233, 0.20262, 0.20264.
 TEST(ThreedConvergenceSlow, RelaxationAndShearConvergeFromLevel2To4) {
   RunParams axi = drop_params(1.0, 0);
   axi.discretization.elements = 32;

@@ -14,10 +14,15 @@
 //           of that; so rho is never stale by much more than kRadiusDrift, which the safety factor
 //           1.2 covers. A capsule whose stiffness grows as it deforms (figure 2: rho triples by
 //           t = 0.75) needs that at large steps; a fixed refresh every 25 steps fails there.
+//           A step that would need more than kMaxStages stages is refused (y unchanged,
+//           trouble() says why): so many stages mean a dt far beyond what rkc is for, and the
+//           step would take as long as thousands of ordinary ones.
 
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "common/parameters.hpp"
 
@@ -28,8 +33,16 @@ class TimeStepper {
   explicit TimeStepper(IntegratorKind kind) : kind_(kind) {}
 
   /// Advances y from t to t + dt in place; rhs(t, y) returns dy/dt as an Eigen::VectorXd.
+  /// A step the integrator refuses (rkc: more than kMaxStages stages) leaves y unchanged and
+  /// trouble() non-empty until the next step.
   template <class Rhs>
   void advance(Eigen::VectorXd& y, double t, double dt, Rhs&& rhs);
+
+  /// "" after a step taken, else why the last step was refused and what would cure it.
+  const std::string& trouble() const { return trouble_; }
+
+  /// rkc: the most stages of one step.
+  static constexpr int kMaxStages = 500;
 
   long evaluations() const { return evaluations_; }  ///< rhs calls so far (power iterations included)
   int last_stages() const { return stages_; }        ///< stages of the last step
@@ -77,10 +90,12 @@ class TimeStepper {
   long steps_since_estimate_ = kMaxRadiusRefresh;
   long refresh_interval_ = 1;  // steps between estimates, adapted to how fast rho changes
   Eigen::VectorXd direction_;  // power-method vector, kept between estimates
+  std::string trouble_;        // why the last step was refused ("" when it was taken)
 };
 
 template <class Rhs>
 void TimeStepper::advance(Eigen::VectorXd& y, double t, double dt, Rhs&& rhs) {
+  trouble_.clear();
   switch (kind_) {
     case IntegratorKind::euler:
       stages_ = 1;
@@ -152,7 +167,21 @@ void TimeStepper::advance_rkc(Eigen::VectorXd& y, double t, double dt, Rhs& rhs)
   // s = 1 + floor(sqrt(1 + 1.54 dt rho)), which meets it; the ceiling here adds a stage in most
   // steps (5 % more evaluations), a margin the weak bending operator needs: its Jacobian has complex
   // eigenvalues, and with the floor the figure-2 run at dt = 0.025 diverges at t = 0.6.
-  const int s = std::max(2, 1 + static_cast<int>(std::ceil(std::sqrt(1.0 + 1.54 * dt * rho_))));
+  // In double first: a huge or non-finite rho must not overflow the int (NaN fails the test).
+  const double needed = 1.0 + std::ceil(std::sqrt(1.0 + 1.54 * dt * rho_));
+  if (!(needed <= kMaxStages)) {
+    // The largest step kMaxStages stages allow, sqrt(1 + 1.54 dt rho) <= kMaxStages - 1, less 1 %
+    // so that the value printed to 3 digits still fits.
+    const double dt_max = 0.99 * (double(kMaxStages - 1) * (kMaxStages - 1) - 1.0) / (1.54 * rho_);
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "rkc step refused: the spectral radius estimate %.4g at dt = %.4g needs %.4g stages (at most %d); "
+                  "the cure: time.dt <= %.3g, or another time.integrator",
+                  rho_, dt, needed, kMaxStages, dt_max);
+    trouble_ = buf;
+    return;
+  }
+  const int s = std::max(2, static_cast<int>(needed));
   stages_ = s;
   const double eps = 2.0 / 13.0;
   const double w0 = 1.0 + eps / (s * s);

@@ -16,7 +16,8 @@
 //   std::string evaluation_trouble() const;                             // "" or why the last velocity evaluation failed
 //
 // Checks after every step, in this order (the first that fails stops the run, status failed):
-// a failed or refused velocity evaluation in any stage of the step (a linear solve that did not
+// a step the integrator refused (rkc: more stages than TimeStepper::kMaxStages); a failed or
+// refused velocity evaluation in any stage of the step (a linear solve that did not
 // converge, a stage state the model refuses); a non-finite state; degenerate geometry; a volume
 // change beyond time.volume_change_limit. The last good state (before the failed step)
 // is then written as DIR/last_good_checkpoint.bin with its shape in DIR/last_good/.
@@ -166,7 +167,9 @@ TimeLoopReport run_time_loop(const Model& model, const RunParams& params, const 
     });
     // A failed or refused evaluation first: it explains a non-finite state that follows from it.
     std::string trouble;
-    if (!evaluation_trouble.empty()) {
+    if (!stepper.trouble().empty()) {  // a step the integrator refused (rkc: too many stages)
+      trouble = stepper.trouble();
+    } else if (!evaluation_trouble.empty()) {
       trouble = evaluation_trouble;
     } else if (const Eigen::Index i = first_non_finite(state); i >= 0) {
       trouble = "non-finite state: entry " + std::to_string(i) + " of the state vector is " + std::to_string(state[i]);

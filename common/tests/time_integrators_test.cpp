@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 namespace bendcap {
 namespace {
@@ -67,6 +68,28 @@ TEST(TimeIntegrators, RkcFollowsAGrowingSpectralRadius) {
   EXPECT_LT(y.tail(n - 1).cwiseAbs().maxCoeff(), 1e-3);
   EXPECT_NEAR(rkc.spectral_radius(), 1.2 * 2.1e5, 0.15 * 1.2 * 2.1e5);
   EXPECT_LT(rkc.evaluations(), 100 * 60);
+}
+
+// rates 1 .. 1e12 at dt = 0.01: rkc would need ~1.4e5 stages (the int of the stage count overflowed
+// at larger ones). The step is refused, the state kept, and the message names the cure; the step
+// that message allows is taken.
+TEST(TimeIntegrators, RkcRefusesAStepBeyondItsStageLimit) {
+  const Eigen::VectorXd rates = Eigen::VectorXd::LinSpaced(20, 0.0, 12.0).unaryExpr([](double e) { return std::pow(10.0, e); });
+  auto rhs = [&](double, const Eigen::VectorXd& v) { return Eigen::VectorXd(-rates.cwiseProduct(v)); };
+  Eigen::VectorXd y = Eigen::VectorXd::Ones(20);
+  TimeStepper rkc(IntegratorKind::rkc);
+  rkc.advance(y, 0.0, 0.01, rhs);
+  EXPECT_EQ(y, Eigen::VectorXd::Ones(20));
+  const std::string& why = rkc.trouble();
+  EXPECT_NE(why.find("spectral radius estimate 1.2e+12 at dt = 0.01 needs"), std::string::npos) << why;
+  EXPECT_NE(why.find("(at most 500)"), std::string::npos) << why;
+  const std::size_t at = why.find("time.dt <= ");
+  ASSERT_NE(at, std::string::npos) << why;
+  const double dt_max = std::stod(why.substr(at + 11));
+  rkc.advance(y, 0.0, dt_max, rhs);
+  EXPECT_EQ(rkc.trouble(), "");
+  EXPECT_LE(rkc.last_stages(), TimeStepper::kMaxStages);
+  EXPECT_LT(y.cwiseAbs().maxCoeff(), 1.0);
 }
 
 }  // namespace

@@ -7,10 +7,16 @@
 #include <cmath>
 
 #include "common/config_problem.hpp"
+#include "common/output.hpp"
+#include "common/time_steps.hpp"
 
 namespace bendcap {
 namespace config_detail {
 namespace {
+
+// The sane range of sizes: shape.axes entries (ratios), their spread, shape.equivalent_radius.
+constexpr double kMinAxis = 1e-3, kMaxAxis = 1e3, kMaxAxisRatio = 1e3;
+constexpr double kMinRadius = 1e-6, kMaxRadius = 1e6;
 
 /// Collects the first failed requirement.
 class Checker {
@@ -48,9 +54,17 @@ std::optional<Problem> first_problem(const RunParams& p, SolverKind solver) {
   c.in_range(positive(p.fluid.viscosity_ratio), "fluid.viscosity_ratio", p.fluid.viscosity_ratio,
              "a number > 0");
 
-  c.in_range(all(p.shape.axes, positive), "shape.axes", p.shape.axes, "3 numbers > 0");
-  c.in_range(positive(p.shape.equivalent_radius), "shape.equivalent_radius",
-             p.shape.equivalent_radius, "a number > 0");
+  // Sizes in a sane range: the shape code multiplies three axes and takes cube roots, which
+  // underflow or overflow far before the limits of a double; axes past 1e3 to 1 resolve nothing.
+  const auto [axis_min, axis_max] = std::minmax_element(p.shape.axes.begin(), p.shape.axes.end());
+  c.in_range(all(p.shape.axes, [](double v) { return v >= kMinAxis && v <= kMaxAxis; }) &&
+                 *axis_max <= kMaxAxisRatio * *axis_min,
+             "shape.axes", p.shape.axes, "3 numbers in [1e-3, 1e3], the largest at most 1e3 times the smallest");
+  c.require(p.shape.kind == ShapeKind::spheroid || p.shape.axes == ShapeParams{}.axes, "shape.axes",
+            toml_text(p.shape.axes), "used only by shape.kind = \"spheroid\"",
+            "no shape.axes with shape.kind = " + toml_text(p.shape.kind));
+  c.in_range(p.shape.equivalent_radius >= kMinRadius && p.shape.equivalent_radius <= kMaxRadius,
+             "shape.equivalent_radius", p.shape.equivalent_radius, "a number in [1e-6, 1e6]");
   c.in_range(all(p.shape.rotation, finite), "shape.rotation", p.shape.rotation, "3 finite angles");
 
   c.in_range(non_negative(p.membrane.elastic_modulus), "membrane.elastic_modulus",
@@ -83,6 +97,23 @@ std::optional<Problem> first_problem(const RunParams& p, SolverKind solver) {
 
   c.in_range(positive(p.time.dt), "time.dt", p.time.dt, "a number > 0");
   c.in_range(non_negative(p.time.t_end), "time.t_end", p.time.t_end, "a number >= 0");
+  // t_end / dt whole steps: at most kMaxSteps, and dt no longer than a run of t_end > 0. The
+  // message names time.dt when it differs from its default (so was set), else time.t_end.
+  const bool times_ok = positive(p.time.dt) && non_negative(p.time.t_end);
+  const bool steps_ok = times_ok && p.time.t_end / p.time.dt <= kMaxSteps;
+  const bool dt_set = p.time.dt != TimeParams{}.dt;
+  if (times_ok && !steps_ok) {
+    if (dt_set)
+      c.require(false, "time.dt", toml_text(p.time.dt), "too many steps to reach time.t_end = " + toml_text(p.time.t_end),
+                "t_end / dt <= 1e9 steps: dt >= " + toml_text(p.time.t_end / kMaxSteps));
+    else
+      c.require(false, "time.t_end", toml_text(p.time.t_end), "too many steps of time.dt = " + toml_text(p.time.dt),
+                "t_end / dt <= 1e9 steps: t_end <= " + toml_text(p.time.dt * kMaxSteps));
+  }
+  c.require(!steps_ok || p.time.t_end == 0 || p.time.dt <= p.time.t_end, dt_set ? "time.dt" : "time.t_end",
+            toml_text(dt_set ? p.time.dt : p.time.t_end),
+            dt_set ? "longer than the run" : "shorter than one step of time.dt = " + toml_text(p.time.dt),
+            dt_set ? "dt <= time.t_end = " + toml_text(p.time.t_end) : "t_end >= dt, or 0");
   c.in_range(positive(p.time.volume_change_limit), "time.volume_change_limit", p.time.volume_change_limit,
              "a number > 0");
 

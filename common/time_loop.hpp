@@ -38,6 +38,7 @@
 #include "common/parameters.hpp"
 #include "common/state_checks.hpp"
 #include "common/time_integrators.hpp"
+#include "common/time_steps.hpp"
 
 namespace bendcap {
 
@@ -68,15 +69,6 @@ struct TimeLoopSetup {
   const RunCheckpoint* resume = nullptr;      ///< continue this checkpoint instead of starting at t = 0
 };
 
-/// Steps needed to reach t_end with steps no longer than dt (at least one). The 1e-9 forgives
-/// t_end / dt landing a rounding error above a whole number (0.75 / 5e-4 = 1500.0000000000002).
-inline long step_count(double t_end, double dt) { return std::max(1L, static_cast<long>(std::ceil(t_end / dt - 1e-9))); }
-
-/// The step a run of these parameters uses: t_end / step_count, at most time.dt.
-inline double step_length(const TimeParams& time) {
-  return time.t_end > 0.0 ? time.t_end / double(step_count(time.t_end, time.dt)) : time.dt;
-}
-
 /// The message of a failed step: the step, the time, the check, the last good state, the cure.
 std::string trouble_message(long step, double t, const std::string& check, long good_step, double dt,
                             const std::filesystem::path& good_checkpoint, const std::filesystem::path& good_shape);
@@ -96,11 +88,11 @@ TimeLoopReport run_time_loop(const Model& model, const RunParams& params, const 
   report.steps = step_count(time.t_end, time.dt);
   report.dt = step_length(time);
   const long steps = time.t_end > 0.0 ? report.steps : 0;
-  const long every = std::max(1L, std::lround(output.every / report.dt));
-  const long checkpoint_every = output.checkpoint_every > 0.0 ? std::max(1L, std::lround(output.checkpoint_every / report.dt)) : 0;
+  const long every = steps_between(output.every, report.dt);
+  const long checkpoint_every = output.checkpoint_every > 0.0 ? steps_between(output.checkpoint_every, report.dt) : 0;
   auto is_snapshot_step = [&](long step) {
     for (double ts : output.snapshots)  // 1e-12: a snapshot time written as t_end counts as t_end
-      if (ts <= time.t_end + 1e-12 && std::lround(ts / report.dt) == step) return true;
+      if (ts <= time.t_end + 1e-12 && snapshot_step(ts, report.dt) == step) return true;
     return false;
   };
 

@@ -83,7 +83,7 @@ viscosity = 2.5
 viscosity_ratio = 5.0
 
 [shape]
-kind = "biconcave"
+kind = "spheroid"
 axes = [1.0, 3.0, 3.0]
 equivalent_radius = 0.5
 rotation = [0.0, 0.0, 0.0]
@@ -125,7 +125,7 @@ TEST(ConfigParse, EverySectionAndKeyIsRead) {
   const RunParams p = parse_config(every_key_toml, "every.toml", {}, SolverKind::axisym);
   EXPECT_EQ(p.fluid.viscosity, 2.5);
   EXPECT_EQ(p.fluid.viscosity_ratio, 5.0);
-  EXPECT_EQ(p.shape.kind, ShapeKind::biconcave);
+  EXPECT_EQ(p.shape.kind, ShapeKind::spheroid);
   EXPECT_EQ(p.shape.axes, (std::array<double, 3>{1.0, 3.0, 3.0}));
   EXPECT_EQ(p.shape.equivalent_radius, 0.5);
   EXPECT_EQ(p.membrane.law, MembraneLawKind::skalak);

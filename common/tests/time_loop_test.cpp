@@ -159,6 +159,43 @@ TEST(TimeLoopTrouble, VolumeBeyondTheConfiguredLimitFails) {
   EXPECT_NE(r.trouble.find("runaway volume change"), std::string::npos) << r.trouble;
 }
 
+// A spectrum far too stiff for the step (rates 1e12): rkc would need ~1.7e5 stages. The step is
+// refused as numerical trouble naming the radius, dt and the cure, not taken for minutes.
+TEST(TimeLoopTrouble, AnRkcStepBeyondTheStageLimitFailsNamingTheRadiusAndTheCure) {
+  const fs::path dir = scratch_dir();
+  class Stiff : public ToyModel {
+   public:
+    Eigen::VectorXd velocity(const Eigen::VectorXd& y) const { return -1e12 * y; }
+  };
+  const TimeLoopReport r = run_time_loop(Stiff(), toy_params(IntegratorKind::rkc, 10),
+                                         TimeLoopSetup{dir, true, SolverKind::axisym, ""});
+  EXPECT_EQ(r.status, RunStatus::failed);
+  EXPECT_EQ(r.last_step, 0);
+  EXPECT_NE(r.trouble.find("step 1 (t = 0.015625) failed the check: rkc step refused: the spectral radius estimate 1.2e+12 "
+                           "at dt = 0.01562"),
+            std::string::npos)
+      << r.trouble;
+  EXPECT_NE(r.trouble.find("the cure: time.dt <= "), std::string::npos) << r.trouble;
+  EXPECT_LT(r.evaluations, 100) << "the power method and one evaluation, no stages";
+  EXPECT_EQ(read_checkpoint(dir / "last_good_checkpoint.bin").step, 0);
+  fs::remove_all(dir);
+}
+
+// output.every and output.checkpoint_every far beyond the run (1e300 / dt overflows a long):
+// the first and the last row, the final checkpoint only; not a row and a checkpoint every step.
+TEST(TimeLoopOutput, IntervalsBeyondTheRunGiveTheFirstAndLastRowsOnly) {
+  const fs::path dir = scratch_dir();
+  RunParams p = toy_params(IntegratorKind::euler, 10);
+  p.output.every = 1e300;
+  p.output.checkpoint_every = 1e300;
+  const TimeLoopReport r = run(ToyModel(), p, dir);
+  EXPECT_EQ(r.status, RunStatus::complete);
+  const std::string rows = read_all(dir / "timeseries.csv");
+  EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), 1 + 2) << rows;
+  EXPECT_EQ(read_checkpoint(dir / "checkpoint.bin").step, 10);
+  fs::remove_all(dir);
+}
+
 TEST(ProgressLine, ShowsTheStepSizeDAndTheTimeLeft) {
   const std::string line = progress_line(0.5, 1.0, 500, 1000, 1e-3, 7, 0.123456, 3725.0);
   EXPECT_NE(line.find("step 500 / 1000"), std::string::npos) << line;

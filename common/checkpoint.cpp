@@ -1,14 +1,18 @@
 #include "common/checkpoint.hpp"
 
+#include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "common/config.hpp"
 #include "common/output.hpp"
+#include "common/time_steps.hpp"
 
 namespace bendcap {
 namespace {
@@ -128,6 +132,69 @@ std::map<std::string, std::string> toml_values(const std::string& toml) {
   return values;
 }
 
+/// The readable header of checkpoint `c` with this payload, ending in the "payload:" line.
+std::string header_of(const RunCheckpoint& c, std::string_view payload) {
+  char t[64];
+  std::snprintf(t, sizeof t, "%.17g", double(c.step) * c.dt);
+  std::string header = std::string(kMagic) + "\n";
+  header += "# A bendcap run stopped after a whole step; continue it with --restart THIS_FILE --out DIR.\n";
+  header += "solver: " + std::string(name_of(c.solver)) + "\n";
+  header += "step: " + std::to_string(c.step) + "\n";
+  header += "t: " + std::string(t) + "\n";
+  header += "dt: " + json_number(c.dt) + "\n";
+  header += "state_size: " + std::to_string(c.state.size()) + "\n";
+  // Two runs that agree bit for bit have the same state checksum: scripts compare this line.
+  const std::string_view state_bytes(reinterpret_cast<const char*>(c.state.data()), c.state.size() * sizeof(double));
+  header += "state_fnv1a64: " + hex(fnv1a64(state_bytes)) + "\n";
+  header += "byte_order: " + std::string(kByteOrder) + "\n";
+  header += "payload: " + std::to_string(payload.size()) + " fnv1a64 " + hex(fnv1a64(payload)) + "\n";
+  return header;
+}
+
+/// The first line of `written` that differs from `expected` (both headers), as "KEY: the header
+/// says A, the payload B", or "" when they agree.
+std::string header_mismatch(std::string_view written, std::string_view expected) {
+  std::istringstream a{std::string(written)}, b{std::string(expected)};
+  for (std::string x, y; std::getline(b, y);) {
+    if (!std::getline(a, x)) x = "(missing)";
+    if (x == y) continue;
+    const std::size_t colon = y.find(':');
+    const std::string key = colon == std::string::npos ? y : y.substr(0, colon);
+    return "'" + key + "': the header says '" + x + "', the payload '" + y + "'";
+  }
+  return "";
+}
+
+/// A count stored as a double: a whole number in [lo, hi], else a CheckpointError naming it.
+long whole_number(double v, double lo, double hi, const std::string& name, const std::string& file) {
+  if (!(v >= lo && v <= hi && v == std::floor(v))) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%.17g (expected a whole number in %.17g..%.17g)", v, lo, hi);
+    throw CheckpointError(file + ": damaged checkpoint: field '" + name + "' is " + buf);
+  }
+  return static_cast<long>(v);
+}
+
+/// A real field: finite and in [lo, hi], else a CheckpointError naming it.
+double real_number(double v, double lo, double hi, const std::string& name, const std::string& file) {
+  if (!(std::isfinite(v) && v >= lo && v <= hi)) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%.17g (expected a finite number in [%.17g, %.17g])", v, lo, hi);
+    throw CheckpointError(file + ": damaged checkpoint: field '" + name + "' is " + buf);
+  }
+  return v;
+}
+
+/// Every entry of an array field finite, else a CheckpointError naming it and the entry.
+void all_finite(const std::vector<double>& v, const std::string& name, const std::string& file) {
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (!std::isfinite(v[i])) {
+      throw CheckpointError(file + ": damaged checkpoint: field '" + name + "' has a non-finite entry " +
+                            std::to_string(i) + " of " + std::to_string(v.size()));
+    }
+  }
+}
+
 }  // namespace
 
 void write_checkpoint(const fs::path& path, const RunCheckpoint& c) {
@@ -150,33 +217,32 @@ void write_checkpoint(const fs::path& path, const RunCheckpoint& c) {
   p.text("timeseries", c.timeseries);
   for (const auto& [name, values] : c.history) p.numbers(std::string(kHistoryPrefix) + name, values);
 
-  char t[64];
-  std::snprintf(t, sizeof t, "%.17g", double(c.step) * c.dt);
-  std::string header = std::string(kMagic) + "\n";
-  header += "# A bendcap run stopped after a whole step; continue it with --restart THIS_FILE --out DIR.\n";
-  header += "solver: " + std::string(name_of(c.solver)) + "\n";
-  header += "step: " + std::to_string(c.step) + "\n";
-  header += "t: " + std::string(t) + "\n";
-  header += "dt: " + json_number(c.dt) + "\n";
-  header += "state_size: " + std::to_string(c.state.size()) + "\n";
-  // Two runs that agree bit for bit have the same state checksum: scripts compare this line.
-  const std::string_view state_bytes(reinterpret_cast<const char*>(c.state.data()), c.state.size() * sizeof(double));
-  header += "state_fnv1a64: " + hex(fnv1a64(state_bytes)) + "\n";
-  header += "byte_order: " + std::string(kByteOrder) + "\n";
-  header += "payload: " + std::to_string(p.bytes().size()) + " fnv1a64 " + hex(fnv1a64(p.bytes())) + "\n";
-  write_file_atomic(path, header + p.bytes());
+  write_file_atomic(path, header_of(c, p.bytes()) + p.bytes());
 }
 
 RunCheckpoint read_checkpoint(const fs::path& path) {
   const std::string file = path.string();
   std::error_code ec;
-  if (!fs::exists(path, ec)) throw CheckpointError(file + ": no such checkpoint file");
-  if (fs::is_directory(path, ec)) throw CheckpointError(file + ": is a directory, expected a checkpoint file");
+  // status() follows symbolic links; anything but a regular file (a FIFO, /dev/zero) is refused
+  // unopened, since reading it could block or never end.
+  const fs::file_status st = fs::status(path, ec);
+  if (!fs::exists(st)) throw CheckpointError(file + ": no such checkpoint file");
+  if (fs::is_directory(st)) throw CheckpointError(file + ": is a directory, expected a checkpoint file");
+  if (!fs::is_regular_file(st)) {
+    throw CheckpointError(file + ": not a regular file (a FIFO, device or socket), expected a checkpoint file");
+  }
   std::ifstream in(path, std::ios::binary);
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
   if (!in) throw CheckpointError(file + ": cannot be read");
-  const std::string bytes = buffer.str();
+  // Its size and one byte more, at most kMaxCheckpointBytes + 1, whatever the file grows to.
+  const std::uintmax_t size = fs::file_size(path, ec);
+  std::string bytes(ec ? kMaxCheckpointBytes + 1 : static_cast<std::size_t>(std::min<std::uintmax_t>(size, kMaxCheckpointBytes)) + 1, '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (in.bad()) throw CheckpointError(file + ": cannot be read");
+  bytes.resize(static_cast<std::size_t>(in.gcount()));
+  if (bytes.size() > kMaxCheckpointBytes) {
+    throw CheckpointError(file + ": larger than " + std::to_string(kMaxCheckpointBytes >> 30) +
+                          " GiB, too large for a checkpoint");
+  }
   if (!bytes.starts_with(std::string(kMagic) + "\n")) {
     throw CheckpointError(file + ": not a bendcap checkpoint (expected a first line '" + std::string(kMagic) + "')");
   }
@@ -218,24 +284,51 @@ RunCheckpoint read_checkpoint(const fs::path& path) {
     throw CheckpointError(file + ": unknown solver '" + solver + "'");
   }
   c.config_toml = r.text("config", file);
-  c.step = static_cast<long>(r.number("step", file));
-  c.dt = r.number("dt", file);
+  // Every field checked before use: finite, in range, sizes consistent with each other and with
+  // the header (the payload checksum guards against damage, not against a file made by hand).
+  c.step = whole_number(r.number("step", file), 0.0, kMaxSteps, "step", file);
+  c.dt = real_number(r.number("dt", file), std::numeric_limits<double>::min(), std::numeric_limits<double>::max(),
+                     "dt", file);
   const std::vector<double>& state = r.numbers("state", file);
+  if (state.empty()) throw CheckpointError(file + ": damaged checkpoint: field 'state' is empty");
+  all_finite(state, "state", file);
   c.state = Eigen::Map<const Eigen::VectorXd>(state.data(), static_cast<Eigen::Index>(state.size()));
-  c.stepper.rho = r.number("stepper.rho", file);
-  c.stepper.steps_since_estimate = static_cast<long>(r.number("stepper.steps_since_estimate", file));
-  c.stepper.refresh_interval = static_cast<long>(r.number("stepper.refresh_interval", file));
+  c.stepper.rho = real_number(r.number("stepper.rho", file), 0.0, std::numeric_limits<double>::max(), "stepper.rho", file);
+  c.stepper.steps_since_estimate =
+      whole_number(r.number("stepper.steps_since_estimate", file), 0.0, kMaxSteps, "stepper.steps_since_estimate", file);
+  c.stepper.refresh_interval =
+      whole_number(r.number("stepper.refresh_interval", file), 1.0, kMaxSteps, "stepper.refresh_interval", file);
   const std::vector<double>& direction = r.numbers("stepper.direction", file);
+  if (!direction.empty() && direction.size() != state.size()) {
+    throw CheckpointError(file + ": damaged checkpoint: field 'stepper.direction' has " +
+                          std::to_string(direction.size()) + " entries, the state " + std::to_string(state.size()));
+  }
+  all_finite(direction, "stepper.direction", file);
   c.stepper.direction = Eigen::Map<const Eigen::VectorXd>(direction.data(), static_cast<Eigen::Index>(direction.size()));
-  c.stepper.evaluations = static_cast<long>(r.number("stepper.evaluations", file));
-  c.stepper.stages = static_cast<int>(r.number("stepper.stages", file));
+  c.stepper.evaluations = whole_number(r.number("stepper.evaluations", file), 0.0, 9e15, "stepper.evaluations", file);
+  c.stepper.stages = static_cast<int>(
+      whole_number(r.number("stepper.stages", file), 1.0, TimeStepper::kMaxStages, "stepper.stages", file));
   const std::vector<double>& d = r.numbers("initial", file, 5);
+  all_finite(d, "initial", file);
+  if (!(d[0] > 0.0)) throw CheckpointError(file + ": damaged checkpoint: field 'initial' has a volume <= 0");
   c.initial = {d[0], d[1], d[2], d[3], d[4]};
-  c.max_volume_change = r.number("max_volume_change", file);
-  c.wall_seconds = r.number("wall_seconds", file);
+  c.max_volume_change = real_number(r.number("max_volume_change", file), 0.0, std::numeric_limits<double>::max(),
+                                    "max_volume_change", file);
+  c.wall_seconds = real_number(r.number("wall_seconds", file), 0.0, std::numeric_limits<double>::max(),
+                               "wall_seconds", file);
   c.timeseries = r.text("timeseries", file);
+  if (!c.timeseries.starts_with("t,")) {
+    throw CheckpointError(file + ": damaged checkpoint: field 'timeseries' does not start with the header 't,...'");
+  }
   for (const auto& [name, values] : r.arrays) {
-    if (name.starts_with(kHistoryPrefix)) c.history[name.substr(kHistoryPrefix.size())] = values;
+    if (!name.starts_with(kHistoryPrefix)) continue;
+    all_finite(values, name, file);
+    c.history[name.substr(kHistoryPrefix.size())] = values;
+  }
+  // The readable header (step, t, dt, state size and checksum) must say what the payload holds.
+  if (const std::string why = header_mismatch(std::string_view(bytes).substr(0, at), header_of(c, payload));
+      !why.empty()) {
+    throw CheckpointError(file + ": damaged checkpoint: the header disagrees with the payload in " + why);
   }
   return c;
 }

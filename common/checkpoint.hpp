@@ -9,6 +9,7 @@
 // same byte order only). The FNV-1a checksum of the payload catches truncated or damaged files.
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <filesystem>
 #include <map>
 #include <stdexcept>
@@ -50,8 +51,14 @@ struct RunCheckpoint {
 /// Writes `c` to `path` atomically (path.tmp, then rename). OutputError on failure.
 void write_checkpoint(const std::filesystem::path& path, const RunCheckpoint& c);
 
-/// Reads a checkpoint; CheckpointError naming the file when it is missing, unreadable, not a
-/// bendcap checkpoint, of another version or byte order, truncated or damaged.
+/// The largest checkpoint read_checkpoint reads.
+inline constexpr std::size_t kMaxCheckpointBytes = std::size_t{1} << 30;
+
+/// Reads a checkpoint; CheckpointError naming the file when it is missing, not a regular file,
+/// over kMaxCheckpointBytes, unreadable, not a bendcap checkpoint, of another version or byte
+/// order, truncated or damaged, or when a field is out of its range (a non-finite or fractional
+/// step, a negative dt, a state or power-method vector of the wrong size or with non-finite
+/// entries, ...) or disagrees with the readable header; the message names the field.
 RunCheckpoint read_checkpoint(const std::filesystem::path& path);
 
 /// The keys whose values may differ between a checkpoint's configuration and a restart's: they

@@ -5,6 +5,7 @@
 // Unknown sections or keys, wrong types, out-of-range values and combinations that make no sense
 // for the chosen solver are ConfigErrors; nothing is silently ignored or clamped.
 
+#include <cstddef>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -30,7 +31,11 @@ class ConfigError : public std::runtime_error {
 RunParams parse_config(std::string_view toml_text, std::string_view source_name,
                        const std::vector<std::string>& overrides, SolverKind solver);
 
-/// Same, reading a file; a missing or unreadable file is a ConfigError naming the path.
+/// The largest configuration file load_config reads.
+inline constexpr std::size_t kMaxConfigBytes = std::size_t{1} << 20;
+
+/// Same, reading a file; a missing or unreadable file, one that is not a regular file (after
+/// following symbolic links) or one over kMaxConfigBytes is a ConfigError naming the path.
 RunParams load_config(const std::filesystem::path& file, const std::vector<std::string>& overrides,
                       SolverKind solver);
 

@@ -50,6 +50,12 @@ if [ "$(id -u)" -ne 0 ]; then  # root reads any file
   expect 2 "unreadable.toml: cannot be read" "$work/unreadable.toml" --out "$work/o4"
 fi
 expect 2 "CONFIG is required (unless --restart)" --out "$work/o5"
+# Not regular files: refused unopened (/dev/zero grew memory without end, a FIFO blocked).
+expect 2 "/dev/zero: not a regular file" /dev/zero --out "$work/o5a"
+mkfifo "$work/fifo.toml"
+expect 2 "fifo.toml: not a regular file" "$work/fifo.toml" --out "$work/o5b"
+head -c 1048577 /dev/zero | tr '\0' '#' > "$work/huge.toml"
+expect 2 "huge.toml: larger than 1 MiB" "$work/huge.toml" --out "$work/o5c"
 
 # --set with bad values.
 expect 2 "--set: time.dt: wrong type (got \"abc\"" "$case_file" --set time.dt='"abc"' --out "$work/o6"
@@ -86,6 +92,19 @@ expect 2 "time.dt (checkpoint 0.0009765625, now 5e-04)" --restart "${cp[0]}" --s
 expect 2 "would make the step" --restart "${cp[0]}" --set time.t_end=0.003 --out "$work/r9"
 expect 2 "beyond time.t_end" --restart "${cp[0]}" --set time.t_end=0.0009765625 --out "$work/r10"
 expect 2 "is not empty (use --overwrite)" --restart "${cp[0]}" --out "$work/full"
+expect 2 "/dev/zero: not a regular file" --restart /dev/zero --out "$work/r11"
+mkfifo "$work/fifo.bin"
+expect 2 "fifo.bin: not a regular file" --restart "$work/fifo.bin" --out "$work/r12"
+# A header edited by hand (outside the payload checksum) that no longer says what the payload holds.
+sed '0,/^step: /s/^step: .*/step: 77/' "${cp[0]}" > "$work/edited.bin"
+expect 2 "edited.bin: damaged checkpoint: the header disagrees with the payload in 'step'" --restart "$work/edited.bin" --out "$work/r13"
+
+# rkc at a spectral radius far beyond its stage limit (axisym at lambda = 1e-12: 216866 stages):
+# numerical trouble at once, naming the radius, dt and the cure, not minutes of one step.
+if [ "$solver" = axisym ]; then
+  expect 3 "rkc step refused: the spectral radius estimate" "$case_file" "${tiny[@]}" --set fluid.viscosity_ratio=1e-12 \
+    --set time.integrator=rkc --out "$work/stiff"
+fi
 
 # --overwrite removes the outputs of the earlier run that this one would not replace.
 touch "$work/good/snapshots/meridian_t9.0000.csv" "$work/good/snapshots/trace_z0_t9.0000.csv" "$work/good/notes.txt"

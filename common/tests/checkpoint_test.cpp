@@ -5,7 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <numbers>
 
@@ -104,6 +108,105 @@ TEST(Checkpoint, TruncatedDamagedOrForeignFilesAreRejectedNamingTheFile) {
   EXPECT_NE(read_error(dir / "header_only.bin").find("header_only.bin: damaged"), std::string::npos);
   EXPECT_NE(read_error(dir / "missing.bin").find("missing.bin: no such checkpoint file"), std::string::npos);
   EXPECT_NE(read_error(dir).find("is a directory"), std::string::npos);
+}
+
+TEST(Checkpoint, NonRegularFilesAreRefusedUnopened) {
+  const fs::path dir = scratch_dir();
+  ASSERT_EQ(mkfifo((dir / "fifo.bin").c_str(), 0600), 0);
+  for (const fs::path& file : {fs::path("/dev/null"), fs::path("/dev/zero"), dir / "fifo.bin"}) {
+    EXPECT_EQ(read_error(file), file.string() + ": not a regular file (a FIFO, device or socket), expected a checkpoint file");
+  }
+  fs::remove_all(dir);
+}
+
+/// FNV-1a, 64 bits, as the checkpoint's payload checksum.
+std::uint64_t fnv1a64(std::string_view bytes) {
+  std::uint64_t h = 14695981039346656037ULL;
+  for (const char c : bytes) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ULL;
+  return h;
+}
+
+/// A checkpoint file `bytes` with entry `name`'s double number `index` set to `v`, and the payload
+/// checksum recomputed: a file that is not damaged but made (or edited) by hand.
+std::string with_number(std::string bytes, const std::string& name, double v, std::size_t index = 0) {
+  const std::size_t payload_line = bytes.find("\npayload: ") + 1;
+  const std::size_t payload = bytes.find('\n', payload_line) + 1;
+  const std::uint32_t length = static_cast<std::uint32_t>(name.size());
+  std::string entry(reinterpret_cast<const char*>(&length), sizeof length);
+  entry += name + '\x01';  // the kind byte of a doubles entry
+  const std::size_t at = bytes.find(entry, payload);
+  EXPECT_NE(at, std::string::npos) << name;
+  std::memcpy(&bytes[at + entry.size() + sizeof(std::uint64_t) + index * sizeof(double)], &v, sizeof v);
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a64(std::string_view(bytes).substr(payload))));
+  bytes.replace(bytes.find(" fnv1a64 ", payload_line) + 9, 16, hex);
+  return bytes;
+}
+
+// A checksum proves the file undamaged, not its values sane: a step of NaN looped forever, -5 wrote
+// rows at negative times. Every field is checked and the message names it.
+TEST(Checkpoint, FieldsOutOfTheirRangeAreRefusedNamingTheField) {
+  const fs::path dir = scratch_dir();
+  write_checkpoint(dir / "good.bin", sample());
+  const std::string good = read_all(dir / "good.bin");
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  const struct {
+    const char* name;
+    double value;
+    std::size_t index;
+    const char* expect;
+  } cases[] = {
+      {"step", nan, 0, "field 'step' is nan (expected a whole number in 0..1000000000)"},
+      {"step", -5.0, 0, "field 'step' is -5 (expected a whole number"},
+      {"step", 2.5, 0, "field 'step' is 2.5"},
+      {"step", 1e300, 0, "field 'step' is 1.0000000000000001e+300"},
+      {"dt", -0.1, 0, "field 'dt' is -0.10000000000000001 (expected a finite number"},
+      {"dt", inf, 0, "field 'dt' is inf"},
+      {"state", nan, 4, "field 'state' has a non-finite entry 4 of 30"},
+      {"stepper.rho", nan, 0, "field 'stepper.rho' is nan"},
+      {"stepper.steps_since_estimate", -1.0, 0, "field 'stepper.steps_since_estimate' is -1"},
+      {"stepper.refresh_interval", 0.0, 0, "field 'stepper.refresh_interval' is 0"},
+      {"stepper.direction", inf, 29, "field 'stepper.direction' has a non-finite entry 29 of 30"},
+      {"stepper.evaluations", nan, 0, "field 'stepper.evaluations' is nan"},
+      {"stepper.stages", 1e6, 0, "field 'stepper.stages' is 1000000 (expected a whole number in 1..500)"},
+      {"initial", 0.0, 0, "field 'initial' has a volume <= 0"},
+      {"initial", nan, 3, "field 'initial' has a non-finite entry 3 of 5"},
+      {"max_volume_change", -1.0, 0, "field 'max_volume_change' is -1"},
+      {"wall_seconds", nan, 0, "field 'wall_seconds' is nan"},
+      {"history.tracked_angles", inf, 1, "field 'history.tracked_angles' has a non-finite entry 1 of 2"},
+  };
+  for (const auto& c : cases) {
+    write_file_atomic(dir / "edited.bin", with_number(good, c.name, c.value, c.index));
+    const std::string message = read_error(dir / "edited.bin");
+    EXPECT_NE(message.find((dir / "edited.bin").string() + ": damaged checkpoint: " + c.expect), std::string::npos)
+        << c.name << " = " << c.value << ": " << message;
+  }
+  // The same edit back to the written value reads: the edit itself is sound.
+  write_file_atomic(dir / "edited.bin", with_number(good, "step", 1234567.0));
+  EXPECT_EQ(read_error(dir / "edited.bin"), "");
+  fs::remove_all(dir);
+}
+
+// The readable header (outside the payload checksum) must say what the payload holds.
+TEST(Checkpoint, AHeaderThatDisagreesWithThePayloadIsRefused) {
+  const fs::path dir = scratch_dir();
+  write_checkpoint(dir / "good.bin", sample());
+  const std::string good = read_all(dir / "good.bin");
+  const auto edited = [&](const std::string& from, const std::string& to) {
+    std::string bytes = good;
+    const std::size_t at = bytes.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    write_file_atomic(dir / "edited.bin", bytes.replace(at, from.size(), to));
+    return read_error(dir / "edited.bin");
+  };
+  EXPECT_NE(edited("\nstep: 1234567\n", "\nstep: 5\n")
+                .find("the header disagrees with the payload in 'step': the header says 'step: 5', the payload "
+                      "'step: 1234567'"),
+            std::string::npos);
+  EXPECT_NE(edited("\nstate_size: 30\n", "\nstate_size: 31\n").find("in 'state_size'"), std::string::npos);
+  EXPECT_NE(edited("\nstate_fnv1a64: ", "\nstate_fnv1a64: 0").find("in 'state_fnv1a64'"), std::string::npos);
+  EXPECT_NE(edited("\nsolver: threed\n", "\nsolver: axisym\n").find("in 'solver'"), std::string::npos);
+  fs::remove_all(dir);
 }
 
 TEST(RestartConflicts, NameEveryKeyThatMayNotChange) {

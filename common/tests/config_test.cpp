@@ -5,7 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -312,6 +315,70 @@ TEST(ConfigFile, LoadConfigReadsTheFileAndNamesItInErrors) {
     EXPECT_EQ(std::string(e.what()), file.string() +
                                          ":3: bending.modulos: unknown key (did you mean 'bending.modulus'?)");
   }
+}
+
+TEST(ConfigFile, NonRegularFilesAreRefusedUnopened) {
+  // /dev/null read as empty text, /dev/zero without end, a FIFO blocked forever: all refused.
+  const fs::path dir = scratch_dir();
+  const fs::path fifo = dir / "fifo.toml";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  fs::create_symlink("/dev/zero", dir / "zero_link.toml");
+  for (const fs::path& file : {fs::path("/dev/null"), fs::path("/dev/zero"), fifo, dir / "zero_link.toml"}) {
+    try {
+      load_config(file, {}, SolverKind::axisym);
+      ADD_FAILURE() << "accepted " << file;
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(std::string(e.what()),
+                file.string() + ": not a regular file (a FIFO, device or socket), expected a TOML file");
+    }
+  }
+  std::ofstream(dir / "case.toml") << "[bending]\nmodulus = 2.0\n";
+  fs::create_symlink(dir / "case.toml", dir / "link.toml");  // a link to a regular file is fine
+  EXPECT_EQ(load_config(dir / "link.toml", {}, SolverKind::axisym).bending.modulus, 2.0);
+  fs::remove_all(dir);
+}
+
+TEST(ConfigFile, FilesOverOneMebibyteAreRefused) {
+  const fs::path dir = scratch_dir();
+  const std::string body = "[bending]\nmodulus = 2.0\n# ";
+  std::ofstream(dir / "fits.toml") << body << std::string(kMaxConfigBytes - body.size(), 'x');
+  EXPECT_EQ(load_config(dir / "fits.toml", {}, SolverKind::axisym).bending.modulus, 2.0);
+  std::ofstream(dir / "big.toml") << body << std::string(kMaxConfigBytes - body.size() + 1, 'x');
+  try {
+    load_config(dir / "big.toml", {}, SolverKind::axisym);
+    ADD_FAILURE() << "accepted a file over 1 MiB";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), (dir / "big.toml").string() + ": larger than 1 MiB, too large for a configuration file");
+  }
+  fs::remove_all(dir);
+}
+
+// The "did you mean" search compares only candidates of about the same length (it took 52 s for a
+// 5 MB key), and the message keeps the start of a long key or value.
+TEST(ConfigErrors, AHugeUnknownKeyOrValueIsReportedAtOnceAndAbbreviated) {
+  const std::string key(2'000'000, 'k');
+  const auto start = std::chrono::steady_clock::now();
+  const std::string in_file = error_of("[fluid]\n" + key + " = 1\n", {});
+  const std::string in_set = error_of("[bending]\nmodulus = 1.0\n", {"fluid." + key + "=1"});
+  const std::string in_value = error_of("[bending]\nmodulus = 1.0\n[shape]\nkind = \"" + key + "\"\n", {});
+  const std::string no_equals = error_of("[bending]\nmodulus = 1.0\n", {key});
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_LT(seconds, 2.0) << "quadratic in the key's length";
+  const std::string shown = "fluid." + std::string(74, 'k') + "... (2000006 characters)";
+  EXPECT_EQ(in_file, "case.toml:2: " + shown + ": unknown key (expected one of viscosity, viscosity_ratio)");
+  EXPECT_EQ(in_set, "--set: " + shown + ": unknown key (expected one of viscosity, viscosity_ratio)");
+  EXPECT_NE(in_value.find("shape.kind: unknown value (got \"" + std::string(79, 'k') + "... (2000002 characters)"),
+            std::string::npos)
+      << in_value.substr(0, 300);
+  EXPECT_LT(in_value.size(), 400u);
+  EXPECT_EQ(no_equals, "--set: '" + std::string(80, 'k') + "... (2000000 characters)' is not of the form section.key=value");
+}
+
+TEST(ConfigErrors, ADottedKeyThatMakesAFieldATableSaysSo) {
+  EXPECT_EQ(error_of("[bending]\nmodulus = 1.0\n[time]\ndt.x = 1\n", {}),
+            "case.toml:4: time.dt: wrong type (got a table, from 'time.dt.x', expected a number)");
+  EXPECT_EQ(error_of("[bending]\nmodulus = 1.0\n[time.dt]\nx = 1\n", {}),
+            "case.toml:3: time.dt: wrong type (got a table, from 'time.dt.x', expected a number)");
 }
 
 // ---- The corpus of bad configurations: data/cases/bad/*.toml ----------------------------------

@@ -149,9 +149,7 @@ void CapsuleModel::write_snapshot(const std::filesystem::path& dir, double t, co
                     L.tau_s(j), L.tau_phi(j), L.m_s(j), L.m_phi(j), L.q(j), L.df_n(j), L.df_t(j), ev.velocity(j),
                     ev.velocity(n + j)});
   }
-  char name[64];
-  std::snprintf(name, sizeof name, "meridian_t%.4f.csv", t);
-  write_csv(dir / name,
+  write_csv(dir / ("meridian_" + snapshot_stamp(t) + ".csv"),
             {"theta", "x", "sigma", "kappa_s", "kappa_phi", "lambda_s", "lambda_phi", "tau_s", "tau_phi", "m_s",
              "m_phi", "q", "df_n", "df_t", "u_x", "u_sigma"},
             rows);

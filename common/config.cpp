@@ -104,11 +104,13 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
   return row[b.size()];
 }
 
-/// The candidate closest to `word`, if it is within 2 edits.
+/// The candidate closest to `word`, if it is within 2 edits. Lengths that differ by more than 2
+/// are more than 2 edits apart: skipping them keeps a huge word linear, not quadratic.
 std::optional<std::string> nearest(std::string_view word, const std::vector<std::string>& candidates) {
   std::optional<std::string> best;
   std::size_t best_distance = 3;
   for (const std::string& c : candidates) {
+    if (word.size() > c.size() + 2 || c.size() > word.size() + 2) continue;
     if (const std::size_t d = edit_distance(word, c); d < best_distance) {
       best = c;
       best_distance = d;
@@ -416,7 +418,7 @@ void add_override(std::string_view text, std::deque<Document>& docs, Settings& s
   const std::string path = trim(text.substr(0, eq));
   const std::size_t dot = path.find('.');
   if (eq == std::string_view::npos || dot == std::string::npos || dot == 0 || dot + 1 == path.size()) {
-    throw ConfigError("--set: '" + std::string(text) + "' is not of the form section.key=value");
+    throw ConfigError("--set: '" + config_detail::abbreviated(text) + "' is not of the form section.key=value");
   }
   if (!find_field(path)) throw ConfigError("--set: " + unknown_key(path).message());
   const std::string value = trim(text.substr(eq + 1));
@@ -466,6 +468,11 @@ RunParams parse_config(std::string_view toml_text, std::string_view source_name,
     } catch (Problem& pr) {
       pr.key = f.path();
       pr.got = origin.written;
+      // No field is a table: a dotted key (dt.x = 1) or a header [time.dt] made it one.
+      if (const toml::table* t = node->as_table()) {
+        pr.got = "a table";
+        if (!t->empty()) pr.got += ", from '" + f.path() + "." + std::string(t->begin()->first.str()) + "'";
+      }
       throw ConfigError(origin.where + pr.message());
     }
     origins[f.path()] = origin;

@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <span>
+#include <string_view>
 #include <string>
 #include <type_traits>
 
@@ -12,6 +13,16 @@
 #include "common/output.hpp"
 
 namespace bendcap::config_detail {
+
+/// Text echoed in a message, at most kMaxEchoed characters: a longer one keeps its start and
+/// says how long it was ("abc... (5000000 characters)").
+inline constexpr std::size_t kMaxEchoed = 80;
+inline std::string abbreviated(std::string_view s) {
+  if (s.size() <= kMaxEchoed) return std::string(s);
+  std::size_t cut = kMaxEchoed;
+  while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xC0) == 0x80) --cut;  // not inside a UTF-8 character
+  return std::string(s.substr(0, cut)) + "... (" + std::to_string(s.size()) + " characters)";
+}
 
 /// One thing wrong with a configuration, not yet located in a source. message() gives
 /// "key: what (got G, expected E; did you mean 'X'?)", leaving out the empty parts.
@@ -25,10 +36,10 @@ struct Problem {
 
   std::string message() const {
     std::string details;
-    if (!got.empty()) details = "got " + got;
+    if (!got.empty()) details = "got " + abbreviated(got);
     if (!expected.empty()) details += (details.empty() ? "" : ", ") + ("expected " + expected);
     if (!hint.empty()) details += (details.empty() ? "" : "; ") + hint;
-    return key + ": " + what + (details.empty() ? "" : " (" + details + ")");
+    return abbreviated(key) + ": " + what + (details.empty() ? "" : " (" + details + ")");
   }
 };
 

@@ -120,6 +120,19 @@ std::optional<Problem> first_problem(const RunParams& p, SolverKind solver) {
   c.in_range(positive(p.output.every), "output.every", p.output.every, "a number > 0");
   c.in_range(all(p.output.snapshots, non_negative), "output.snapshots", p.output.snapshots,
              "times >= 0");
+  if (steps_ok && all(p.output.snapshots, non_negative)) {
+    // Snapshots at different steps must get different file names (snapshot_stamp: 4 decimals).
+    const double dt = step_length(p.time);
+    const std::vector<double>& ts = p.output.snapshots;  // ascending
+    for (std::size_t i = 1; i < ts.size() && ts[i] <= p.time.t_end + 1e-12; ++i) {
+      const long a = snapshot_step(ts[i - 1], dt), b = snapshot_step(ts[i], dt);
+      const std::string name = snapshot_stamp(double(b) * dt);
+      c.require(a == b || snapshot_stamp(double(a) * dt) != name, "output.snapshots", toml_text(ts),
+                "times " + toml_text(ts[i - 1]) + " and " + toml_text(ts[i]) + " would write the same snapshot files (" +
+                    name + ": file names keep 4 decimals)",
+                "snapshot times at least 1e-4 apart");
+    }
+  }
   c.in_range(non_negative(p.output.checkpoint_every), "output.checkpoint_every", p.output.checkpoint_every,
              "a number >= 0 (0: checkpoint only at the end and on an interruption)");
 

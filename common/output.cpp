@@ -9,6 +9,7 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <sstream>
 #include <system_error>
@@ -317,6 +318,12 @@ std::string xml_escape(std::string_view s) {
     }
   }
   return out;
+}
+
+std::string snapshot_stamp(double t) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "t%.4f", t);
+  return buf;
 }
 
 }  // namespace bendcap

@@ -126,4 +126,9 @@ std::string json_string(std::string_view s);
 /// integral values so they stay floats; null when not finite.
 std::string json_number(double v);
 
+/// The time in snapshot file names, "t0.2500" (both solvers: meridian_t0.2500.csv,
+/// trace_z0_t0.2500.csv, ...). It keeps 4 decimals: the configuration refuses snapshot times
+/// whose steps would share a name.
+std::string snapshot_stamp(double t);
+
 }  // namespace bendcap

@@ -406,7 +406,7 @@ std::string header_value(const fs::path& file, const std::string& name) {
   return "";
 }
 
-TEST(BadConfigCorpus, HasAtLeastThirtyFiles) { EXPECT_GE(bad_files().size(), 30u); }
+TEST(BadConfigCorpus, HasAtLeastNinetySixFiles) { EXPECT_GE(bad_files().size(), 96u); }
 
 class BadConfig : public testing::TestWithParam<fs::path> {};
 

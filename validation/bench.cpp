@@ -5,7 +5,9 @@
 // (compare_threads), so that the speed-up compares evaluations made seconds apart.
 //   bendcap-bench            axisym 64, 128, 256 elements; 3D levels 2 and 3
 //   bendcap-bench --level4   also 3D level 4
+//   bendcap-bench --spectrum LEVEL   the linearised operators about the sphere at one 3D level
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -21,7 +23,9 @@
 
 #include "axisym/capsule_model.hpp"
 #include "common/heap_tuning.hpp"
+#include "common/config.hpp"
 #include "threed/capsule_model.hpp"
+#include "threed/linear_stability.hpp"
 
 namespace {
 
@@ -183,8 +187,48 @@ double plain_loop_pairs_per_second(int targets, int sources) {
 
 }  // namespace
 
+// bendcap-bench --spectrum LEVEL: the linearised operators about the sphere at one level
+// (docs/bending_stability.md): bending alone (flat reference, normal modes) and the law (4.5)
+// alone (E_s = 1, all 3n node components), for the node-wise and the spectral mechanics.
+int spectrum(int level) {
+  std::printf("# bendcap-bench %s: linearised operators about the unit sphere, level %d, lambda = 1, one thread\n",
+              BENDCAP_VERSION, level);
+  set_threads(1);
+  for (auto op : {bendcap::BendingOperator::nodal, bendcap::BendingOperator::spectral}) {
+    bendcap::RunParams p;
+    p.shape.kind = bendcap::ShapeKind::sphere;
+    p.membrane.law = bendcap::MembraneLawKind::none;
+    p.bending.modulus = 1.0;
+    p.discretization.level = level;
+    p.discretization.bending_operator = op;
+    const bendcap::threed::CapsuleModel bending(p);
+    const Eigen::MatrixXd J = bendcap::threed::normal_jacobian(bending);
+    const Eigen::VectorXcd eig = Eigen::EigenSolver<Eigen::MatrixXd>(J, false).eigenvalues();
+    const long growing = (eig.real().array() > 1e-3).count();
+    const std::string name(bendcap::name_of(op));
+    std::printf("%-8s bending alone [kappa_B/(mu a^3)]: largest Re %+.3e, %ld eigenvalues with Re > 1e-3, spectral radius %.4g\n",
+                name.c_str(), eig.real().maxCoeff(), growing, eig.cwiseAbs().maxCoeff());
+    const Eigen::Matrix3Xd normals = bending.mesh().nodes.colwise().normalized();
+    for (int l = 2; l <= 4; ++l) {
+      const Eigen::VectorXd w = bendcap::threed::zonal_harmonic(normals, l);
+      const double rate = -w.dot(J * w) / w.squaredNorm(), lamb = bendcap::threed::lamb_bending_rate(l);
+      std::printf("         l = %d zonal mode: rate %.4f, Lamb %.4f (%+.2f %%)\n", l, rate, lamb, 100 * (rate / lamb - 1));
+    }
+    p.membrane.law = bendcap::MembraneLawKind::pozrikidis2001;
+    p.membrane.elastic_modulus = 1.0;
+    p.bending.modulus = 0.0;
+    const Eigen::VectorXcd elastic =
+        Eigen::EigenSolver<Eigen::MatrixXd>(bendcap::threed::velocity_jacobian(bendcap::threed::CapsuleModel(p)), false)
+            .eigenvalues();
+    std::printf("%-8s law (4.5) alone [E_s/(mu a)]: largest Re %+.3e, %ld eigenvalues with Re > 1e-3\n", name.c_str(),
+                elastic.real().maxCoeff(), long((elastic.real().array() > 1e-3).count()));
+  }
+  return 0;
+}
+
 int main(int argc, char** argv) {
   bendcap::keep_freed_memory();  // as the solver binaries do
+  if (argc > 2 && std::strcmp(argv[1], "--spectrum") == 0) return spectrum(std::atoi(argv[2]));
   const bool level4 = argc > 1 && std::strcmp(argv[1], "--level4") == 0;
   std::printf("# bendcap-bench %s: one velocity evaluation (= one Euler step), figure-2 spheroid, bending only, "
               "full capsule (no symmetry); medians in ms\n",

@@ -16,6 +16,7 @@
 
 #include "common/time_integrators.hpp"
 #include "threed/capsule_model.hpp"
+#include "threed/linear_stability.hpp"
 #include "threed/surface_geometry.hpp"
 
 namespace bendcap::threed {
@@ -30,41 +31,6 @@ RunParams bending_sphere(int level, BendingOperator op) {
   p.discretization.level = level;
   p.discretization.bending_operator = op;
   return p;
-}
-
-// The Jacobian J_ij = n_i . du_i/dh_j of the normal velocities in the normal node displacements
-// about the initial state, by one-sided differences: the velocity is smooth in the node positions,
-// and h = 1e-6 keeps the difference error (~h s^2) and the rounding error (~1e-16 / h) far below
-// the tolerances.
-Eigen::MatrixXd normal_jacobian(const CapsuleModel& model) {
-  const Eigen::VectorXd y0 = model.initial_state();
-  const int n = model.mesh().node_count();
-  const Eigen::Matrix3Xd normals = CapsuleModel::as_nodes(y0).colwise().normalized();
-  const Eigen::VectorXd u0 = model.velocity(y0);
-  constexpr double h = 1e-6;
-  Eigen::MatrixXd J(n, n);
-  for (int j = 0; j < n; ++j) {
-    Eigen::VectorXd y = y0;
-    y.segment<3>(3 * j) += h * normals.col(j);
-    const Eigen::VectorXd du = (model.velocity(y) - u0) / h;
-    for (int i = 0; i < n; ++i) J(i, j) = normals.col(i).dot(du.segment<3>(3 * i));
-  }
-  return J;
-}
-
-// Zonal harmonics about z of degree 2, 3, 4 at the node normals of the unit sphere (unnormalised).
-Eigen::VectorXd zonal_harmonic(const Eigen::Matrix3Xd& normals, int l) {
-  Eigen::VectorXd w(normals.cols());
-  for (Eigen::Index i = 0; i < w.size(); ++i) {
-    const double z = normals(2, i);
-    w(i) = l == 2 ? 3 * z * z - 1 : l == 3 ? 5 * z * z * z - 3 * z : 35 * z * z * z * z - 30 * z * z + 3;
-  }
-  return w;
-}
-
-// Lamb's rate of the bending mode Y_l at lambda = 1 (docs/bending_mode_theory.md), kappa_B/(mu a^3).
-double lamb_bending_rate(int l) {
-  return double(l - 1) * l * (l + 1) * (l + 2) * (2 * l * l + 2 * l - 3) / ((2 * l - 1) * (2 * l + 1) * (2 * l + 3));
 }
 
 TEST(ThreedStability, WeakBendingOperatorHasNoGrowingModeAboutTheSphereAndDecaysAtTheL2Rate) {
@@ -143,16 +109,7 @@ TEST(ThreedStability, SpectralElasticOperatorHasNoGrowingModeAboutTheSphere) {
     p.membrane.elastic_modulus = 1.0;
     p.discretization.level = 2;
     p.discretization.bending_operator = op;
-    const CapsuleModel model(p);
-    const Eigen::VectorXd y0 = model.initial_state(), u0 = model.velocity(y0);
-    constexpr double h = 1e-6;
-    Eigen::MatrixXd J(y0.size(), y0.size());
-    for (Eigen::Index j = 0; j < y0.size(); ++j) {
-      Eigen::VectorXd y = y0;
-      y(j) += h;
-      J.col(j) = (model.velocity(y) - u0) / h;
-    }
-    return Eigen::EigenSolver<Eigen::MatrixXd>(J, false).eigenvalues().real().maxCoeff();
+    return Eigen::EigenSolver<Eigen::MatrixXd>(velocity_jacobian(CapsuleModel(p)), false).eigenvalues().real().maxCoeff();
   };
   constexpr double kMaxRealPart = 1e-3;  // E_s / (mu a)
   const double spectral_max = rightmost(BendingOperator::spectral), nodal_max = rightmost(BendingOperator::nodal);

@@ -1,0 +1,30 @@
+#pragma once
+// The linearised normal dynamics of a 3D capsule about an equilibrium state (the stability
+// diagnosis of docs/bending_stability.md): perturbing node j along its normal by h and taking the
+// normal velocity at node i gives the Jacobian J_ij = n_i . du_i / dh_j.
+
+#include <Eigen/Core>
+
+#include "threed/capsule_model.hpp"
+
+namespace bendcap::threed {
+
+/// J [n x n] about the model's initial state, by one-sided differences of step h: the velocity is
+/// smooth in the node positions, and h = 1e-6 keeps the difference error (~h s^2) and the
+/// rounding error (~1e-16 / h) far below the eigenvalues of interest.
+Eigen::MatrixXd normal_jacobian(const CapsuleModel& model, double h = 1e-6);
+
+/// The full Jacobian [3n x 3n] of the node velocities in the node positions (state layout,
+/// node-major), by one-sided differences of step h: what the tangential modes of an elastic
+/// membrane need.
+Eigen::MatrixXd velocity_jacobian(const CapsuleModel& model, double h = 1e-6);
+
+/// The zonal harmonic P_l(z) of degree l = 2, 3 or 4 about z at the unit vectors `normals`
+/// [3 x n] (unnormalised): a linear bending mode of the sphere.
+Eigen::VectorXd zonal_harmonic(const Eigen::Matrix3Xd& normals, int l);
+
+/// Lamb's decay rate of the bending mode Y_l of a sphere with the law (4.6), flat reference,
+/// lambda = 1 (docs/bending_mode_theory.md), in kappa_B / (mu a^3).
+double lamb_bending_rate(int l);
+
+}  // namespace bendcap::threed

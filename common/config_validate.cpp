@@ -97,8 +97,9 @@ std::optional<Problem> first_problem(const RunParams& p, SolverKind solver) {
 
   c.in_range(positive(p.time.dt), "time.dt", p.time.dt, "a number > 0");
   c.in_range(non_negative(p.time.t_end), "time.t_end", p.time.t_end, "a number >= 0");
-  // t_end / dt whole steps: at most kMaxSteps, and dt no longer than a run of t_end > 0. The
-  // message names time.dt when it differs from its default (so was set), else time.t_end.
+  // t_end / dt whole steps: at most kMaxSteps. (A dt longer than t_end is fine: the run takes one
+  // step of t_end.) The message names time.dt when it differs from its default (so was set), else
+  // time.t_end.
   const bool times_ok = positive(p.time.dt) && non_negative(p.time.t_end);
   const bool steps_ok = times_ok && p.time.t_end / p.time.dt <= kMaxSteps;
   const bool dt_set = p.time.dt != TimeParams{}.dt;
@@ -110,10 +111,6 @@ std::optional<Problem> first_problem(const RunParams& p, SolverKind solver) {
       c.require(false, "time.t_end", toml_text(p.time.t_end), "too many steps of time.dt = " + toml_text(p.time.dt),
                 "t_end / dt <= 1e9 steps: t_end <= " + toml_text(p.time.dt * kMaxSteps));
   }
-  c.require(!steps_ok || p.time.t_end == 0 || p.time.dt <= p.time.t_end, dt_set ? "time.dt" : "time.t_end",
-            toml_text(dt_set ? p.time.dt : p.time.t_end),
-            dt_set ? "longer than the run" : "shorter than one step of time.dt = " + toml_text(p.time.dt),
-            dt_set ? "dt <= time.t_end = " + toml_text(p.time.t_end) : "t_end >= dt, or 0");
   c.in_range(positive(p.time.volume_change_limit), "time.volume_change_limit", p.time.volume_change_limit,
              "a number > 0");
 

@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "common/imposed_flow.hpp"
+#include "common/output.hpp"
 #include "threed/load_smoothing.hpp"
 #include "threed/net_load.hpp"
 #include "threed/orbit_frequency.hpp"
@@ -248,12 +249,11 @@ std::vector<double> CapsuleModel::timeseries_row(double t, const Eigen::VectorXd
 
 void CapsuleModel::write_snapshot(const std::filesystem::path& dir, double t, const Eigen::VectorXd& state) const {
   const Eigen::Matrix3Xd nodes = as_nodes(state);
-  char stamp[32];
-  std::snprintf(stamp, sizeof stamp, "t%.4f", t);
+  const std::string stamp = snapshot_stamp(t);
   const std::vector<Eigen::Vector2d> trace = z0_trace(mesh_, nodes);
-  write_trace_csv(dir / ("trace_z0_" + std::string(stamp) + ".csv"), trace);
+  write_trace_csv(dir / ("trace_z0_" + stamp + ".csv"), trace);
   const MembraneLoads loads = loads_of(nodes, SpectralMechanics::Fields::all);
-  write_plane_loads_csv(dir / ("loads_z0_" + std::string(stamp) + ".csv"), nodes, loads, trace_nodes_,
+  write_plane_loads_csv(dir / ("loads_z0_" + stamp + ".csv"), nodes, loads, trace_nodes_,
                         trace_centroid(trace));
   if (!params_.output.vtk) return;
   // The velocity and the traction jump that drives it (smoothed, with load_smoothing) from evaluate().
@@ -268,7 +268,7 @@ void CapsuleModel::write_snapshot(const std::filesystem::path& dir, double t, co
     tensions.values[3 * i] = loads.principal_tensions(0, i);
     tensions.values[3 * i + 1] = loads.principal_tensions(1, i);
   }
-  write_vtu(dir / ("capsule_" + std::string(stamp) + ".vtu"), mesh_, nodes,
+  write_vtu(dir / ("capsule_" + stamp + ".vtu"), mesh_, nodes,
             {vector_field("velocity", ev.velocity), vector_field("traction_jump", ev.loads.df),
              vector_field("transverse_shear", loads.q), vector_field("normal", loads.normals), kappa, tensions});
 }

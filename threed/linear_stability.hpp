@@ -9,15 +9,17 @@
 
 namespace bendcap::threed {
 
-/// J [n x n] about the model's initial state, by one-sided differences of step h: the velocity is
-/// smooth in the node positions, and h = 1e-6 keeps the difference error (~h s^2) and the
-/// rounding error (~1e-16 / h) far below the eigenvalues of interest.
-Eigen::MatrixXd normal_jacobian(const CapsuleModel& model, double h = 1e-6);
+/// J [n x n] about the model's initial state, by one-sided differences of step h. The difference
+/// error is h times the second derivative of the velocity, which the stiffness of bending makes
+/// large: at h = 1e-6 it alone puts eigenvalues of the neutral modes at +1.4e-3 (level 3, spectral
+/// operator), falling in proportion to h (+1.4e-5 at h = 1e-8); the rounding error, ~1e-16 / h
+/// relative, stays far below that at h = 1e-8.
+Eigen::MatrixXd normal_jacobian(const CapsuleModel& model, double h = 1e-8);
 
 /// The full Jacobian [3n x 3n] of the node velocities in the node positions (state layout,
 /// node-major), by one-sided differences of step h: what the tangential modes of an elastic
 /// membrane need.
-Eigen::MatrixXd velocity_jacobian(const CapsuleModel& model, double h = 1e-6);
+Eigen::MatrixXd velocity_jacobian(const CapsuleModel& model, double h = 1e-8);
 
 /// The zonal harmonic P_l(z) of degree l = 2, 3 or 4 about z at the unit vectors `normals`
 /// [3 x n] (unnormalised): a linear bending mode of the sphere.

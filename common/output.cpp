@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <sstream>
 #include <system_error>
@@ -87,9 +88,13 @@ OutputDirLock prepare_output_dir(const fs::path& dir, bool overwrite) {
   if (!overwrite && std::any_of(fs::begin(entries), fs::end(entries), is_output)) {
     throw OutputError("output directory " + name + " is not empty (use --overwrite)");
   }
-  // Being able to create the directory does not mean being able to write into it: try.
-  const fs::path probe = dir / ".bendcap-write-test";
-  if (!std::ofstream(probe)) throw OutputError("output directory " + name + " is not writable");
+  // Being able to create the directory does not mean being able to write into it: try, with a file
+  // of a fresh name (mkstemp creates it, never opens one that is there), so that no file of the
+  // user's is touched.
+  std::string probe = (dir / ".bendcap-write-test-XXXXXX").string();
+  const int fd = ::mkstemp(probe.data());
+  if (fd < 0) throw OutputError("output directory " + name + " is not writable");
+  ::close(fd);
   fs::remove(probe, ec);
   return lock;
 }

@@ -120,7 +120,7 @@ void remove_stale_outputs(const fs::path& dir, bool restart) {
   if (restart) return;  // the rows, snapshots and checkpoint up to the restart belong to this run
   fs::remove(dir / "checkpoint.bin", ec);
   fs::remove(dir / "timeseries.csv", ec);
-  for (const char* prefix : {"meridian_t", "trace_z0_t", "capsule_t"}) {
+  for (const char* prefix : {"meridian_t", "trace_z0_t", "loads_z0_t", "capsule_t"}) {
     for (const auto& entry : fs::directory_iterator(dir / "snapshots", ec)) {
       if (entry.path().filename().string().starts_with(prefix)) fs::remove(entry.path(), ec);
     }

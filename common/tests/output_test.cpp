@@ -4,10 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include "common/solver_main.hpp"
 #include "common/tests/scratch_files.hpp"
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -137,6 +139,34 @@ TEST(OutputDir, AcceptsANonEmptyDirectoryWithOverwrite) {
   std::ofstream(dir / "old.csv") << "t\n";
   EXPECT_NO_THROW((void)prepare_output_dir(dir, true));
   EXPECT_TRUE(fs::exists(dir / "old.csv"));  // nothing is deleted
+}
+
+// A run from t = 0 with --overwrite removes what an earlier run of either solver wrote (every
+// snapshot kind, the 3D loads along z = 0 too) and nothing else.
+TEST(OutputDir, StaleOutputsAreTheRunsFilesOnly) {
+  const fs::path dir = scratch_dir();
+  fs::create_directories(dir / "snapshots");
+  for (const char* file : {"timeseries.csv", "summary.json", "checkpoint.bin", "notes.txt", "snapshots/meridian_t0.5000.csv",
+                           "snapshots/trace_z0_t0.5000.csv", "snapshots/loads_z0_t0.5000.csv",
+                           "snapshots/capsule_t0.5000.vtu", "snapshots/notes.txt"})
+    std::ofstream(dir / file) << "x\n";
+  remove_stale_outputs(dir, false);
+  std::vector<std::string> left;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) left.push_back(fs::relative(e.path(), dir).string());
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{"notes.txt", "snapshots/notes.txt"}));
+}
+
+// The writability probe never touches a file that is there, even one of the name it once used.
+TEST(OutputDir, TheWriteProbeLeavesEveryFileThere) {
+  const fs::path dir = scratch_dir();
+  std::ofstream(dir / ".bendcap-write-test") << "a user's file\n";
+  (void)prepare_output_dir(dir, true);
+  EXPECT_EQ(read_all(dir / ".bendcap-write-test"), "a user's file\n");
+  long entries = 0;
+  for (const auto& e : fs::directory_iterator(dir)) entries += e.path().filename() != kOutputLockFile;
+  EXPECT_EQ(entries, 1);  // no probe left behind
 }
 
 // One run at a time per directory: a second lock is refused, naming the holder's pid, while the

@@ -1,6 +1,7 @@
 // Tests of common/config: TOML -> RunParams, overrides, strict errors (with the corpus
 // data/cases/bad/*.toml), TOML/JSON output, enum spellings; and derived_groups.
 
+#include "common/tests/scratch_files.hpp"
 #include "common/config.hpp"
 
 #include <gtest/gtest.h>
@@ -70,15 +71,8 @@ std::string error_of(std::string_view text, const std::vector<std::string>& over
   return "";
 }
 
-/// A fresh, empty directory for this test.
-fs::path scratch_dir() {
-  const auto* info = testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::temp_directory_path() /
-                       (std::string("bendcap_config_test_") + info->test_suite_name() + "_" + info->name());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+/// A fresh, empty directory for this test, removed when it ends.
+fs::path scratch_dir() { return testing_support::scratch_dir("config_test"); }
 
 const char* const every_key_toml = R"(
 [fluid]

@@ -2,6 +2,7 @@
 // reference: every node of the equator, in polar order, with the law's isotropic tension in both
 // directions and no transverse shear (no bending).
 
+#include "common/tests/scratch_files.hpp"
 #include "threed/plane_loads.hpp"
 
 #include <gtest/gtest.h>
@@ -27,7 +28,7 @@ TEST(PlaneLoads, InflatedSphereHasTheIsotropicTensionAlongAndAcrossTheTrace) {
   const Eigen::Matrix3Xd inflated = 1.1 * mesh.nodes;
   const MembraneLoads loads = membrane_loads(mesh, inflated, membrane_reference(mesh, mesh.nodes, 0.0), law,
                                              BendingLaw{BendingLawKind::cartesian, 0.0, 0.0});
-  const std::filesystem::path file = std::filesystem::temp_directory_path() / "bendcap_plane_loads_test.csv";
+  const std::filesystem::path file = testing_support::scratch_dir("plane_loads_test") / "loads.csv";
   write_plane_loads_csv(file, inflated, loads, plane, Eigen::Vector2d::Zero());
 
   std::ifstream in(file);

@@ -2,6 +2,7 @@
 // measures A, B, D_xy, theta_xy (section 6 of [Pozrikidis2001]), on ellipsoid meshes mapped from
 // unit_sphere_mesh (threed/mesh.hpp), whose z = 0 section is a known ellipse.
 
+#include "common/tests/scratch_files.hpp"
 #include "threed/plane_trace.hpp"
 
 #include <gtest/gtest.h>
@@ -395,9 +396,7 @@ TEST(TraceMeasures, CentroidIsTheAreaCentroid) {
 }
 
 TEST(TraceCsv, WritesXYColumnsThatReadBack) {
-  const fs::path dir = fs::temp_directory_path() / "bendcap_plane_trace_test_csv";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = testing_support::scratch_dir("plane_trace_test");
   const std::vector<Vector2d> trace = sampled_ellipse(kA, kB, kTheta, 7, 0.1);
   write_trace_csv(dir / "trace_z0.csv", trace);
   std::ifstream in(dir / "trace_z0.csv");
@@ -416,7 +415,6 @@ TEST(TraceCsv, WritesXYColumnsThatReadBack) {
     ++rows;
   }
   EXPECT_EQ(rows, trace.size());
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "common/output.hpp"
+#include "common/tests/scratch_files.hpp"
 #include "validation/checks.hpp"
 #include "validation/report.hpp"
 #include "validation/theory.hpp"
@@ -17,12 +18,8 @@ namespace bendcap::validation {
 namespace {
 namespace fs = std::filesystem;
 
-fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("bendcap_harness_test_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+// A fresh directory, removed when the test ends (common/tests/scratch_files.hpp).
+fs::path temp_dir(const std::string& name) { return testing_support::scratch_dir("harness_test_" + name); }
 
 void write(const fs::path& p, const std::string& text) {
   fs::create_directories(p.parent_path());
@@ -51,13 +48,6 @@ Check synthetic_check(const std::string& kind, const fs::path& dir, std::initial
   }
   return c;
 }
-
-// A fresh directory that is removed again when the test ends.
-struct ScratchDir {
-  fs::path path;
-  explicit ScratchDir(const std::string& name) : path(temp_dir(name)) {}
-  ~ScratchDir() { fs::remove_all(path); }
-};
 
 // A suite of one check with one run, as TOML text (`extra` goes into the [[check]] table).
 std::string one_check_suite(const std::string& check, const std::string& label, const std::string& case_path,
@@ -133,13 +123,13 @@ TEST(HarnessSuite, BadSuitesAreUsageErrorsNamingTheProblem) {
 // Labels and check names name folders under --out: only plain names load. Case paths resolve
 // canonically inside data/cases/ (a "..", an absolute path or a symbolic link out is refused).
 TEST(HarnessSuite, NamesAndCasePathsCannotLeaveTheirFolders) {
-  const ScratchDir d("escapes");
+  const fs::path d = temp_dir("escapes");
   SuiteContext ctx;
-  ctx.data_dir = d.path / "data";
+  ctx.data_dir = d / "data";
   write(ctx.data_dir / "cases" / "axisym" / "ok.toml", "");
-  write(d.path / "outside.toml", "");
-  fs::create_symlink(d.path / "outside.toml", ctx.data_dir / "cases" / "link.toml");
-  const fs::path suite = d.path / "suite.toml";
+  write(d / "outside.toml", "");
+  fs::create_symlink(d / "outside.toml", ctx.data_dir / "cases" / "link.toml");
+  const fs::path suite = d / "suite.toml";
   for (const char* label : {"/../../../../../../victim", "../victim", "a/b", ".hidden", "a b", "x*"}) {
     write(suite, one_check_suite("c", label, "axisym/ok.toml"));
     const std::string e = load_error(ctx, suite);
@@ -154,7 +144,7 @@ TEST(HarnessSuite, NamesAndCasePathsCannotLeaveTheirFolders) {
     write(suite, one_check_suite("c-1.x", label, "axisym/ok.toml"));
     EXPECT_EQ(load_error(ctx, suite), "") << label;
   }
-  const std::string outside = (d.path / "outside.toml").string();
+  const std::string outside = (d / "outside.toml").string();
   for (const std::string& case_path : {std::string("../../outside.toml"), outside, std::string("link.toml"),
                                        std::string("axisym/../../../outside.toml")}) {
     write(suite, one_check_suite("c", "a", case_path));
@@ -172,10 +162,10 @@ TEST(HarnessSuite, NamesAndCasePathsCannotLeaveTheirFolders) {
 // Includes that come back to a file being loaded are refused with the cycle, file by file, at
 // any length; a suite included twice along different paths (a diamond) is no cycle.
 TEST(HarnessSuite, IncludeCyclesAreUsageErrorsShowingTheCycle) {
-  const ScratchDir d("include_cycle");
+  const fs::path d = temp_dir("include_cycle");
   const SuiteContext ctx = repo_context();
   const std::string check = one_check_suite("c", "a", "axisym/drop_l2.toml");
-  const fs::path a = d.path / "a.toml", b = d.path / "b.toml", c = d.path / "c.toml", self = d.path / "self.toml";
+  const fs::path a = d / "a.toml", b = d / "b.toml", c = d / "c.toml", self = d / "self.toml";
   write(a, "include = [\"b.toml\"]\n" + check);
   write(b, "include = [\"c.toml\"]\n");
   write(c, "include = [\"a.toml\"]\n");
@@ -197,9 +187,9 @@ TEST(HarnessSuite, IncludeCyclesAreUsageErrorsShowingTheCycle) {
 
 // Everything a run could trip over later is refused at load time, before any solver starts.
 TEST(HarnessSuite, DuplicatesAndBadValuesAreUsageErrorsAtLoadTime) {
-  const ScratchDir d("load_time");
+  const fs::path d = temp_dir("load_time");
   SuiteContext ctx = repo_context();
-  const fs::path suite = d.path / "suite.toml";
+  const fs::path suite = d / "suite.toml";
   const auto expect_error = [&](const std::string& text, const std::string& what) {
     write(suite, text);
     const std::string e = load_error(ctx, suite);

@@ -10,6 +10,7 @@
 #include <limits>
 #include <sstream>
 
+#include "common/bounded_input.hpp"
 #include "common/config.hpp"
 #include "common/output.hpp"
 #include "common/time_steps.hpp"
@@ -222,27 +223,10 @@ void write_checkpoint(const fs::path& path, const RunCheckpoint& c) {
 
 RunCheckpoint read_checkpoint(const fs::path& path) {
   const std::string file = path.string();
-  std::error_code ec;
-  // status() follows symbolic links; anything but a regular file (a FIFO, /dev/zero) is refused
-  // unopened, since reading it could block or never end.
-  const fs::file_status st = fs::status(path, ec);
-  if (!fs::exists(st)) throw CheckpointError(file + ": no such checkpoint file");
-  if (fs::is_directory(st)) throw CheckpointError(file + ": is a directory, expected a checkpoint file");
-  if (!fs::is_regular_file(st)) {
-    throw CheckpointError(file + ": not a regular file (a FIFO, device or socket), expected a checkpoint file");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw CheckpointError(file + ": cannot be read");
-  // Its size and one byte more, at most kMaxCheckpointBytes + 1, whatever the file grows to.
-  const std::uintmax_t size = fs::file_size(path, ec);
-  std::string bytes(ec ? kMaxCheckpointBytes + 1 : static_cast<std::size_t>(std::min<std::uintmax_t>(size, kMaxCheckpointBytes)) + 1, '\0');
-  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  if (in.bad()) throw CheckpointError(file + ": cannot be read");
-  bytes.resize(static_cast<std::size_t>(in.gcount()));
-  if (bytes.size() > kMaxCheckpointBytes) {
-    throw CheckpointError(file + ": larger than " + std::to_string(kMaxCheckpointBytes >> 30) +
-                          " GiB, too large for a checkpoint");
-  }
+  const BoundedInput input =
+      read_bounded_input(path, {"a checkpoint file", "no such checkpoint file", "a checkpoint", kMaxCheckpointBytes});
+  if (!input.problem.empty()) throw CheckpointError(input.problem);
+  const std::string& bytes = input.bytes;
   if (!bytes.starts_with(std::string(kMagic) + "\n")) {
     throw CheckpointError(file + ": not a bendcap checkpoint (expected a first line '" + std::string(kMagic) + "')");
   }

@@ -15,6 +15,7 @@
 
 #include <toml++/toml.h>
 
+#include "common/bounded_input.hpp"
 #include "common/config_problem.hpp"
 #include "common/output.hpp"
 
@@ -489,28 +490,10 @@ RunParams parse_config(std::string_view toml_text, std::string_view source_name,
 
 RunParams load_config(const std::filesystem::path& file, const std::vector<std::string>& overrides,
                       SolverKind solver) {
-  const std::string name = file.string();
-  std::error_code ec;
-  // status() follows symbolic links: a link to a regular file is fine. Anything else (a FIFO, a
-  // device such as /dev/zero, a socket) could block or never end, so it is refused unopened.
-  const std::filesystem::file_status st = std::filesystem::status(file, ec);
-  if (!std::filesystem::exists(st)) throw ConfigError(name + ": no such file");
-  if (std::filesystem::is_directory(st)) throw ConfigError(name + ": is a directory, expected a TOML file");
-  if (!std::filesystem::is_regular_file(st)) {
-    throw ConfigError(name + ": not a regular file (a FIFO, device or socket), expected a TOML file");
-  }
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw ConfigError(name + ": cannot be read");
-  // At most kMaxConfigBytes + 1 bytes, whatever the file grows to while it is read.
-  std::string text(kMaxConfigBytes + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  if (in.bad()) throw ConfigError(name + ": cannot be read");
-  text.resize(static_cast<std::size_t>(in.gcount()));
-  if (text.size() > kMaxConfigBytes) {
-    throw ConfigError(name + ": larger than " + std::to_string(kMaxConfigBytes >> 20) +
-                      " MiB, too large for a configuration file");
-  }
-  return parse_config(text, name, overrides, solver);
+  const BoundedInput input =
+      read_bounded_input(file, {"a TOML file", "no such file", "a configuration file", kMaxConfigBytes});
+  if (!input.problem.empty()) throw ConfigError(input.problem);
+  return parse_config(input.bytes, file.string(), overrides, solver);
 }
 
 std::string to_toml(const RunParams& p) {

@@ -6,12 +6,7 @@
 set -u
 bin="$1" case_file="$2" steps="$3"
 shift 3
-[ "${1:-}" = "--" ] && shift
-overrides=("$@")
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
-fail() { echo "FAIL: $*"; exit 1; }
-dt=0.0009765625                                   # 2^-10
+source "$(dirname "${BASH_SOURCE[0]}")/solver_test_lib.sh"
 t_end="$(awk -v n="$steps" 'BEGIN { printf "%.17g", n / 1024 }')"
 args=("$case_file" "${overrides[@]}" --set time.dt=$dt --set time.t_end="$t_end" --set output.every=$dt
       --set "output.snapshots=[]" --quiet)

@@ -7,12 +7,7 @@
 set -u
 bin="$1" case_file="$2" sig="$3"
 shift 3
-[ "${1:-}" = "--" ] && shift
-overrides=("$@")
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
-fail() { echo "FAIL: $*"; exit 1; }
-dt=0.0009765625
+source "$(dirname "${BASH_SOURCE[0]}")/solver_test_lib.sh"
 
 # Long enough (1e6 steps) never to finish by itself.
 "$bin" "$case_file" "${overrides[@]}" --set time.dt=$dt --set time.t_end=1024 --set output.every=$dt \

@@ -7,12 +7,7 @@
 set -u
 bin="$1" case_file="$2" n="$3"
 shift 3
-[ "${1:-}" = "--" ] && shift
-overrides=("$@")
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
-fail() { echo "FAIL: $*"; exit 1; }
-dt=0.0009765625                                   # 2^-10
+source "$(dirname "${BASH_SOURCE[0]}")/solver_test_lib.sh"
 t_half="$(awk -v n="$n" 'BEGIN { printf "%.17g", n / 1024 }')"
 t_full="$(awk -v n="$n" 'BEGIN { printf "%.17g", 2 * n / 1024 }')"
 common=(--set time.dt="$dt" --set output.every="$dt" --set "output.snapshots=[$t_full]" --quiet)

@@ -8,11 +8,7 @@
 set -u
 bin="$1" case_file="$2"
 shift 2
-[ "${1:-}" = "--" ] && shift
-overrides=("$@")
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
-fail() { echo "FAIL: $*"; exit 1; }
+source "$(dirname "${BASH_SOURCE[0]}")/solver_test_lib.sh"
 
 "$bin" "$case_file" "${overrides[@]}" --out "$work/run" --quiet 2> "$work/err"
 rc=$?

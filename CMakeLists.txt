@@ -21,6 +21,14 @@ if(BENDCAP_BUILD_TESTS)
   include(GoogleTest)
 endif()
 
+if(BENDCAP_FUZZ)
+  # A fuzzing build holds the readers under test and their fuzz targets, nothing else.
+  enable_testing()
+  add_subdirectory(common)
+  add_subdirectory(common/fuzz)
+  return()
+endif()
+
 add_subdirectory(common)
 add_subdirectory(axisym)
 add_subdirectory(threed)

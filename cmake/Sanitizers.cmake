@@ -15,4 +15,15 @@ if(BENDCAP_SANITIZE)
     target_compile_options(bendcap_sanitize INTERFACE $<$<CXX_COMPILER_ID:GNU>:-Wno-uninitialized>)
   endif()
 endif()
+# BENDCAP_FUZZ=ON (clang): the same sanitizers plus libFuzzer's coverage instrumentation, for the
+# fuzz targets of common/fuzz/ (scripts/fuzz.sh).
+option(BENDCAP_FUZZ "Build the libFuzzer targets of common/fuzz/ (clang; for scripts/fuzz.sh)" OFF)
+if(BENDCAP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "BENDCAP_FUZZ needs clang (CXX=clang++): libFuzzer is part of clang")
+  endif()
+  target_compile_options(bendcap_sanitize INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(bendcap_sanitize INTERFACE -fsanitize=address,undefined)
+endif()
 target_link_libraries(bendcap_warnings INTERFACE bendcap_sanitize)

@@ -222,11 +222,24 @@ void write_checkpoint(const fs::path& path, const RunCheckpoint& c) {
 }
 
 RunCheckpoint read_checkpoint(const fs::path& path) {
-  const std::string file = path.string();
   const BoundedInput input =
       read_bounded_input(path, {"a checkpoint file", "no such checkpoint file", "a checkpoint", kMaxCheckpointBytes});
   if (!input.problem.empty()) throw CheckpointError(input.problem);
-  const std::string& bytes = input.bytes;
+  return parse_checkpoint(input.bytes, path.string());
+}
+
+std::string restamped_checkpoint(std::string bytes) {
+  const std::size_t line = bytes.find("\npayload: ");
+  if (line == std::string::npos) return bytes;
+  const std::size_t end = bytes.find('\n', line + 1);
+  if (end == std::string::npos) return bytes;
+  const std::string_view payload = std::string_view(bytes).substr(end + 1);
+  const std::string stamp = "\npayload: " + std::to_string(payload.size()) + " fnv1a64 " + hex(fnv1a64(payload));
+  return bytes.replace(line, end - line, stamp);
+}
+
+RunCheckpoint parse_checkpoint(std::string_view bytes_view, const std::string& file) {
+  const std::string bytes(bytes_view);
   if (!bytes.starts_with(std::string(kMagic) + "\n")) {
     throw CheckpointError(file + ": not a bendcap checkpoint (expected a first line '" + std::string(kMagic) + "')");
   }

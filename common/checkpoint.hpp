@@ -14,6 +14,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "common/diagnostics.hpp"
@@ -60,6 +61,15 @@ inline constexpr std::size_t kMaxCheckpointBytes = std::size_t{1} << 30;
 /// step, a negative dt, a state or power-method vector of the wrong size or with non-finite
 /// entries, ...) or disagrees with the readable header; the message names the field.
 RunCheckpoint read_checkpoint(const std::filesystem::path& path);
+
+/// The checks of read_checkpoint on a checkpoint's bytes already in memory; `source` names them
+/// in messages.
+RunCheckpoint parse_checkpoint(std::string_view bytes, const std::string& source);
+
+/// `bytes` with its "payload:" header line made to fit what follows it (size and checksum
+/// recomputed; unchanged when there is no such line): a file edited by hand rather than damaged,
+/// for the tests and the fuzz target that check every field behind the checksum.
+std::string restamped_checkpoint(std::string bytes);
 
 /// The keys whose values may differ between a checkpoint's configuration and a restart's: they
 /// change neither the state nor how it evolves (time.t_end also changes the step; it is checked

@@ -29,4 +29,8 @@ int interrupt_signal() { return g_interrupt_signal; }
 
 void request_interrupt(int signal_number) { g_interrupt_signal = signal_number; }
 
+void stop_if_interrupted() {
+  if (g_interrupt_signal != 0) throw Interrupted();
+}
+
 }  // namespace bendcap

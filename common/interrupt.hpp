@@ -1,10 +1,21 @@
 #pragma once
 // Interruption by SIGINT (Ctrl-C) or SIGTERM: the handler only records the signal (an
-// async-signal-safe store to a volatile std::sig_atomic_t); the time loop polls it after each
-// whole step, writes a checkpoint and returns. A second signal while the first is being
-// handled ends the process at once (the handler resets itself to the default action).
+// async-signal-safe store to a volatile std::sig_atomic_t). Long computations poll it at safe
+// points (before each velocity evaluation of a step, each GMRES iteration, each block of a model's
+// setup) through stop_if_interrupted, so that a run stops within about a second even inside a
+// long step; the time loop then abandons the step in progress, writes the checkpoint of the last
+// whole step and returns. A second signal while the first is being handled ends the process at
+// once (the handler resets itself to the default action).
+
+#include <exception>
 
 namespace bendcap {
+
+/// Thrown by stop_if_interrupted at a safe point once a signal has asked the run to stop.
+class Interrupted : public std::exception {
+ public:
+  const char* what() const noexcept override { return "interrupted"; }
+};
 
 /// Installs the handlers for SIGINT and SIGTERM and clears any earlier request.
 void install_interrupt_handlers();
@@ -14,5 +25,10 @@ int interrupt_signal();
 
 /// Records an interruption as the handler does (for tests, and for callers that stop a run).
 void request_interrupt(int signal_number);
+
+/// Throws Interrupted when a signal has asked the run to stop. Costs one load: call it between
+/// pieces of work short enough (about 0.1 s) to keep a run responsive, never inside an OpenMP
+/// parallel region (an exception may not leave one).
+void stop_if_interrupted();
 
 }  // namespace bendcap

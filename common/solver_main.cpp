@@ -127,6 +127,12 @@ void remove_stale_outputs(const fs::path& dir, bool restart) {
   }
 }
 
+int report_interrupted_setup(std::string_view program, bool restart) {
+  std::fprintf(stderr, "%s: interrupted by %s before the first step; nothing to keep%s\n", std::string(program).c_str(),
+               signal_name(interrupt_signal()).c_str(), restart ? " (the checkpoint it started from is unchanged)" : "");
+  return kInterruptedExitCode;
+}
+
 int report_outcome(const TimeLoopReport& report, std::string_view program, const fs::path& out, bool quiet) {
   const std::string name(program);
   switch (report.status) {

@@ -56,6 +56,9 @@ void remove_stale_outputs(const std::filesystem::path& dir, bool restart);
 int report_outcome(const TimeLoopReport& report, std::string_view program, const std::filesystem::path& out,
                    bool quiet);
 
+/// Prints that a signal stopped the model's setup, before the first step, and returns the exit code.
+int report_interrupted_setup(std::string_view program, bool restart);
+
 /// Runs a solver binary. make_model(params) builds the model for run_time_loop.
 template <class MakeModel>
 int solver_main(int argc, const char* const* argv, SolverKind solver, std::string_view program,
@@ -80,6 +83,7 @@ int solver_main(int argc, const char* const* argv, SolverKind solver, std::strin
     const bool same_dir = resume && std::filesystem::equivalent(cli->out, std::filesystem::absolute(cli->restart).parent_path(), ec);
     lock.emplace(prepare_output_dir(cli->out, cli->overwrite || same_dir));
     remove_stale_outputs(cli->out, resume.has_value());
+    install_interrupt_handlers();  // a model's setup (level 5: minutes) stops at its safe points too
     auto model = make_model(params);
     if (resume) {
       if (resume->state.size() != model.initial_state().size()) {
@@ -91,11 +95,12 @@ int solver_main(int argc, const char* const* argv, SolverKind solver, std::strin
     write_file_atomic(cli->out / "config.toml", to_toml(params));
     write_file_atomic(cli->out / "summary.json", provisional_summary_json(params, solver, "running"));
     running = params;
-    install_interrupt_handlers();
     const TimeLoopSetup setup{cli->out, cli->quiet, solver, to_toml(params), resume ? &*resume : nullptr};
     const TimeLoopReport report = run_time_loop(model, params, setup);
     write_file_atomic(cli->out / "summary.json", run_summary_json(params, solver, report));
     return report_outcome(report, program, cli->out, cli->quiet);
+  } catch (const Interrupted&) {  // in the model's setup, before the first step
+    return report_interrupted_setup(program, !cli->restart.empty());
   } catch (const std::exception& e) {
     const bool user_error = dynamic_cast<const ConfigError*>(&e) || dynamic_cast<const OutputError*>(&e) ||
                             dynamic_cast<const CheckpointError*>(&e);

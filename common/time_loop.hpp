@@ -21,6 +21,11 @@
 // converge, a stage state the model refuses); a non-finite state; degenerate geometry; a volume
 // change beyond time.volume_change_limit. The last good state (before the failed step)
 // is then written as DIR/last_good_checkpoint.bin with its shape in DIR/last_good/.
+//
+// An interruption (SIGINT/SIGTERM) is noticed before each velocity evaluation and by the model's
+// own safe points (stop_if_interrupted): the step in progress is abandoned, and the state, the
+// integrator and the model history of the last whole step go into DIR/checkpoint.bin (status
+// interrupted), so that a restart continues bit for bit as if never stopped.
 
 #include <Eigen/Core>
 #include <chrono>
@@ -132,11 +137,14 @@ TimeLoopReport run_time_loop(const Model& model, const RunParams& params, const 
                          .initial = report.initial, .max_volume_change = max_change, .timeseries = std::move(rows),
                          .wall_seconds = wall()};
   };
-  auto write_final_checkpoint = [&](long step) {
+  auto write_final_checkpoint = [&](long step, ModelHistory history) {
     report.checkpoint = out_dir / "checkpoint.bin";
-    write_checkpoint(report.checkpoint, checkpoint(step, state, stepper.state(), model.save_history(),
+    write_checkpoint(report.checkpoint, checkpoint(step, state, stepper.state(), std::move(history),
                                                    series->contents(), report.max_volume_change));
   };
+  // The model's history after the last whole step, where an interruption abandoned a step that had
+  // already changed it.
+  std::optional<ModelHistory> history_of_last_step;
 
   if (!setup.resume) record(0);
   report.last_step = report.first_step;
@@ -152,11 +160,21 @@ TimeLoopReport run_time_loop(const Model& model, const RunParams& params, const 
 
     std::string evaluation_trouble;  // the first failed evaluation of the step
     const double t = (step - 1) * report.dt;
-    stepper.advance(state, t, report.dt, [&](double, const Eigen::VectorXd& y) {
-      Eigen::VectorXd u = model.velocity(y);
-      if (evaluation_trouble.empty()) evaluation_trouble = model.evaluation_trouble();
-      return u;
-    });
+    try {
+      stepper.advance(state, t, report.dt, [&](double, const Eigen::VectorXd& y) {
+        stop_if_interrupted();
+        Eigen::VectorXd u = model.velocity(y);
+        if (evaluation_trouble.empty()) evaluation_trouble = model.evaluation_trouble();
+        return u;
+      });
+    } catch (const Interrupted&) {  // inside the step: back to the state before it
+      report.status = RunStatus::interrupted;
+      report.signal = interrupt_signal();
+      state = good_state;
+      stepper.restore(good_stepper);
+      history_of_last_step = good_history;
+      break;
+    }
     // A failed or refused evaluation first: it explains a non-finite state that follows from it.
     std::string trouble;
     if (!stepper.trouble().empty()) {  // a step the integrator refused (rkc: too many stages)
@@ -187,7 +205,7 @@ TimeLoopReport run_time_loop(const Model& model, const RunParams& params, const 
     }
     report.last_step = step;
     record(step);
-    if (checkpoint_every > 0 && step % checkpoint_every == 0 && step < steps) write_final_checkpoint(step);
+    if (checkpoint_every > 0 && step % checkpoint_every == 0 && step < steps) write_final_checkpoint(step, model.save_history());
     if (progress && clock::now() - last_progress > std::chrono::seconds(1)) {
       last_progress = clock::now();
       const double elapsed = std::chrono::duration<double>(last_progress - start).count();
@@ -201,7 +219,9 @@ TimeLoopReport run_time_loop(const Model& model, const RunParams& params, const 
     }
   }
   if (progress) std::fprintf(stderr, "\r%100s\r", "");
-  if (report.status != RunStatus::failed) write_final_checkpoint(report.last_step);
+  if (report.status != RunStatus::failed) {
+    write_final_checkpoint(report.last_step, history_of_last_step ? *history_of_last_step : model.save_history());
+  }
   report.evaluations = stepper.evaluations();
   report.final = model.diagnostics(state);
   report.final_state = std::move(state);

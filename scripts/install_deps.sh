@@ -10,6 +10,9 @@ packages=(
   libtomlplusplus-dev libcli11-dev
   python3 python3-matplotlib python3-numpy
 )
+# EXTRA_PACKAGES: what one script needs beyond these (scripts/fuzz.sh: clang).
+read -r -a extra <<< "${EXTRA_PACKAGES:-}"
+packages+=("${extra[@]}")
 
 missing=()
 for p in "${packages[@]}"; do

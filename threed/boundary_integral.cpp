@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/interrupt.hpp"
 #include "threed/surface_geometry.hpp"
 
 namespace bendcap::threed {
@@ -220,6 +221,7 @@ void LayerPotentials::build_layout(const Eigen::Matrix3Xd& nodes) {
   std::atomic<long> points{0};  // correction points built; past the budget the other elements are skipped
 #pragma omp parallel for schedule(dynamic, 4)
   for (int e = 0; e < E; ++e) {
+    if (interrupt_signal() != 0) continue;  // the layout is abandoned below: skip the rest
     place_rule_points(integral_->regular_rule(), kWholeElement, regular_, e * Q);
     map_to_surface(element_nodes(*mesh_, nodes_, e), regular_, e * Q, (e + 1) * Q);
     if (points.load(std::memory_order_relaxed) > budget) {
@@ -228,6 +230,10 @@ void LayerPotentials::build_layout(const Eigen::Matrix3Xd& nodes) {
     }
     build_correction(e, positions, corrections_[e], budget);
     points.fetch_add(corrections_[e].points.size(), std::memory_order_relaxed);
+  }
+  if (interrupt_signal() != 0) {
+    layout_nodes_.resize(3, 0);  // incomplete: no later update may move it
+    stop_if_interrupted();
   }
   within_budget_ = points.load() <= budget;
   slot_count_ = 0;
@@ -432,8 +438,11 @@ Eigen::Matrix3Xd LayerPotentials::apply(const Eigen::Matrix3Xd& nodal, bool subt
   for (int e = 0; e < E; ++e) interpolate(regular_, e * Q, (e + 1) * Q, element_nodes(*mesh_, nodal, e), at_regular);
   Eigen::Matrix3Xd out(3, T);
 #pragma omp parallel for schedule(static)
-  for (int t = 0; t < T; ++t)
+  for (int t = 0; t < T; ++t) {
+    if (interrupt_signal() != 0) continue;  // level 5: seconds of sums; abandoned below
     out.col(t) = sum_over_points<kind>(regular_, at_regular, 0, regular_.size(), nodes_.col(targets_[t]), target_value(t));
+  }
+  stop_if_interrupted();
   // Corrections per (element, target) slot, then added in element order: thread-count independent.
   Eigen::Matrix3Xd& slots = slots_;
   slots.resize(3, slot_count_);

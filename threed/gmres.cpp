@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/interrupt.hpp"
+
 namespace bendcap::threed {
 
 void GmresOptions::validate() const {
@@ -38,6 +40,7 @@ SolveReport gmres(const LinearOperator& A, const Eigen::VectorXd& b, Eigen::Vect
     int k = 0;
     // Arnoldi steps until the cycle is full, the cap is hit, or the estimated residual is small.
     while (k < m && iterations < options.max_iterations) {
+      stop_if_interrupted();  // a safe point per iteration: the solve is abandoned whole
       Eigen::VectorXd w = A(V.col(k));
       ++iterations;
       for (int j = 0; j <= k; ++j) {

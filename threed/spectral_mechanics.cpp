@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/interrupt.hpp"
+
 namespace bendcap::threed {
 namespace {
 
@@ -53,8 +55,15 @@ SpectralMechanics::SpectralMechanics(const Eigen::Matrix3Xd& material, const Eig
                                 std::to_string(harmonics_.size()) + " coefficients, more than the " +
                                 std::to_string(material.cols()) + " nodes");
   // The Gram matrix basis^T basis, its lower half only (what LLT reads): half the work of a product.
+  // In blocks of nodes, with a safe point between them: at level 5 this is most of a minute.
   Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(harmonics_.size(), harmonics_.size());
-  gram.selfadjointView<Eigen::Lower>().rankUpdate(basis_.transpose());
+  constexpr Eigen::Index kBlock = 512;
+  for (Eigen::Index first = 0; first < basis_.rows(); first += kBlock) {
+    stop_if_interrupted();
+    const Eigen::Index rows = std::min(kBlock, basis_.rows() - first);
+    gram.selfadjointView<Eigen::Lower>().rankUpdate(basis_.middleRows(first, rows).transpose());
+  }
+  stop_if_interrupted();
   gram_.compute(gram);
   if (gram_.info() != Eigen::Success)
     throw std::invalid_argument("the nodes do not determine a spherical-harmonic series of degree " + std::to_string(degree));

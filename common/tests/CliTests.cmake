@@ -40,6 +40,9 @@ if(TARGET bendcap-3d)
                    -- --set discretization.level=1 --set time.integrator=euler --set fluid.viscosity_ratio=5)
   bendcap_cli_test(ThreedCli.SigintWritesACheckpointAndExits130 interrupt_test.sh bendcap-3d ${_threed_case} INT
                    -- --set discretization.level=1)
+  bendcap_cli_test(ThreedCli.SigintInsideALongStepStopsWithinSeconds interrupt_long_step_test.sh bendcap-3d
+                   ${_threed_case} -- --set discretization.level=3 --set fluid.viscosity_ratio=5
+                   --set time.integrator=rkc --set time.dt=0.025 --set time.t_end=0.05)
   bendcap_cli_test(ThreedCli.UnstableRunStopsWithDiagnosis unstable_run_test.sh bendcap-3d ${_threed_case}
                    -- --set time.integrator=euler --set time.dt=0.2 --set time.t_end=3 --set discretization.level=2)
   bendcap_cli_test(ThreedCli.BadInvocations bad_invocations_test.sh bendcap-3d ${_threed_case}

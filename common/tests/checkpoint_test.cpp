@@ -119,13 +119,6 @@ TEST(Checkpoint, NonRegularFilesAreRefusedUnopened) {
   fs::remove_all(dir);
 }
 
-/// FNV-1a, 64 bits, as the checkpoint's payload checksum.
-std::uint64_t fnv1a64(std::string_view bytes) {
-  std::uint64_t h = 14695981039346656037ULL;
-  for (const char c : bytes) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ULL;
-  return h;
-}
-
 /// A checkpoint file `bytes` with entry `name`'s double number `index` set to `v`, and the payload
 /// checksum recomputed: a file that is not damaged but made (or edited) by hand.
 std::string with_number(std::string bytes, const std::string& name, double v, std::size_t index = 0) {
@@ -137,10 +130,7 @@ std::string with_number(std::string bytes, const std::string& name, double v, st
   const std::size_t at = bytes.find(entry, payload);
   EXPECT_NE(at, std::string::npos) << name;
   std::memcpy(&bytes[at + entry.size() + sizeof(std::uint64_t) + index * sizeof(double)], &v, sizeof v);
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a64(std::string_view(bytes).substr(payload))));
-  bytes.replace(bytes.find(" fnv1a64 ", payload_line) + 9, 16, hex);
-  return bytes;
+  return restamped_checkpoint(std::move(bytes));
 }
 
 // A checksum proves the file undamaged, not its values sane: a step of NaN looped forever, -5 wrote
@@ -262,6 +252,18 @@ TEST(CsvWriterContinuation, ReplacesTheFileWithTheRowsToContinueFromAndAppends) 
   EXPECT_EQ(read_all(file), "t,D\n0,0.5\n0.25,0.375\n");
   EXPECT_EQ(again.contents(), read_all(file));
   EXPECT_THROW(CsvWriter(file, {"t", "volume"}, written), OutputError);
+}
+
+// The checkpoint fuzz target starts from these seeds (common/fuzz/); they must stay checkpoints the
+// reader accepts, or the fuzzer would explore only the first refusal.
+TEST(Checkpoint, TheFuzzSeedsAreCheckpointsTheReaderAccepts) {
+  const fs::path seeds = fs::path(BENDCAP_SOURCE_DIR) / "data" / "fuzz" / "checkpoints";
+  int count = 0;
+  for (const auto& entry : fs::directory_iterator(seeds)) {
+    EXPECT_NO_THROW((void)read_checkpoint(entry.path())) << entry.path();
+    ++count;
+  }
+  EXPECT_GE(count, 2) << "one axisymmetric and one 3D seed";
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 // Tests of common/time_loop on a toy model: restart bit for bit (with an integrator state and a
-// model history that both matter), interruption after a whole step, and the last good state of a
+// model history that both matter), interruption inside a step, and the last good state of a
 // failed check.
 
 #include "common/time_loop.hpp"
@@ -101,18 +101,32 @@ INSTANTIATE_TEST_SUITE_P(Integrators, TimeLoopRestart,
                          ::testing::Values(IntegratorKind::euler, IntegratorKind::rk4, IntegratorKind::rkc),
                          [](const auto& test) { return std::string(name_of(test.param)); });
 
-TEST(TimeLoopInterrupt, StopsAfterTheWholeStepAndCheckpointsIt) {
+// The signal arrives inside step 3 (rk4: evaluations 9-12); the loop notices it before the next
+// evaluation, abandons step 3, and keeps step 2 with the model history of step 2, so a restart
+// continues as if never stopped.
+TEST(TimeLoopInterrupt, AbandonsTheStepInProgressAndCheckpointsTheLastWholeStep) {
   const fs::path dir = scratch_dir();
+  const RunParams p = toy_params(IntegratorKind::rk4, 6);
   ToyModel model;
-  model.interrupt_after = 10;  // the 10th evaluation: inside step 3 of rk4 (4 evaluations a step)
-  const TimeLoopReport r = run(model, toy_params(IntegratorKind::rk4, 100), dir);
+  model.interrupt_after = 10;
+  const TimeLoopReport r = run(model, p, dir / "interrupted");
   EXPECT_EQ(r.status, RunStatus::interrupted);
   EXPECT_EQ(r.signal, SIGTERM);
-  EXPECT_EQ(r.last_step, 3);
-  EXPECT_EQ(r.checkpoint, dir / "checkpoint.bin");
-  EXPECT_EQ(read_checkpoint(r.checkpoint).step, 3);
-  const std::string rows = read_all(dir / "timeseries.csv");
-  EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), 1 + 4) << "header and the rows of steps 0..3";
+  EXPECT_EQ(r.last_step, 2);
+  EXPECT_EQ(r.checkpoint, dir / "interrupted" / "checkpoint.bin");
+  const RunCheckpoint c = read_checkpoint(r.checkpoint);
+  EXPECT_EQ(c.step, 2);
+  EXPECT_EQ(c.stepper.evaluations, 8);
+  const std::string rows = read_all(dir / "interrupted" / "timeseries.csv");
+  EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), 1 + 3) << "header and the rows of steps 0..2";
+
+  const TimeLoopReport straight = run(ToyModel(), p, dir / "straight");
+  ToyModel resumed;
+  resumed.restore_history(c.history);
+  const TimeLoopReport continued = run(resumed, p, dir / "interrupted", &c);
+  EXPECT_EQ(continued.status, RunStatus::complete) << continued.trouble;
+  EXPECT_EQ(continued.final_state, straight.final_state);  // ==: bit for bit
+  EXPECT_EQ(read_all(dir / "interrupted" / "timeseries.csv"), read_all(dir / "straight" / "timeseries.csv"));
 }
 
 TEST(TimeLoopTrouble, AFailedCheckKeepsTheLastGoodStateAndSaysWhere) {

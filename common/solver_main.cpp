@@ -112,12 +112,12 @@ RunParams restart_params(const CommandLine& cli, const RunCheckpoint& checkpoint
   return now;
 }
 
-void remove_stale_outputs(const fs::path& dir, bool restart) {
+void remove_stale_outputs(const fs::path& dir, bool continues_in_place) {
   std::error_code ec;  // a file that is not there is fine
   fs::remove(dir / "summary.json", ec);
   fs::remove(dir / "last_good_checkpoint.bin", ec);
   fs::remove_all(dir / "last_good", ec);
-  if (restart) return;  // the rows, snapshots and checkpoint up to the restart belong to this run
+  if (continues_in_place) return;  // the rows, snapshots and checkpoint up to the restart are this run's
   fs::remove(dir / "checkpoint.bin", ec);
   fs::remove(dir / "timeseries.csv", ec);
   for (const char* prefix : {"meridian_t", "trace_z0_t", "loads_z0_t", "capsule_t"}) {

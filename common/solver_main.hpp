@@ -48,9 +48,10 @@ void print_dry_run(const RunParams& params, SolverKind solver);
 RunParams restart_params(const CommandLine& cli, const RunCheckpoint& checkpoint, SolverKind solver);
 
 /// Before a run writes into DIR: removes what an earlier run left there that this one would not
-/// overwrite and that could pass for its output (summary.json, the last good state; for a run
-/// from t = 0 also checkpoint.bin and the snapshots).
-void remove_stale_outputs(const std::filesystem::path& dir, bool restart);
+/// overwrite and that could pass for its output (summary.json, the last good state; unless the
+/// run continues its own checkpoint in DIR, also checkpoint.bin, timeseries.csv and the snapshots,
+/// which then belong to another run).
+void remove_stale_outputs(const std::filesystem::path& dir, bool continues_in_place);
 
 /// Prints how the run ended (quiet: only problems) and returns the exit code.
 int report_outcome(const TimeLoopReport& report, std::string_view program, const std::filesystem::path& out,
@@ -82,7 +83,7 @@ int solver_main(int argc, const char* const* argv, SolverKind solver, std::strin
     std::error_code ec;
     const bool same_dir = resume && std::filesystem::equivalent(cli->out, std::filesystem::absolute(cli->restart).parent_path(), ec);
     lock.emplace(prepare_output_dir(cli->out, cli->overwrite || same_dir));
-    remove_stale_outputs(cli->out, resume.has_value());
+    remove_stale_outputs(cli->out, same_dir);
     install_interrupt_handlers();  // a model's setup (level 5: minutes) stops at its safe points too
     auto model = make_model(params);
     if (resume) {

@@ -44,7 +44,12 @@ if(BENDCAP_BUILD_TESTS)
   add_test(NAME Validation.BadSuitesAreRefusedBeforeAnyRun
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/bad_suites_test.sh $<TARGET_FILE:bendcap-validate>
                    ${PROJECT_SOURCE_DIR}/data/cases/bad/suites)
+  # Runs started at once into one directory, and harnesses with one --out: one each, the others exit 2.
+  add_test(NAME Validation.ConcurrentUseOneRunPerDirectory
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/concurrent_use_test.sh $<TARGET_FILE:bendcap-validate>
+                   $<TARGET_FILE:bendcap-axisym> ${CMAKE_CURRENT_SOURCE_DIR}/tests/two_runs.toml
+                   ${PROJECT_SOURCE_DIR}/data/cases/axisym/drop_l2.toml)
   set_tests_properties(Validation.FailingCheckExitsNonZero Validation.MissingCaseFileIsBadUsage Validation.UnknownSuiteIsBadUsage
-                       Validation.BadSuitesAreRefusedBeforeAnyRun
+                       Validation.BadSuitesAreRefusedBeforeAnyRun Validation.ConcurrentUseOneRunPerDirectory
                        PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1)
 endif()

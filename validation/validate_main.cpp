@@ -9,10 +9,12 @@
 #include <cstdio>
 #include <ctime>
 #include <iostream>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 
 #include "common/cli.hpp"
+#include "common/output.hpp"
 #include "validation/checks.hpp"
 #include "validation/report.hpp"
 
@@ -146,10 +148,18 @@ int main(int argc, char** argv) {
   info.host = host;
   const auto t0 = std::chrono::steady_clock::now();
 
+  // The harness output is this invocation's for its whole life (its own lock, beside the lock of
+  // each run directory under runs/): a second harness with the same --out exits 2 naming the holder.
+  std::optional<bendcap::OutputDirLock> lock;
   try {
+    fs::create_directories(out);
+    lock.emplace(out);
     fs::create_directories(out / "runs");
     fs::remove_all(out / "figures");
     fs::create_directories(out / "figures");
+  } catch (const bendcap::OutputError& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return 2;
   } catch (const fs::filesystem_error& e) {
     std::cerr << "error: cannot prepare output directory " << out << ": " << e.what() << '\n';
     return 2;

@@ -118,5 +118,17 @@ else
   failed=$((failed + 1))
   echo "FAIL: --overwrite left stale outputs or removed a file of the user's: $(ls -R "$work/good")"
 fi
+# A restart into another run's directory (--overwrite) removes that run's rows, snapshots and
+# checkpoint: what is left there is the continued run's alone.
+"$bin" "$case_file" "${tiny[@]}" --set time.dt=0.0009765625 --set time.t_end=0.0009765625 --out "$work/other" --quiet
+touch "$work/other/snapshots/meridian_t8.0000.csv" "$work/other/snapshots/capsule_t8.0000.vtu"
+if "$bin" --restart "$work/good/checkpoint.bin" --set time.t_end=0.001953125 --out "$work/other" --overwrite --quiet &&
+   [ ! -e "$work/other/snapshots/meridian_t8.0000.csv" ] && [ ! -e "$work/other/snapshots/capsule_t8.0000.vtu" ] &&
+   [ "$(wc -l < "$work/other/timeseries.csv")" -eq 4 ] && grep -q '"status": "complete"' "$work/other/summary.json"; then
+  passed=$((passed + 1))
+else
+  failed=$((failed + 1))
+  echo "FAIL: a restart into another run's directory kept that run's outputs: $(ls -R "$work/other")"
+fi
 echo "$(basename "$bin") bad invocations: $passed passed, $failed failed"
 [ $failed -eq 0 ]

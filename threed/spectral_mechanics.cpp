@@ -34,6 +34,34 @@ void store(Eigen::MatrixXd& M, int q, int column, const Eigen::Matrix3d& T) {
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) M(q, column + 3 * i + j) = T(i, j);
 }
+// basis^T X [size x k] for the basis [n x size] at the nodes and node fields X [n x k], k small.
+// Each coefficient's basis column is read once and dotted with every column of X: the whole
+// product streams the basis once, where a general matrix product would first copy it into packed
+// blocks (for k <= 25 that copy costs as much as the product). Thread-count independent.
+Eigen::MatrixXd basis_transpose_times(const Eigen::MatrixXd& basis, const Eigen::MatrixXd& X) {
+  const Eigen::Index size = basis.cols(), k = X.cols();
+  Eigen::MatrixXd out(size, k);
+#pragma omp parallel for schedule(static)
+  for (Eigen::Index j = 0; j < size; ++j)
+    for (Eigen::Index c = 0; c < k; ++c) out(j, c) = basis.col(j).dot(X.col(c));
+  return out;
+}
+
+// basis C [n x k] for series coefficients C [size x k], k small: per block of nodes, the sum over
+// the basis columns, so that the block of the result stays in cache while the basis streams once.
+Eigen::MatrixXd basis_times(const Eigen::MatrixXd& basis, const Eigen::MatrixXd& C) {
+  constexpr Eigen::Index kRows = 256;
+  const Eigen::Index n = basis.rows(), size = basis.cols(), k = C.cols();
+  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(n, k);
+#pragma omp parallel for schedule(static)
+  for (Eigen::Index first = 0; first < n; first += kRows) {
+    const Eigen::Index rows = std::min(kRows, n - first);
+    for (Eigen::Index j = 0; j < size; ++j)
+      for (Eigen::Index c = 0; c < k; ++c) out.col(c).segment(first, rows) += C(j, c) * basis.col(j).segment(first, rows);
+  }
+  return out;
+}
+
 Eigen::Matrix3d load(const Eigen::MatrixXd& M, int i, int column) {
   Eigen::Matrix3d T;
   for (int r = 0; r < 3; ++r)
@@ -80,7 +108,7 @@ SpectralMechanics::SpectralMechanics(const Eigen::Matrix3Xd& material, const Eig
 }
 
 Eigen::MatrixXd SpectralMechanics::fit(const Eigen::Matrix3Xd& nodes) const {
-  return gram_.solve(basis_.transpose() * nodes.transpose());
+  return gram_.solve(basis_transpose_times(basis_, nodes.transpose()));
 }
 
 MembraneLoads SpectralMechanics::loads(const Eigen::Matrix3Xd& nodes, const MembraneLaw& membrane,
@@ -145,15 +173,17 @@ MembraneLoads SpectralMechanics::loads(const Eigen::Matrix3Xd& nodes, const Memb
   }
   const Eigen::MatrixXd df_h = sh.analyze(W_t, Derivative::theta) + sh.analyze(W_p, Derivative::phi);
 
-  // Everything at the nodes: the series of Delta f h and of the grid fields, evaluated there.
-  const Eigen::MatrixXd at_nodes = basis_ * sh.analyze(fields.leftCols(projected), Derivative::value);
-  const Eigen::MatrixXd df_h_nodes = basis_ * df_h;
+  // Everything at the nodes, in one pass over the basis: the series of the grid fields (columns
+  // 0 .. projected - 1) and of Delta f h (the last three), evaluated there.
+  Eigen::MatrixXd series(sh.size(), projected + 3);
+  series << sh.analyze(fields.leftCols(projected), Derivative::value), df_h;
+  const Eigen::MatrixXd at_nodes = basis_times(basis_, series);
   const int n = static_cast<int>(nodes.cols());
   MembraneLoads L;
   L.normals.resize(3, n), L.df.resize(3, n);
   for (int i = 0; i < n; ++i) {
     L.normals.col(i) = at_nodes.block<1, 3>(i, kNormal).transpose().normalized();
-    L.df.col(i) = df_h_nodes.row(i).transpose() / at_nodes(i, kArea);
+    L.df.col(i) = at_nodes.block<1, 3>(i, projected).transpose() / at_nodes(i, kArea);
   }
   if (wanted == Fields::traction) return L;
   L.q.resize(3, n), L.principal_tensions.resize(2, n);

@@ -124,7 +124,7 @@ std::string csv_number(double v) {
   if (std::isnan(v)) return "nan";
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
   char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 17);
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);  // the shortest form that reads back exactly
   return std::string(buf, res.ptr);
 }
 

@@ -52,7 +52,8 @@ class OutputDirLock {
 /// leaves a half-written file under the final name.
 void write_file_atomic(const std::filesystem::path& path, std::string_view contents);
 
-/// A number as CSV text: 17 significant digits (reads back exactly); nan, inf, -inf otherwise.
+/// A number as CSV text: the shortest form that reads back to the same double (0.025, not
+/// 0.025000000000000001); nan, inf, -inf otherwise.
 std::string csv_number(double v);
 
 /// A CSV file written row by row: the header on construction, then one line per row(), flushed

@@ -120,6 +120,7 @@ void remove_stale_outputs(const fs::path& dir, bool continues_in_place) {
   if (continues_in_place) return;  // the rows, snapshots and checkpoint up to the restart are this run's
   fs::remove(dir / "checkpoint.bin", ec);
   fs::remove(dir / "timeseries.csv", ec);
+  fs::remove(dir / "snapshots" / "capsule.pvd", ec);
   for (const char* prefix : {"meridian_t", "trace_z0_t", "loads_z0_t", "capsule_t"}) {
     for (const auto& entry : fs::directory_iterator(dir / "snapshots", ec)) {
       if (entry.path().filename().string().starts_with(prefix)) fs::remove(entry.path(), ec);

@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libgmock-dev
   libtomlplusplus-dev libcli11-dev
   python3 python3-matplotlib python3-numpy
+  python3-vtk9  # the test that reads the 3D snapshots with VTK's own reader
 )
 # EXTRA_PACKAGES: what one script needs beyond these (scripts/fuzz.sh: clang).
 read -r -a extra <<< "${EXTRA_PACKAGES:-}"

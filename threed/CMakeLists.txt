@@ -33,5 +33,11 @@ if(BENDCAP_BUILD_TESTS)
                      snapshots/trace_z0_t0.0000.csv snapshots/capsule_t0.0000.vtu snapshots/capsule_t0.0020.vtu
                      -- --set discretization.level=1 --set time.t_end=0.002 --set "output.snapshots=[0.0, 0.002]")
     set_tests_properties(ThreedCli.SmokeRun PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1)
+    # The snapshots as a ParaView time series, read by VTK's own reader (skipped without python3-vtk9).
+    add_test(NAME ThreedCli.SnapshotsAreAParaViewTimeSeries
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/paraview_series_test.sh $<TARGET_FILE:bendcap-3d>
+                     ${PROJECT_SOURCE_DIR}/data/cases/threed/fig2_spheroid.toml)
+    set_tests_properties(ThreedCli.SnapshotsAreAParaViewTimeSeries
+                         PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1 SKIP_RETURN_CODE 77)
   endif()
 endif()

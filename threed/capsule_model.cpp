@@ -270,7 +270,9 @@ void CapsuleModel::write_snapshot(const std::filesystem::path& dir, double t, co
   }
   write_vtu(dir / ("capsule_" + stamp + ".vtu"), mesh_, nodes,
             {vector_field("velocity", ev.velocity), vector_field("traction_jump", ev.loads.df),
-             vector_field("transverse_shear", loads.q), vector_field("normal", loads.normals), kappa, tensions});
+             vector_field("transverse_shear", loads.q), vector_field("normal", loads.normals), kappa, tensions},
+            t);
+  write_snapshot_collection(dir, "capsule");
 }
 
 // ---- Checkpoints and checks of the time loop ------------------------------------------------

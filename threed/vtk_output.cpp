@@ -1,5 +1,6 @@
 #include "threed/vtk_output.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <set>
@@ -83,7 +84,7 @@ std::string vtu_document(const TriangleMesh& mesh, const std::vector<NodeField>&
 }
 
 std::string vtu_document(const TriangleMesh& mesh, const Eigen::Matrix3Xd& nodes,
-                         const std::vector<NodeField>& fields) {
+                         const std::vector<NodeField>& fields, std::optional<double> time) {
   if (nodes.cols() != mesh.node_count()) {
     throw std::invalid_argument("write_vtu: nodes has " + std::to_string(nodes.cols()) +
                                 " columns, the mesh " + std::to_string(mesh.node_count()) + " nodes");
@@ -106,6 +107,14 @@ std::string vtu_document(const TriangleMesh& mesh, const Eigen::Matrix3Xd& nodes
   out += "<?xml version=\"1.0\"?>\n";
   out += "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n";
   out += "  <UnstructuredGrid>\n";
+  if (time) {
+    if (!std::isfinite(*time)) throw std::invalid_argument("write_vtu: the time is not finite");
+    out += "    <FieldData>\n";
+    out += "      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" format=\"ascii\">";
+    append_number(out, *time);
+    out += "</DataArray>\n";
+    out += "    </FieldData>\n";
+  }
   out += "    <Piece NumberOfPoints=\"" + std::to_string(n_nodes) + "\" NumberOfCells=\"" +
          std::to_string(n_cells) + "\">\n";
 
@@ -155,8 +164,37 @@ void write_vtu(const std::filesystem::path& path, const TriangleMesh& mesh,
 }
 
 void write_vtu(const std::filesystem::path& path, const TriangleMesh& mesh,
-               const Eigen::Matrix3Xd& nodes, const std::vector<NodeField>& fields) {
-  write_file_atomic(path, vtu_document(mesh, nodes, fields));
+               const Eigen::Matrix3Xd& nodes, const std::vector<NodeField>& fields, std::optional<double> time) {
+  write_file_atomic(path, vtu_document(mesh, nodes, fields, time));
+}
+
+std::string pvd_document(const std::vector<std::pair<double, std::string>>& steps) {
+  std::string out = "<?xml version=\"1.0\"?>\n";
+  out += "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n";
+  out += "  <Collection>\n";
+  for (const auto& [t, file] : steps) {
+    out += "    <DataSet timestep=\"";
+    append_number(out, t);
+    out += "\" group=\"\" part=\"0\" file=\"" + xml_escape(file) + "\"/>\n";
+  }
+  out += "  </Collection>\n";
+  out += "</VTKFile>\n";
+  return out;
+}
+
+void write_snapshot_collection(const std::filesystem::path& dir, const std::string& name) {
+  const std::string prefix = name + "_t", suffix = ".vtu";
+  std::vector<std::pair<double, std::string>> steps;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string file = entry.path().filename().string();
+    if (!file.starts_with(prefix) || !file.ends_with(suffix)) continue;
+    const std::string_view stamp = std::string_view(file).substr(prefix.size(), file.size() - prefix.size() - suffix.size());
+    double t = 0.0;
+    const auto [end, error] = std::from_chars(stamp.data(), stamp.data() + stamp.size(), t);
+    if (error == std::errc() && end == stamp.data() + stamp.size()) steps.emplace_back(t, file);
+  }
+  std::sort(steps.begin(), steps.end());
+  write_file_atomic(dir / (name + ".pvd"), pvd_document(steps));
 }
 
 }  // namespace bendcap::threed

@@ -1,6 +1,8 @@
 #pragma once
 // ParaView output of the 3D capsule: a VTK XML UnstructuredGrid (.vtu, ASCII) of the six-node
-// curved triangles of mesh.hpp as VTK_QUADRATIC_TRIANGLE cells, with nodal fields as PointData.
+// curved triangles of mesh.hpp as VTK_QUADRATIC_TRIANGLE cells, with nodal fields as PointData
+// and the snapshot's time as the field data TimeValue; and the collection (.pvd) that lists a
+// run's snapshots with their times, so that ParaView plays them as a time series.
 //
 // VTK_QUADRATIC_TRIANGLE (cell type 22) orders its points as the 3 vertices, then the mid-edge
 // nodes of edges 0-1, 1-2, 2-0: the local node order of mesh.hpp, so element connectivity is
@@ -8,7 +10,9 @@
 
 #include <Eigen/Core>
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "threed/mesh.hpp"
@@ -39,10 +43,20 @@ void write_vtu(const std::filesystem::path& path, const TriangleMesh& mesh,
                const std::vector<NodeField>& fields);
 
 /// The same for the mesh's connectivity with other node positions `nodes` [3 x n_nodes]
-/// (a deformed capsule); throws std::invalid_argument unless nodes.cols() == mesh.node_count().
+/// (a deformed capsule), with the time as field data TimeValue when given; throws
+/// std::invalid_argument unless nodes.cols() == mesh.node_count().
 std::string vtu_document(const TriangleMesh& mesh, const Eigen::Matrix3Xd& nodes,
-                         const std::vector<NodeField>& fields);
+                         const std::vector<NodeField>& fields, std::optional<double> time = {});
 void write_vtu(const std::filesystem::path& path, const TriangleMesh& mesh,
-               const Eigen::Matrix3Xd& nodes, const std::vector<NodeField>& fields);
+               const Eigen::Matrix3Xd& nodes, const std::vector<NodeField>& fields,
+               std::optional<double> time = {});
+
+/// A ParaView collection (.pvd): the data sets `steps` (time, file name relative to the .pvd).
+std::string pvd_document(const std::vector<std::pair<double, std::string>>& steps);
+
+/// Rewrites DIR/NAME.pvd atomically to list every DIR/NAME_tT.vtu in the order of the time T
+/// in its name (snapshot_stamp), each with that time: called after each snapshot, so the
+/// collection also holds the snapshots of earlier invocations of a restarted run.
+void write_snapshot_collection(const std::filesystem::path& dir, const std::string& name);
 
 }  // namespace bendcap::threed

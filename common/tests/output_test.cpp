@@ -74,6 +74,15 @@ TEST(CsvWriter, RowsReadBackExactly) {
   EXPECT_FALSE(std::getline(in, line));
 }
 
+// The shortest text that reads back exactly: what a user typed comes back as typed.
+TEST(CsvWriter, NumbersAreWrittenInTheirShortestExactForm) {
+  EXPECT_EQ(csv_number(0.025), "0.025");
+  EXPECT_EQ(csv_number(0.1), "0.1");
+  EXPECT_EQ(csv_number(1e-300), "1e-300");
+  EXPECT_EQ(csv_number(0.75 * 3), "2.25");
+  EXPECT_EQ(csv_number(0.1 + 0.2), "0.30000000000000004");  // not 0.3: that is another double
+}
+
 TEST(CsvWriter, EachRowIsOnDiskBeforeTheNextIsWritten) {
   const fs::path file = scratch_dir() / "timeseries.csv";
   CsvWriter csv(file, {"t", "D"});
@@ -148,7 +157,7 @@ TEST(OutputDir, StaleOutputsAreTheRunsFilesOnly) {
   fs::create_directories(dir / "snapshots");
   for (const char* file : {"timeseries.csv", "summary.json", "checkpoint.bin", "notes.txt", "snapshots/meridian_t0.5000.csv",
                            "snapshots/trace_z0_t0.5000.csv", "snapshots/loads_z0_t0.5000.csv",
-                           "snapshots/capsule_t0.5000.vtu", "snapshots/notes.txt"})
+                           "snapshots/capsule_t0.5000.vtu", "snapshots/capsule.pvd", "snapshots/notes.txt"})
     std::ofstream(dir / file) << "x\n";
   remove_stale_outputs(dir, false);
   std::vector<std::string> left;

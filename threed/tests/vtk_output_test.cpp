@@ -279,5 +279,38 @@ TEST(WriteVtu, NonFiniteValuesThrowNamingFieldAndNode) {
   EXPECT_NE(pos_msg.find("node 4"), std::string::npos) << pos_msg;
 }
 
+// The collection lists the snapshots by the time in their names, not alphabetically (t10 after
+// t9.5), with that time, and nothing else of the folder.
+TEST(SnapshotCollection, ListsTheSnapshotsInTimeOrder) {
+  const fs::path dir = scratch_dir();
+  for (const char* file : {"capsule_t9.5000.vtu", "capsule_t10.0000.vtu", "capsule_t0.2500.vtu", "capsule_tx.vtu",
+                           "other_t1.0000.vtu", "trace_z0_t0.2500.csv"})
+    std::ofstream(dir / file) << "x\n";
+  write_snapshot_collection(dir, "capsule");
+  std::ifstream in(dir / "capsule.pvd");
+  const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t a = doc.find("timestep=\"0.25\" group=\"\" part=\"0\" file=\"capsule_t0.2500.vtu\"");
+  const std::size_t b = doc.find("timestep=\"9.5\" group=\"\" part=\"0\" file=\"capsule_t9.5000.vtu\"");
+  const std::size_t c = doc.find("timestep=\"10\" group=\"\" part=\"0\" file=\"capsule_t10.0000.vtu\"");
+  ASSERT_NE(a, std::string::npos) << doc;
+  ASSERT_NE(b, std::string::npos) << doc;
+  ASSERT_NE(c, std::string::npos) << doc;
+  EXPECT_LT(a, b);
+  EXPECT_LT(b, c);
+  EXPECT_EQ(doc.find("other_t"), std::string::npos);
+  EXPECT_EQ(doc.find("capsule_tx"), std::string::npos);
+}
+
+// The snapshot's time as the field data TimeValue that ParaView shows.
+TEST(WriteVtu, TheTimeIsFieldDataTimeValue) {
+  const TriangleMesh mesh = unit_sphere_mesh(0);
+  const std::string doc = vtu_document(mesh, mesh.nodes, {}, 0.125);
+  EXPECT_NE(doc.find("<FieldData>\n      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
+                     "format=\"ascii\">0.125</DataArray>"),
+            std::string::npos)
+      << doc.substr(0, 400);
+  EXPECT_EQ(vtu_document(mesh, mesh.nodes, {}).find("TimeValue"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace bendcap::threed

@@ -5,8 +5,11 @@
 // (compare_threads), so that the speed-up compares evaluations made seconds apart.
 //   bendcap-bench            axisym 64, 128, 256 elements; 3D levels 2 and 3
 //   bendcap-bench --level4   also 3D level 4
-//   bendcap-bench --spectrum LEVEL   the linearised operators about the sphere at one 3D level
+//   bendcap-bench --spectrum LEVEL [--operator nodal|spectral] [--part bending|elastic]
+//                            the linearised operators about the sphere at one 3D level
+//   bendcap-bench --help
 
+#include <CLI/CLI.hpp>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <chrono>
@@ -188,32 +191,36 @@ double plain_loop_pairs_per_second(int targets, int sources) {
 }  // namespace
 
 // bendcap-bench --spectrum LEVEL: the linearised operators about the sphere at one level
-// (docs/bending_stability.md): bending alone (flat reference, normal modes) and the law (4.5)
-// alone (E_s = 1, all 3n node components), for the node-wise and the spectral mechanics.
-int spectrum(int level) {
+// (docs/bending_stability.md): bending alone (flat reference, normal modes: n evaluations) and
+// the law (4.5) alone (E_s = 1, all 3n node components: 3n evaluations), for the given membrane
+// mechanics (default both).
+int spectrum(int level, const std::vector<bendcap::BendingOperator>& operators, bool bending_part, bool elastic_part) {
   std::printf("# bendcap-bench %s: linearised operators about the unit sphere, level %d, lambda = 1, one thread\n",
               BENDCAP_VERSION, level);
   set_threads(1);
-  for (auto op : {bendcap::BendingOperator::nodal, bendcap::BendingOperator::spectral}) {
+  for (auto op : operators) {
     bendcap::RunParams p;
     p.shape.kind = bendcap::ShapeKind::sphere;
     p.membrane.law = bendcap::MembraneLawKind::none;
     p.bending.modulus = 1.0;
     p.discretization.level = level;
     p.discretization.bending_operator = op;
-    const bendcap::threed::CapsuleModel bending(p);
-    const Eigen::MatrixXd J = bendcap::threed::normal_jacobian(bending);
-    const Eigen::VectorXcd eig = Eigen::EigenSolver<Eigen::MatrixXd>(J, false).eigenvalues();
-    const long growing = (eig.real().array() > 1e-3).count();
     const std::string name(bendcap::name_of(op));
-    std::printf("%-8s bending alone [kappa_B/(mu a^3)]: largest Re %+.3e, %ld eigenvalues with Re > 1e-3, spectral radius %.4g\n",
-                name.c_str(), eig.real().maxCoeff(), growing, eig.cwiseAbs().maxCoeff());
-    const Eigen::Matrix3Xd normals = bending.mesh().nodes.colwise().normalized();
-    for (int l = 2; l <= 4; ++l) {
-      const Eigen::VectorXd w = bendcap::threed::zonal_harmonic(normals, l);
-      const double rate = -w.dot(J * w) / w.squaredNorm(), lamb = bendcap::threed::lamb_bending_rate(l);
-      std::printf("         l = %d zonal mode: rate %.4f, Lamb %.4f (%+.2f %%)\n", l, rate, lamb, 100 * (rate / lamb - 1));
+    const bendcap::threed::CapsuleModel bending(p);
+    if (bending_part) {
+      const Eigen::MatrixXd J = bendcap::threed::normal_jacobian(bending);
+      const Eigen::VectorXcd eig = Eigen::EigenSolver<Eigen::MatrixXd>(J, false).eigenvalues();
+      const long growing = (eig.real().array() > 1e-3).count();
+      std::printf("%-8s bending alone [kappa_B/(mu a^3)]: largest Re %+.3e, %ld eigenvalues with Re > 1e-3, spectral radius %.4g\n",
+                  name.c_str(), eig.real().maxCoeff(), growing, eig.cwiseAbs().maxCoeff());
+      const Eigen::Matrix3Xd normals = bending.mesh().nodes.colwise().normalized();
+      for (int l = 2; l <= 4; ++l) {
+        const Eigen::VectorXd w = bendcap::threed::zonal_harmonic(normals, l);
+        const double rate = -w.dot(J * w) / w.squaredNorm(), lamb = bendcap::threed::lamb_bending_rate(l);
+        std::printf("         l = %d zonal mode: rate %.4f, Lamb %.4f (%+.2f %%)\n", l, rate, lamb, 100 * (rate / lamb - 1));
+      }
     }
+    if (!elastic_part) continue;
     p.membrane.law = bendcap::MembraneLawKind::pozrikidis2001;
     p.membrane.elastic_modulus = 1.0;
     p.bending.modulus = 0.0;
@@ -228,8 +235,29 @@ int spectrum(int level) {
 
 int main(int argc, char** argv) {
   bendcap::keep_freed_memory();  // as the solver binaries do
-  if (argc > 2 && std::strcmp(argv[1], "--spectrum") == 0) return spectrum(std::atoi(argv[2]));
-  const bool level4 = argc > 1 && std::strcmp(argv[1], "--level4") == 0;
+  CLI::App app{"bendcap-bench: what one velocity evaluation costs, part by part, for both solvers, with 1 and 2 "
+               "threads (medians over interleaved rounds); or the linearised operators about the sphere"};
+  bool level4 = false;
+  int spectrum_level = -1;
+  std::string operator_name = "both", part = "both";
+  app.add_flag("--level4", level4, "also the 3D level 4 (minutes)");
+  app.add_option("--spectrum", spectrum_level, "print the spectra of the linearised operators at this 3D level instead")
+      ->check(CLI::Range(0, 4));
+  app.add_option("--operator", operator_name, "with --spectrum: nodal, spectral or both (default)")
+      ->check(CLI::IsMember({"nodal", "spectral", "both"}));
+  app.add_option("--part", part, "with --spectrum: bending, elastic (law (4.5), 3n evaluations) or both (default)")
+      ->check(CLI::IsMember({"bending", "elastic", "both"}));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;  // --help: 0; bad usage: 2, as the solvers
+  }
+  if (spectrum_level >= 0) {
+    std::vector<bendcap::BendingOperator> operators;
+    if (operator_name != "spectral") operators.push_back(bendcap::BendingOperator::nodal);
+    if (operator_name != "nodal") operators.push_back(bendcap::BendingOperator::spectral);
+    return spectrum(spectrum_level, operators, part != "elastic", part != "bending");
+  }
   std::printf("# bendcap-bench %s: one velocity evaluation (= one Euler step), figure-2 spheroid, bending only, "
               "full capsule (no symmetry); medians in ms\n",
               BENDCAP_VERSION);

@@ -8,6 +8,28 @@ target_link_libraries(bendcap_common
   PUBLIC Eigen3::Eigen GSL::gsl tomlplusplus::tomlplusplus bendcap_cli11
          bendcap::codegen  # PUBLIC: every target must see the same Eigen vector width (alignment, ODR)
   PRIVATE bendcap::warnings)
+# Provenance (common/provenance.hpp): the git commit, compiler and flags, refreshed at every build.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _build_type)
+set(_flags "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_build_type}} -fno-math-errno")
+if(BENDCAP_NATIVE)
+  string(APPEND _flags " -march=native")
+endif()
+if(BENDCAP_SANITIZE OR BENDCAP_FUZZ)
+  string(APPEND _flags " -fsanitize=address,undefined")
+endif()
+string(STRIP "${_flags}" _flags)
+set(_generated ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_custom_target(bendcap_build_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${_generated}
+          "-DCOMPILER=${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}" -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+          "-DFLAGS=${_flags}" -P ${PROJECT_SOURCE_DIR}/cmake/BuildInfo.cmake
+  BYPRODUCTS ${_generated}/bendcap_build_info.hpp
+  COMMENT "Recording the git commit and build flags")
+add_dependencies(bendcap_common bendcap_build_info)
+target_include_directories(bendcap_common PRIVATE ${_generated})
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(bendcap_common PRIVATE OpenMP::OpenMP_CXX)  # provenance: the thread count
+endif()
 # The batch ring-kernel sums (ring_kernels.cpp) vectorize by `#pragma omp simd`: enable the pragma
 # alone, without the OpenMP runtime.
 target_compile_options(bendcap_common PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-fopenmp-simd>)

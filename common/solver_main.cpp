@@ -2,6 +2,8 @@
 
 #include <csignal>
 
+#include "common/provenance.hpp"
+
 namespace bendcap {
 namespace {
 
@@ -40,7 +42,8 @@ JsonObject summary_head(const RunParams& params, SolverKind solver, std::string_
       .set("version", version_string())
       .set("solver", name_of(solver))
       .set_raw("config", to_json(params))
-      .set("derived", groups_json(derived_groups(params)));
+      .set("derived", groups_json(derived_groups(params)))
+      .set("provenance", provenance_json(provenance()));
   return summary;
 }
 

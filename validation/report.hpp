@@ -8,19 +8,19 @@
 #include <string>
 #include <vector>
 
+#include "common/provenance.hpp"
 #include "validation/check_result.hpp"
 
 namespace bendcap::validation {
 
 /// The harness run as a whole.
 struct ReportInfo {
-  std::string version;                  ///< bendcap version
+  Provenance provenance;                ///< of bendcap-validate (each run's is in its summary.json)
   std::string command;                  ///< the bendcap-validate command line
   std::vector<std::string> selectors;   ///< the --suite arguments
   std::string started_utc;
   double wall_seconds = 0;
   int jobs = 1;
-  std::string host;
 };
 
 /// results.json.

@@ -63,8 +63,8 @@ void write_results_json(const fs::path& file, const ReportInfo& info, const std:
   JsonObject j;
   int failed = 0;
   for (const CheckResult& c : results) failed += c.failed() ? 1 : 0;
-  j.set("version", info.version).set("command", info.command).set_raw("suites", strings(info.selectors));
-  j.set("started_utc", info.started_utc).set("host", info.host).set("jobs", info.jobs);
+  j.set("version", info.provenance.version).set("command", info.command).set_raw("suites", strings(info.selectors));
+  j.set("started_utc", info.started_utc).set("jobs", info.jobs).set("provenance", provenance_json(info.provenance));
   j.set("wall_seconds", info.wall_seconds);
   j.set("checks_total", static_cast<int>(results.size())).set("checks_failed", failed);
   j.set("verdict", failed ? "FAIL" : "pass");

@@ -25,6 +25,12 @@ int failed_count(const std::vector<CheckResult>& results) {
   return n;
 }
 
+/// "commit 1a2b3c4d5e6f (modified), GNU 12.2.0 Release -O3 ..., Intel(R) ... (2 CPUs)".
+std::string build_line(const Provenance& p) {
+  return "commit " + p.git_commit.substr(0, 12) + (p.git_dirty ? " (modified)" : "") + ", " + p.compiler + " " +
+         p.build_type + " " + p.flags + ", " + p.cpu + " (" + std::to_string(p.cpus) + " CPUs)";
+}
+
 std::string headline(const ReportInfo& info, const std::vector<CheckResult>& results) {
   const int failed = failed_count(results);
   std::ostringstream os;
@@ -112,8 +118,8 @@ void write_markdown(const fs::path& file, const ReportInfo& info, const std::vec
                     const std::string& figure_problem) {
   std::ostringstream os;
   os << "# bendcap validation report\n\n**" << headline(info, results) << "**\n\n";
-  os << "- version: " << info.version << "\n- command: `" << info.command << "`\n- started: " << info.started_utc
-     << " on " << info.host << "\n\n";
+  os << "- version: " << info.provenance.version << "\n- command: `" << info.command << "`\n- started: "
+     << info.started_utc << " on " << info.provenance.host << "\n- build: " << build_line(info.provenance) << "\n\n";
   if (!figure_problem.empty()) os << "> " << md_cell(figure_problem) << "\n\n";
   os << "## Summary\n\n";
   md_table(os, kSummaryHeader, summary_rows(results, true));
@@ -171,8 +177,9 @@ void write_html(const fs::path& file, const ReportInfo& info, const std::vector<
   const bool failed = failed_count(results) > 0;
   os << "<h1>bendcap validation report</h1>\n<p class=\"" << (failed ? "verdict-fail" : "verdict-pass")
      << "\"><b>" << xml_escape(headline(info, results)) << "</b></p>\n";
-  os << "<p>version " << xml_escape(info.version) << " &middot; started " << xml_escape(info.started_utc) << " on "
-     << xml_escape(info.host) << "<br>command: <code>" << xml_escape(info.command) << "</code></p>\n";
+  os << "<p>version " << xml_escape(info.provenance.version) << " &middot; started " << xml_escape(info.started_utc)
+     << " on " << xml_escape(info.provenance.host) << "<br>build: " << xml_escape(build_line(info.provenance))
+     << "<br>command: <code>" << xml_escape(info.command) << "</code></p>\n";
   if (!figure_problem.empty()) os << "<pre>" << xml_escape(figure_problem) << "</pre>\n";
   os << "<h2>Summary</h2>\n";
   html_table(os, kSummaryHeader, summary_rows(results, true), "", true, "text");

@@ -2,8 +2,6 @@
 // writes OUT/report.html, OUT/report.md, OUT/results.json, OUT/figures/ and OUT/runs/ (raw outputs).
 // Exit codes: 0 every check passes, 1 a check fails (or a run fails), 2 bad usage.
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -138,14 +136,11 @@ int main(int argc, char** argv) {
   }
 
   ReportInfo info;
-  info.version = bendcap::version_string();
+  info.provenance = bendcap::provenance();
   for (int i = 0; i < argc; ++i) info.command += (i ? " " : "") + std::string(argv[i]);
   info.selectors = selectors;
   info.started_utc = utc_now();
   info.jobs = jobs;
-  char host[256] = "";
-  gethostname(host, sizeof host - 1);
-  info.host = host;
   const auto t0 = std::chrono::steady_clock::now();
 
   // The harness output is this invocation's for its whole life (its own lock, beside the lock of

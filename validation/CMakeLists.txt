@@ -49,7 +49,12 @@ if(BENDCAP_BUILD_TESTS)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/concurrent_use_test.sh $<TARGET_FILE:bendcap-validate>
                    $<TARGET_FILE:bendcap-axisym> ${CMAKE_CURRENT_SOURCE_DIR}/tests/two_runs.toml
                    ${PROJECT_SOURCE_DIR}/data/cases/axisym/drop_l2.toml)
+  # The figure step without a shell: any output path; a failure exits 1 and is reported.
+  add_test(NAME Validation.FigureStepTakesAnyPathAndReportsFailure
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/figure_step_test.sh $<TARGET_FILE:bendcap-validate>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/tests/two_runs.toml)
   set_tests_properties(Validation.FailingCheckExitsNonZero Validation.MissingCaseFileIsBadUsage Validation.UnknownSuiteIsBadUsage
                        Validation.BadSuitesAreRefusedBeforeAnyRun Validation.ConcurrentUseOneRunPerDirectory
+                       Validation.FigureStepTakesAnyPathAndReportsFailure
                        PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1)
 endif()

@@ -30,8 +30,9 @@ void write_results_json(const std::filesystem::path& file, const ReportInfo& inf
 /// series: [{label, x, y, style, color}]}]}].
 void write_figure_data(const std::filesystem::path& file, const std::vector<CheckResult>& results);
 
-/// Runs `python script figures.json` to draw the PNGs next to it. Returns "" on success, else the
-/// reason (the report is then written without figures and says so).
+/// Runs `python script figures.json` (validation/run_pool.hpp run_logged: no shell) to draw the
+/// PNGs next to it. Returns "" on success, else the reason (the report is then written without
+/// figures and says so, and the harness exits 1).
 std::string render_figures(const std::string& python, const std::filesystem::path& script,
                            const std::filesystem::path& figure_data);
 

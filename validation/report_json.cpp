@@ -1,10 +1,9 @@
 // results.json and figures/figures.json, and drawing the figures through python3 + matplotlib.
 
-#include <cstdlib>
-#include <sstream>
 
 #include "common/output.hpp"
 #include "validation/report.hpp"
+#include "validation/run_pool.hpp"
 
 namespace bendcap::validation {
 namespace fs = std::filesystem;
@@ -102,15 +101,10 @@ void write_figure_data(const fs::path& file, const std::vector<CheckResult>& res
 
 std::string render_figures(const std::string& python, const fs::path& script, const fs::path& figure_data) {
   if (!fs::is_regular_file(script)) return "plotting script " + script.string() + " not found";
-  const fs::path log = figure_data.parent_path() / "plot.log";
-  const std::string cmd = "'" + python + "' '" + script.string() + "' '" + figure_data.string() + "' > '" +
-                          log.string() + "' 2>&1";
-  const int rc = std::system(cmd.c_str());
-  if (rc != 0) {
-    std::ifstream in(log);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return "the figures could not be drawn (" + python + " " + script.filename().string() + "): " + ss.str();
+  const LoggedRun run = run_logged({python, script.string(), figure_data.string()}, figure_data.parent_path() / "plot.log");
+  if (run.exit_code != 0) {
+    return "the figures could not be drawn (" + python + " " + script.filename().string() + ", exit code " +
+           std::to_string(run.exit_code) + "): " + run.log_tail;
   }
   return "";
 }

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -51,12 +52,39 @@ std::string tail_of(const fs::path& file, size_t lines) {
 
 using Clock = std::chrono::steady_clock;
 
+/// Starts args[0] (searched in PATH when it has no '/') with the arguments args, stdout and stderr
+/// to `log`, no shell in between. The child's pid, or -1 when it could not be started.
+pid_t spawn_logged(const std::vector<std::string>& args, const fs::path& log) {
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  pid_t pid = 0;
+  const int rc = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  return rc == 0 ? pid : -1;
+}
+
 struct Running {
   std::string key;
   Clock::time_point start;
 };
 
 }  // namespace
+
+LoggedRun run_logged(const std::vector<std::string>& args, const fs::path& log) {
+  const pid_t pid = spawn_logged(args, log);
+  if (pid < 0) return {-1, "could not start " + args[0]};
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return {-1, "lost the process of " + args[0]};
+  }
+  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return {code, code == 0 ? "" : tail_of(log, 8)};
+}
 
 std::string command_line(const RunSpec& run, const fs::path& bin_dir, const fs::path& out) {
   std::string cmd;
@@ -85,18 +113,8 @@ std::map<std::string, RunOutcome> run_all(const std::vector<std::pair<RunSpec, s
     o.command = command_line(spec, opt.bin_dir, o.dir);
     fs::create_directories(o.dir);
     const std::vector<std::string> args = argv_of(spec, opt.bin_dir, o.dir);
-    std::vector<char*> argv;
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    const std::string log = (o.dir / "solver.log").string();
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-    pid_t pid = 0;
-    const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (rc != 0) {
+    const pid_t pid = spawn_logged(args, o.dir / "solver.log");
+    if (pid < 0) {
       o.exit_code = -1;
       o.log_tail = "could not start " + args[0];
       if (opt.verbose) std::printf("  [fail] %s: could not start %s\n", dir_name.c_str(), args[0].c_str());

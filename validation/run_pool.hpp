@@ -40,6 +40,17 @@ std::vector<std::pair<RunSpec, std::string>> distinct_runs(const std::vector<Che
 std::map<std::string, RunOutcome> run_all(const std::vector<std::pair<RunSpec, std::string>>& runs,
                                           const RunnerOptions& opt);
 
+/// A child process run to its end by run_logged.
+struct LoggedRun {
+  int exit_code = -1;     ///< its exit status (-1: could not start, or killed)
+  std::string log_tail;   ///< the last lines of its log when it failed, or why it did not start
+};
+
+/// Runs args[0] (searched in PATH when it has no '/') with the arguments args, its stdout and
+/// stderr to `log`, through posix_spawn (no shell: any character in an argument is safe), and
+/// waits for it. The one way the harness starts a child, as run_all does for the solvers.
+LoggedRun run_logged(const std::vector<std::string>& args, const std::filesystem::path& log);
+
 /// The command line of one run (for the report and golden headers).
 std::string command_line(const RunSpec& run, const std::filesystem::path& bin_dir, const std::filesystem::path& out);
 

@@ -1,6 +1,7 @@
 // bendcap-validate: runs validation suites (data/suites/*.toml) through the solver binaries and
 // writes OUT/report.html, OUT/report.md, OUT/results.json, OUT/figures/ and OUT/runs/ (raw outputs).
-// Exit codes: 0 every check passes, 1 a check fails (or a run fails), 2 bad usage.
+// Exit codes: 0 every check passes, 1 a check fails (or a run fails, or the figures cannot be
+// drawn), 2 bad usage.
 
 #include <algorithm>
 #include <chrono>
@@ -168,11 +169,11 @@ int main(int argc, char** argv) {
   for (const Check& c : checks) results.push_back(evaluate_check(c, ectx));
   info.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
+  std::string figure_problem;
   try {
     write_results_json(out / "results.json", info, results);
     write_figure_data(out / "figures" / "figures.json", results);
-    const std::string figure_problem = render_figures(python, script, out / "figures" / "figures.json");
-    if (!figure_problem.empty()) std::fprintf(stderr, "warning: %s\n", figure_problem.c_str());
+    figure_problem = render_figures(python, script, out / "figures" / "figures.json");
     write_markdown(out / "report.md", info, results, figure_problem);
     write_html(out / "report.html", info, results, out / "figures", figure_problem);
   } catch (const std::exception& e) {
@@ -185,5 +186,9 @@ int main(int argc, char** argv) {
   for (const CheckResult& c : results) failed += c.failed() ? 1 : 0;
   std::printf("\n%s: %zu of %zu checks pass (%.1f s). Report: %s\n", failed ? "FAIL" : "PASS", results.size() - failed,
               results.size(), info.wall_seconds, (out / "report.html").c_str());
+  if (!figure_problem.empty()) {
+    std::fprintf(stderr, "error: %s\n  the report has no figures\n", figure_problem.c_str());
+    return 1;
+  }
   return failed ? 1 : 0;
 }

@@ -1,6 +1,6 @@
 # validation/ — the harness bendcap-validate (suites in data/suites/) and the benchmark binary.
 add_library(bendcap_validation STATIC
-  suite.cpp run_pool.cpp run_data.cpp checks.cpp pair_check.cpp family_check.cpp profile_check.cpp analytic_checks.cpp
+  suite.cpp pair_case.cpp run_pool.cpp run_data.cpp checks.cpp pair_check.cpp family_check.cpp profile_check.cpp analytic_checks.cpp
   reference_check.cpp golden_check.cpp report_json.cpp report_text.cpp)
 add_library(bendcap::validation ALIAS bendcap_validation)
 target_link_libraries(bendcap_validation PUBLIC bendcap::common PRIVATE bendcap::warnings)
@@ -53,7 +53,13 @@ if(BENDCAP_BUILD_TESTS)
   add_test(NAME Validation.FigureStepTakesAnyPathAndReportsFailure
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/figure_step_test.sh $<TARGET_FILE:bendcap-validate>
                    ${CMAKE_CURRENT_SOURCE_DIR}/tests/two_runs.toml)
+  # --pair CASE: a user's own case compared without a suite file.
+  add_test(NAME Validation.PairOfAUsersCase
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/pair_case_test.sh $<TARGET_FILE:bendcap-validate>
+                   ${PROJECT_SOURCE_DIR}/data/cases/threed/fig2_spheroid.toml
+                   ${PROJECT_SOURCE_DIR}/data/cases/threed/shear_sphere_G0.1.toml)
   set_tests_properties(Validation.FailingCheckExitsNonZero Validation.MissingCaseFileIsBadUsage Validation.UnknownSuiteIsBadUsage
+                       Validation.PairOfAUsersCase
                        Validation.BadSuitesAreRefusedBeforeAnyRun Validation.ConcurrentUseOneRunPerDirectory
                        Validation.FigureStepTakesAnyPathAndReportsFailure
                        PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1)

@@ -15,6 +15,7 @@
 #include "common/cli.hpp"
 #include "common/output.hpp"
 #include "validation/checks.hpp"
+#include "validation/pair_case.hpp"
 #include "validation/report.hpp"
 
 namespace fs = std::filesystem;
@@ -84,9 +85,27 @@ int main(int argc, char** argv) {
 
   CLI::App app{"Runs bendcap validation suites and writes a report (report.html, report.md, results.json)",
                "bendcap-validate"};
-  app.add_option("--suite", selectors, "Suite name (data/suites/NAME.toml), suite file, or check name; repeatable (default: quick)")
-      ->type_name("NAME")
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  auto* suite_option =
+      app.add_option("--suite", selectors, "Suite name (data/suites/NAME.toml), suite file, or check name; repeatable (default: quick)")
+          ->type_name("NAME")
+          ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  PairRequest pair;
+  auto* pair_option = app.add_option("--pair", pair.case_file,
+                                     "Compare the two solvers on this case file (any path) instead of running suites: the "
+                                     "axisymmetric run is the reference (default --out runs/pair-NAME)")
+                          ->type_name("CASE")
+                          ->excludes(suite_option);
+  app.add_option("--set", pair.sets, "With --pair: an override for both runs (repeatable)")
+      ->type_name("SECTION.KEY=VALUE")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->needs(pair_option);
+  app.add_option("--level3d", pair.level3d, "With --pair: the 3D run's discretization.level (default 3)")
+      ->check(CLI::Range(0, 5))
+      ->needs(pair_option);
+  app.add_option("--times", pair.times, "With --pair: comparison times, e.g. 0.25,0.5,0.75 (default t_end/3, 2 t_end/3, t_end)")
+      ->delimiter(',')
+      ->type_name("T1,T2,...")
+      ->needs(pair_option);
   app.add_option("--out", out, "Output directory (default runs/validation)")->type_name("DIR");
   app.add_option("--jobs", jobs, "Solver runs at a time (default 1)")->check(CLI::Range(1, 64));
   app.add_option("--var", vars, "Override a suite [vars] value, e.g. --var level3d=3 (repeatable)")
@@ -108,7 +127,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
-  if (selectors.empty()) selectors = {"quick"};
+  const bool pairing = !pair.case_file.empty();
+  if (selectors.empty() && !pairing) selectors = {"quick"};
+  if (pairing && app.count("--out") == 0) out = fs::path("runs") / ("pair-" + pair.case_file.stem().string());
 
   SuiteContext ctx;
   ctx.data_dir = data_dir;
@@ -128,7 +149,7 @@ int main(int argc, char** argv) {
       print_list(ctx);
       return 0;
     }
-    checks = select_checks(ctx, selectors);
+    checks = pairing ? std::vector<Check>{pair_check_for_case(pair, data_dir)} : select_checks(ctx, selectors);
     for (const char* bin : {"bendcap-axisym", "bendcap-3d"})
       if (!fs::exists(bin_dir / bin)) throw UsageError("no solver binary " + (bin_dir / bin).string() + " (use --bin-dir)");
   } catch (const UsageError& e) {

@@ -1,0 +1,76 @@
+#include "validation/pair_case.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "common/config.hpp"
+#include "common/output.hpp"
+
+namespace bendcap::validation {
+namespace fs = std::filesystem;
+
+namespace {
+
+// The case file's stem as a plain name (letters, digits, - _ .): the check's name and its folders.
+std::string plain_name(const fs::path& file) {
+  std::string name = file.stem().string();
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.') c = '_';
+  if (name.empty() || name.front() == '.') name = "case" + name;
+  return name;
+}
+
+RunParams read_case(const PairRequest& r, SolverKind solver) {
+  try {
+    return load_config(r.case_file, r.sets, solver);
+  } catch (const ConfigError& e) {
+    const std::string who = solver == SolverKind::axisym ? "the axisymmetric solver" : "the 3D solver";
+    throw UsageError("--pair: " + who + " cannot run this case: " + e.what());
+  }
+}
+
+}  // namespace
+
+Check pair_check_for_case(const PairRequest& request, const fs::path& data_dir) {
+  const RunParams axisym = read_case(request, SolverKind::axisym);
+  PairRequest with_level = request;
+  with_level.sets.push_back("discretization.level=" + std::to_string(request.level3d));
+  (void)read_case(with_level, SolverKind::threed);
+
+  const double t_end = axisym.time.t_end;
+  std::vector<double> times = request.times;
+  if (times.empty()) times = {t_end / 3.0, 2.0 * t_end / 3.0, t_end};
+  std::sort(times.begin(), times.end());
+  for (double t : times)
+    if (!(t >= 0.0 && t <= t_end))
+      throw UsageError("--times: " + csv_number(t) + " is outside [0, time.t_end = " + csv_number(t_end) + "]");
+  std::string snapshots;
+  for (double t : times) snapshots += (snapshots.empty() ? "" : ", ") + csv_number(t);
+
+  Check c;
+  c.name = "pair-" + plain_name(request.case_file);
+  c.suite = "--pair";
+  c.kind = "pair";
+  c.title = "Axisymmetric and 3D (level " + std::to_string(request.level3d) + ") solvers on " +
+            request.case_file.filename().string();
+  c.description = "bendcap-validate --pair " + request.case_file.string() +
+                  ": the 3D run against the axisymmetric reference at t = " + snapshots + ".";
+  c.data_dir = data_dir;
+  const fs::path case_file = fs::absolute(request.case_file);
+  std::vector<std::string> sets = request.sets;
+  sets.push_back("output.snapshots=[" + snapshots + "]");
+  c.runs.push_back({"axisym", "axisym", case_file, sets});
+  sets.push_back("discretization.level=" + std::to_string(request.level3d));
+  c.runs.push_back({"3d-L" + std::to_string(request.level3d), "3d", case_file, sets});
+  const double no_tolerance = std::numeric_limits<double>::infinity();
+  for (const char* metric : {"max_rel_diff_a", "max_rel_diff_b", "max_abs_diff_D"})
+    c.metrics.push_back({metric, c.runs.back().label, no_tolerance, "a comparison of the user's case: no tolerance"});
+  toml::array time_array;
+  for (double t : times) time_array.push_back(t);
+  c.options.insert("times", time_array);
+  c.options.insert("time_unit", "the case's time unit");
+  return c;
+}
+
+}  // namespace bendcap::validation

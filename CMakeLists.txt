@@ -33,6 +33,7 @@ add_subdirectory(common)
 add_subdirectory(axisym)
 add_subdirectory(threed)
 add_subdirectory(validation)
+add_subdirectory(python)
 
 if(BENDCAP_BUILD_TESTS)
   include(common/tests/CliTests.cmake)

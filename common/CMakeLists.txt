@@ -2,7 +2,8 @@
 file(GLOB BENDCAP_COMMON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(bendcap_common STATIC ${BENDCAP_COMMON_SOURCES})
 add_library(bendcap::common ALIAS bendcap_common)
-target_include_directories(bendcap_common PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(bendcap_common PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/bendcap>)
 target_compile_definitions(bendcap_common PUBLIC BENDCAP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(bendcap_common
   PUBLIC Eigen3::Eigen GSL::gsl tomlplusplus::tomlplusplus bendcap_cli11

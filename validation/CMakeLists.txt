@@ -58,7 +58,12 @@ if(BENDCAP_BUILD_TESTS)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/pair_case_test.sh $<TARGET_FILE:bendcap-validate>
                    ${PROJECT_SOURCE_DIR}/data/cases/threed/fig2_spheroid.toml
                    ${PROJECT_SOURCE_DIR}/data/cases/threed/shear_sphere_G0.1.toml)
+  # cmake --install, a consumer of the package, and the installed harness.
+  add_test(NAME Install.PackageConsumerAndInstalledHarness
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Install.PackageConsumerAndInstalledHarness PROPERTIES TIMEOUT 600)
   set_tests_properties(Validation.FailingCheckExitsNonZero Validation.MissingCaseFileIsBadUsage Validation.UnknownSuiteIsBadUsage
+                       Install.PackageConsumerAndInstalledHarness
                        Validation.PairOfAUsersCase
                        Validation.BadSuitesAreRefusedBeforeAnyRun Validation.ConcurrentUseOneRunPerDirectory
                        Validation.FigureStepTakesAnyPathAndReportsFailure

@@ -77,8 +77,13 @@ int main(int argc, char** argv) {
   std::vector<std::string> selectors, vars, set_all;
   fs::path out = "runs/validation";
   fs::path bin_dir = fs::path(argv[0]).parent_path();
-  fs::path data_dir = fs::path(BENDCAP_SOURCE_DIR) / "data";
-  fs::path script = fs::path(BENDCAP_SOURCE_DIR) / "validation" / "scripts" / "plot_figures.py";
+  // Installed (PREFIX/bin/bendcap-validate): data and scripts in PREFIX/share/bendcap; built: the
+  // source tree it was built from.
+  const fs::path share = bin_dir / ".." / "share" / "bendcap";
+  const bool installed = fs::is_directory(share / "data");
+  fs::path data_dir = installed ? share / "data" : fs::path(BENDCAP_SOURCE_DIR) / "data";
+  fs::path script = installed ? share / "scripts" / "plot_figures.py"
+                              : fs::path(BENDCAP_SOURCE_DIR) / "validation" / "scripts" / "plot_figures.py";
   std::string python = "/usr/bin/python3";  // Debian's python3 has python3-matplotlib
   int jobs = 1;
   bool list = false, regenerate = false, quiet = false, tables = false;

@@ -14,9 +14,10 @@ RingSourceView view(const SourcePoints& s) { return {s.x.data(), s.sigma.data(),
 
 }  // namespace
 
-BoundaryIntegral::BoundaryIntegral(const MeridianBasis& basis, int points_per_element)
+BoundaryIntegral::BoundaryIntegral(const MeridianBasis& basis, int points_per_element, EllipticIntegrals elliptic)
     : N_(basis.intervals()),
       element_angle_(basis.theta(1) - basis.theta(0)),
+      elliptic_(elliptic),
       coarse_(gauss_points(basis, points_per_element, 1)),
       fine_(gauss_points(basis, points_per_element, kNearSubdivisions)),
       log_start_(log_points(basis, points_per_element, true)),
@@ -63,12 +64,12 @@ Eigen::VectorXd BoundaryIntegral::single_layer(const Eigen::VectorXd& x, const E
     const double theta_i = i * element_angle_;
     // Every element by its coarse points; the near ones then trade them for their fine points.
     Eigen::Vector2d sum = ring_single_layer_sum(x0, view(coarse), wg_coarse.col(0).data(), wg_coarse.col(1).data(), 0,
-                                                coarse_.size());
+                                                coarse_.size(), elliptic_);
     for (int e = 0; e < N_; ++e) {
       const Treatment how = treatment(i, e, x, sigma);
       if (how == Treatment::far) continue;
-      sum -= ring_single_layer_sum(x0, view(coarse), wg_coarse.col(0).data(), wg_coarse.col(1).data(), e * Q, (e + 1) * Q);
-      sum += ring_single_layer_sum(x0, view(fine), wg_fine.col(0).data(), wg_fine.col(1).data(), e * F, (e + 1) * F);
+      sum -= ring_single_layer_sum(x0, view(coarse), wg_coarse.col(0).data(), wg_coarse.col(1).data(), e * Q, (e + 1) * Q, elliptic_);
+      sum += ring_single_layer_sum(x0, view(fine), wg_fine.col(0).data(), wg_fine.col(1).data(), e * F, (e + 1) * F, elliptic_);
       if (how != Treatment::holds_target || on_axis) continue;
       // Off the axis the diagonal of M holds kRingLogCoefficient ln|theta - theta_i| + bounded:
       // subtract the log from the Gauss sum and add its integral back by the log-weighted rule,
@@ -112,13 +113,15 @@ Eigen::MatrixXd BoundaryIntegral::double_layer_operator(const Eigen::VectorXd& x
     for (int i = 0; i < n; ++i) {
       const Eigen::Vector2d x0(x(i), sigma(i));
       // Every element by its coarse points; the near ones then trade them for their fine points.
-      ring_double_layer_row(x0, view(coarse), w_coarse.data(), 0, P, {&W(i, 0), &W(i, P), &W(n + i, 0), &W(n + i, P)});
+      ring_double_layer_row(x0, view(coarse), w_coarse.data(), 0, P, {&W(i, 0), &W(i, P), &W(n + i, 0), &W(n + i, P)},
+                            elliptic_);
       Eigen::Vector2d translation = Eigen::Vector2d::Zero();  // int D_{a x} dl, for the subtraction of u_x(x_i)
       for (int e = 0; e < N_; ++e) {
         if (treatment(i, e, x, sigma) == Treatment::far) continue;
         for (const int row : {i, n + i}) W.row(row).segment(e * Q, Q).setZero(), W.row(row).segment(P + e * Q, Q).setZero();
         ring_double_layer_row(x0, view(fine), w_fine.data(), e * F, (e + 1) * F,
-                              {D_fine.col(0).data(), D_fine.col(1).data(), D_fine.col(2).data(), D_fine.col(3).data()});
+                              {D_fine.col(0).data(), D_fine.col(1).data(), D_fine.col(2).data(), D_fine.col(3).data()},
+                              elliptic_);
         const auto even = fine_.even.middleRows(e * F, F), odd = fine_.odd.middleRows(e * F, F);
         A.row(i).head(n).noalias() += D_fine.col(0).transpose() * even;
         A.row(i).tail(n).noalias() += D_fine.col(1).transpose() * odd;

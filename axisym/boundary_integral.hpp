@@ -19,12 +19,14 @@
 #include <Eigen/Core>
 
 #include "axisym/meridian_quadrature.hpp"
+#include "common/parameters.hpp"
 
 namespace bendcap::axisym {
 
 class BoundaryIntegral {
  public:
-  BoundaryIntegral(const MeridianBasis& basis, int points_per_element);
+  /// `elliptic`: how the ring kernels evaluate K and E (common/ring_kernels.hpp).
+  BoundaryIntegral(const MeridianBasis& basis, int points_per_element, EllipticIntegrals elliptic);
 
   /// S at every marker [2(N+1)] for the traction jump given at the markers.
   Eigen::VectorXd single_layer(const Eigen::VectorXd& x, const Eigen::VectorXd& sigma,
@@ -39,6 +41,7 @@ class BoundaryIntegral {
 
   int N_;
   double element_angle_;
+  EllipticIntegrals elliptic_;
   PointSet coarse_, fine_, log_start_, log_end_;
 };
 

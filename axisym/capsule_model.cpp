@@ -38,7 +38,7 @@ CapsuleModel::CapsuleModel(const RunParams& params)
     : params_(params),
       basis_(params.discretization.elements, params.discretization.filter),
       operators_(basis_),
-      integral_(basis_, params.discretization.quadrature_points),
+      integral_(basis_, params.discretization.quadrature_points, params.discretization.elliptic_integrals),
       diagnostics_points_(gauss_points(basis_, params.discretization.quadrature_points, 1)),
       membrane_(MembraneLaw::from_params(params.membrane)),
       bending_(BendingLaw::from_params(params.bending)) {

@@ -61,6 +61,8 @@ constexpr Spelling<NodeMotion> node_motions[] = {BENDCAP_SPELL(NodeMotion, mater
 constexpr Spelling<BendingOperator> bending_operators[] = {BENDCAP_SPELL(BendingOperator, nodal),
                                                            BENDCAP_SPELL(BendingOperator, weak),
                                                            BENDCAP_SPELL(BendingOperator, spectral)};
+constexpr Spelling<EllipticIntegrals> elliptic_integrals[] = {BENDCAP_SPELL(EllipticIntegrals, agm),
+                                                              BENDCAP_SPELL(EllipticIntegrals, gsl)};
 constexpr Spelling<SolverKind> solvers[] = {BENDCAP_SPELL(SolverKind, axisym),
                                             BENDCAP_SPELL(SolverKind, threed)};
 #undef BENDCAP_SPELL
@@ -76,6 +78,7 @@ std::span<const Spelling<LinearSolverKind>> spellings(LinearSolverKind) { return
 std::span<const Spelling<SymmetryKind>> spellings(SymmetryKind) { return symmetries; }
 std::span<const Spelling<NodeMotion>> spellings(NodeMotion) { return node_motions; }
 std::span<const Spelling<BendingOperator>> spellings(BendingOperator) { return bending_operators; }
+std::span<const Spelling<EllipticIntegrals>> spellings(EllipticIntegrals) { return elliptic_integrals; }
 std::span<const Spelling<SolverKind>> spellings(SolverKind) { return solvers; }
 
 template <class E>
@@ -253,6 +256,7 @@ const Field fields[] = {
     BENDCAP_FIELD(discretization, elements),
     BENDCAP_FIELD(discretization, quadrature_points),
     BENDCAP_FIELD(discretization, filter),
+    BENDCAP_FIELD(discretization, elliptic_integrals),
     BENDCAP_FIELD(discretization, linear_solver),
     BENDCAP_FIELD(discretization, symmetry),
     BENDCAP_FIELD(discretization, node_motion),
@@ -531,6 +535,7 @@ std::string_view name_of(LinearSolverKind v) { return spelling_of(v); }
 std::string_view name_of(SymmetryKind v) { return spelling_of(v); }
 std::string_view name_of(NodeMotion v) { return spelling_of(v); }
 std::string_view name_of(BendingOperator v) { return spelling_of(v); }
+std::string_view name_of(EllipticIntegrals v) { return spelling_of(v); }
 std::string_view name_of(SolverKind v) { return spelling_of(v); }
 
 // ---------------------------------------------------------------------------------------------

@@ -59,6 +59,7 @@ std::string_view name_of(LinearSolverKind v);
 std::string_view name_of(SymmetryKind v);
 std::string_view name_of(NodeMotion v);
 std::string_view name_of(BendingOperator v);
+std::string_view name_of(EllipticIntegrals v);
 std::string_view name_of(SolverKind v);
 
 }  // namespace bendcap

@@ -156,6 +156,9 @@ std::optional<Problem> first_problem(const RunParams& p, SolverKind solver) {
     c.require(p.discretization.load_smoothing == 0, "discretization.load_smoothing",
               toml_text(p.discretization.load_smoothing), "load_smoothing is a 3D option", "0 with axisym");
   } else {
+    c.require(p.discretization.elliptic_integrals == DiscretizationParams{}.elliptic_integrals,
+              "discretization.elliptic_integrals", toml_text(p.discretization.elliptic_integrals),
+              "elliptic_integrals is an axisym option (the 3D kernels need none)", "no elliptic_integrals with threed");
     // Every shape and flow here is symmetric about z = 0 unless the shape is turned about x or y.
     c.require(p.discretization.symmetry == SymmetryKind::none ||
                   (p.shape.rotation[0] == 0 && p.shape.rotation[1] == 0),

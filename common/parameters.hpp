@@ -59,6 +59,7 @@ enum class LinearSolverKind { gmres, successive_substitution };
 enum class SymmetryKind { none, z0 };
 enum class NodeMotion { material, normal };
 enum class BendingOperator { nodal, weak, spectral };
+enum class EllipticIntegrals { agm, gsl };
 
 struct DiscretizationParams {
   int level = 3;              ///< 3D: octahedron subdivisions, 8 * 4^level six-node elements
@@ -67,6 +68,10 @@ struct DiscretizationParams {
   /// the singular elements (threed/boundary_integral.hpp; the regular rule is fixed).
   int quadrature_points = 6;
   double filter = 36.0;       ///< axisym: exponential filter strength alpha (0 disables)
+  /// axisym: how the ring kernels evaluate K(k) and E(k) (common/ring_kernels.hpp): agm, the
+  /// arithmetic-geometric mean (fast, vectorised); gsl, GSL's Carlson forms (the reference the
+  /// quick suite holds agm to).
+  EllipticIntegrals elliptic_integrals = EllipticIntegrals::agm;
   /// 3D, lambda != 1: how eq. (2.2) is solved each step: restarted GMRES, or the paper's
   /// successive substitution (section 5). Axisym always solves its small dense system by LU.
   LinearSolverKind linear_solver = LinearSolverKind::gmres;

@@ -1,5 +1,8 @@
 #include "common/ring_kernels.hpp"
 
+#include <gsl/gsl_sf_ellint.h>
+
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -86,14 +89,32 @@ BENDCAP_INLINE CompleteEllipticIntegrals agm_elliptic_integrals(double k2, doubl
   return {K, K * (1.0 - sum)};
 }
 
+// GSL's Carlson forms (DLMF 19.25.1): K = R_F(0, k'^2, 1), E = K - k^2 R_D(0, k'^2, 1) / 3. k'^2
+// is kept above GSL's lower limit (5 DBL_MIN): k'^2 = 0 is the source point itself, where K
+// diverges (never a quadrature point; the discarded path of the axis, k = 0, has k'^2 = 1).
+inline CompleteEllipticIntegrals gsl_elliptic_integrals(double k2, double kp2) {
+  const double y = std::max(kp2, 1e-300);
+  const double K = gsl_sf_ellint_RF(0.0, y, 1.0, GSL_PREC_DOUBLE);
+  return {K, K - k2 * gsl_sf_ellint_RD(0.0, y, 1.0, GSL_PREC_DOUBLE) / 3.0};
+}
+
+template <EllipticIntegrals method>
+BENDCAP_INLINE CompleteEllipticIntegrals elliptic_integrals(double k2, double kp2) {
+  if constexpr (method == EllipticIntegrals::gsl) {
+    return gsl_elliptic_integrals(k2, kp2);
+  } else {
+    return agm_elliptic_integrals(k2, kp2);
+  }
+}
+
 // Elliptic form: with w = 1 - k^2 sin^2 t, cos^2 t = (w - k'^2) / k^2, so T[m][j] is a sum of
 // L_p = int_0^{pi/2} w^p dt for p = -5/2 .. 1/2:
 //   L_{1/2} = E, L_{-1/2} = K, L_{-3/2} = E / k'^2, L_{-5/2} = [2 (2 - k^2) E - k'^2 K] / (3 k'^4).
 // k'^2 is passed in, computed from the separation: near the ring (k -> 1) it keeps full relative
 // precision, which 1 - k^2 would lose to cancellation.
-template <int orders>
+template <int orders, EllipticIntegrals method>
 BENDCAP_INLINE HalfAngleMoments half_angle_moments_elliptic(double k2, double kp2) {
-  const CompleteEllipticIntegrals ke = agm_elliptic_integrals(k2, kp2);
+  const CompleteEllipticIntegrals ke = elliptic_integrals<method>(k2, kp2);
   const double K = ke.K, E = ke.E;
   // L[idx] = L_{idx - 5/2}.
   const std::array<double, 4> L = {(2.0 * (2.0 - k2) * E - kp2 * K) / (3.0 * kp2 * kp2), E / kp2, K, E};
@@ -132,13 +153,13 @@ struct RingMoments {
 // The moments for orders = 2 (m = 1, 3: the single layer) or 3 (also m = 5: the double layer). Both paths are computed and one is
 // selected, so that the batch loops vectorize (on the axis, k = 0, the unselected elliptic path
 // divides by zero; its result is discarded).
-template <int orders>
+template <int orders, EllipticIntegrals method>
 BENDCAP_INLINE RingMoments moments(double xhat, double sigma, double sigma0) {
   const double rho2 = xhat * xhat + (sigma + sigma0) * (sigma + sigma0);
   const double k2 = 4.0 * sigma * sigma0 / rho2;
   const double kp2 = (xhat * xhat + (sigma - sigma0) * (sigma - sigma0)) / rho2;  // 1 - k^2, exactly
   const HalfAngleMoments series = half_angle_moments_series<orders>(k2);
-  const HalfAngleMoments elliptic = half_angle_moments_elliptic<orders>(k2, kp2);
+  const HalfAngleMoments elliptic = half_angle_moments_elliptic<orders, method>(k2, kp2);
   const bool use_series = k2 < kSeriesThreshold;
   // J[m][j] = 4 * 2^j * T[m][j] / rho^m  (phi = pi - 2t maps [0, 2 pi] onto four copies of [0, pi/2]).
   const double inv_rho = 1.0 / std::sqrt(rho2);
@@ -186,46 +207,69 @@ BENDCAP_INLINE Kernel2 double_layer_from(const RingMoments& J, double xhat, doub
           cubic(delta, -sigma, delta, sigma0)};
 }
 
-}  // namespace
-
-CompleteEllipticIntegrals complete_elliptic_integrals(double k2, double kp2) { return agm_elliptic_integrals(k2, kp2); }
-
-Eigen::Matrix2d ring_single_layer(const Eigen::Vector2d& x0, const Eigen::Vector2d& x) {
-  const double xhat = x(0) - x0(0);
-  return single_layer_from(moments<2>(xhat, x(1), x0(1)), xhat, x(1), x0(1)).matrix();
-}
-
-Eigen::Matrix2d ring_double_layer(const Eigen::Vector2d& x0, const Eigen::Vector2d& x, const Eigen::Vector2d& n) {
-  const double xhat = x(0) - x0(0);
-  return double_layer_from(moments<3>(xhat, x(1), x0(1)), xhat, x(1), x0(1), n(0), n(1)).matrix();
-}
-
-Eigen::Vector2d ring_single_layer_sum(const Eigen::Vector2d& x0, const RingSourceView& s, const double* g_x,
-                                      const double* g_sigma, int begin, int end) {
+template <EllipticIntegrals method>
+Eigen::Vector2d single_layer_sum(const Eigen::Vector2d& x0, const RingSourceView& s, const double* g_x,
+                                 const double* g_sigma, int begin, int end) {
   const double x00 = x0(0), sigma0 = x0(1);
   const double *X = s.x, *S = s.sigma, *GX = g_x, *GS = g_sigma;
   double sum_x = 0.0, sum_s = 0.0;
 #pragma omp simd reduction(+ : sum_x, sum_s)
   for (int q = begin; q < end; ++q) {
     const double xhat = X[q] - x00;
-    const Kernel2 M = single_layer_from(moments<2>(xhat, S[q], sigma0), xhat, S[q], sigma0);
+    const Kernel2 M = single_layer_from(moments<2, method>(xhat, S[q], sigma0), xhat, S[q], sigma0);
     sum_x += M.xx * GX[q] + M.xs * GS[q];
     sum_s += M.sx * GX[q] + M.ss * GS[q];
   }
   return {sum_x, sum_s};
 }
 
-void ring_double_layer_row(const Eigen::Vector2d& x0, const RingSourceView& s, const double* weight, int begin, int end,
-                           const RingKernelRow& out) {
+template <EllipticIntegrals method>
+void double_layer_row(const Eigen::Vector2d& x0, const RingSourceView& s, const double* weight, int begin, int end,
+                      const RingKernelRow& out) {
   const double x00 = x0(0), sigma0 = x0(1);
   const double *X = s.x, *S = s.sigma, *NX = s.n_x, *NS = s.n_sigma, *W = weight;
 #pragma omp simd
   for (int q = begin; q < end; ++q) {
     const double xhat = X[q] - x00;
-    const Kernel2 D = double_layer_from(moments<3>(xhat, S[q], sigma0), xhat, S[q], sigma0, NX[q], NS[q]);
+    const Kernel2 D = double_layer_from(moments<3, method>(xhat, S[q], sigma0), xhat, S[q], sigma0, NX[q], NS[q]);
     const int k = q - begin;
     out.xx[k] = W[q] * D.xx, out.xs[k] = W[q] * D.xs, out.sx[k] = W[q] * D.sx, out.ss[k] = W[q] * D.ss;
   }
+}
+
+}  // namespace
+
+CompleteEllipticIntegrals complete_elliptic_integrals(double k2, double kp2, EllipticIntegrals method) {
+  return method == EllipticIntegrals::gsl ? gsl_elliptic_integrals(k2, kp2) : agm_elliptic_integrals(k2, kp2);
+}
+
+Eigen::Matrix2d ring_single_layer(const Eigen::Vector2d& x0, const Eigen::Vector2d& x, EllipticIntegrals method) {
+  const double xhat = x(0) - x0(0);
+  const RingMoments J = method == EllipticIntegrals::gsl ? moments<2, EllipticIntegrals::gsl>(xhat, x(1), x0(1))
+                                                         : moments<2, EllipticIntegrals::agm>(xhat, x(1), x0(1));
+  return single_layer_from(J, xhat, x(1), x0(1)).matrix();
+}
+
+Eigen::Matrix2d ring_double_layer(const Eigen::Vector2d& x0, const Eigen::Vector2d& x, const Eigen::Vector2d& n,
+                                  EllipticIntegrals method) {
+  const double xhat = x(0) - x0(0);
+  const RingMoments J = method == EllipticIntegrals::gsl ? moments<3, EllipticIntegrals::gsl>(xhat, x(1), x0(1))
+                                                         : moments<3, EllipticIntegrals::agm>(xhat, x(1), x0(1));
+  return double_layer_from(J, xhat, x(1), x0(1), n(0), n(1)).matrix();
+}
+
+Eigen::Vector2d ring_single_layer_sum(const Eigen::Vector2d& x0, const RingSourceView& s, const double* g_x,
+                                      const double* g_sigma, int begin, int end, EllipticIntegrals method) {
+  return method == EllipticIntegrals::gsl ? single_layer_sum<EllipticIntegrals::gsl>(x0, s, g_x, g_sigma, begin, end)
+                                          : single_layer_sum<EllipticIntegrals::agm>(x0, s, g_x, g_sigma, begin, end);
+}
+
+void ring_double_layer_row(const Eigen::Vector2d& x0, const RingSourceView& s, const double* weight, int begin, int end,
+                           const RingKernelRow& out, EllipticIntegrals method) {
+  if (method == EllipticIntegrals::gsl)
+    double_layer_row<EllipticIntegrals::gsl>(x0, s, weight, begin, end, out);
+  else
+    double_layer_row<EllipticIntegrals::agm>(x0, s, weight, begin, end, out);
 }
 
 }  // namespace bendcap

@@ -18,13 +18,18 @@
 //
 // The azimuthal integrals reduce to complete elliptic integrals K(k), E(k), with
 //   k^2 = 4 sigma sigma0 / (xhat^2 + (sigma + sigma0)^2),  xhat = x - x0.
-// K and E are evaluated by the arithmetic-geometric mean from k'^2 = 1 - k^2 computed directly from
-// the separation, so that they keep full precision as k -> 1; the tests check them against GSL's
-// Carlson forms. (GSL's gsl_sf_ellint_Kcomp(k) takes the modulus k, not m = k^2, and loses k' to
-// cancellation near the ring; its Carlson forms R_F, R_D take k'^2 but cost ~10x the AGM in the
-// innermost loop of the solver.)
+// K and E are evaluated from k'^2 = 1 - k^2 computed directly from the separation, so that they
+// keep full precision as k -> 1, by one of (EllipticIntegrals, discretization.elliptic_integrals):
+//  * agm: the arithmetic-geometric mean, vectorised with the rest of the kernel (the default);
+//  * gsl: GSL's Carlson forms, K = R_F(0, k'^2, 1), E = K - k^2 R_D(0, k'^2, 1) / 3 (DLMF 19.25.1),
+//    a function call per point that the loops cannot vectorise: the reference that the quick
+//    suite holds agm to on every run (check elliptic-integrals-agm-gsl). GSL's
+//    gsl_sf_ellint_Kcomp(k) is not used: it takes the modulus k and loses k' to cancellation
+//    near the ring.
 
 #include <Eigen/Core>
+
+#include "common/parameters.hpp"
 
 namespace bendcap {
 
@@ -37,13 +42,16 @@ struct CompleteEllipticIntegrals {
   double K;
   double E;
 };
-CompleteEllipticIntegrals complete_elliptic_integrals(double k2, double kp2);
+CompleteEllipticIntegrals complete_elliptic_integrals(double k2, double kp2,
+                                                     EllipticIntegrals method = EllipticIntegrals::agm);
 
 /// Ring single-layer kernel M [2 x 2], rows = target component (x, sigma), columns = source.
-Eigen::Matrix2d ring_single_layer(const Eigen::Vector2d& x0, const Eigen::Vector2d& x);
+Eigen::Matrix2d ring_single_layer(const Eigen::Vector2d& x0, const Eigen::Vector2d& x,
+                                  EllipticIntegrals method = EllipticIntegrals::agm);
 
 /// Ring double-layer kernel D [2 x 2] for the unit normal n = (n_x, n_sigma) at the source x.
-Eigen::Matrix2d ring_double_layer(const Eigen::Vector2d& x0, const Eigen::Vector2d& x, const Eigen::Vector2d& n);
+Eigen::Matrix2d ring_double_layer(const Eigen::Vector2d& x0, const Eigen::Vector2d& x, const Eigen::Vector2d& n,
+                                  EllipticIntegrals method = EllipticIntegrals::agm);
 
 /// Source points of a meridian quadrature as a structure of arrays (views of the caller's storage):
 /// positions (x, sigma) and unit normals (n_x, n_sigma; read by the double layer only).
@@ -58,7 +66,8 @@ struct RingSourceView {
 /// the quadrature weight included: the single layer of a range of points at one target, vectorized
 /// over the points (the same M as ring_single_layer).
 Eigen::Vector2d ring_single_layer_sum(const Eigen::Vector2d& x0, const RingSourceView& s, const double* g_x,
-                                      const double* g_sigma, int begin, int end);
+                                      const double* g_sigma, int begin, int end,
+                                      EllipticIntegrals method = EllipticIntegrals::agm);
 
 /// Where ring_double_layer_row writes the entries D_ab of each point.
 struct RingKernelRow {
@@ -70,6 +79,6 @@ struct RingKernelRow {
 /// out.ab[q - begin] = weight[q] D_ab(x0, x_q) for q in [begin, end): the double-layer kernel of a range of
 /// points at one target, vectorized over the points (the same D as ring_double_layer).
 void ring_double_layer_row(const Eigen::Vector2d& x0, const RingSourceView& s, const double* weight, int begin, int end,
-                           const RingKernelRow& out);
+                           const RingKernelRow& out, EllipticIntegrals method = EllipticIntegrals::agm);
 
 }  // namespace bendcap

@@ -112,8 +112,9 @@ TEST(RingSingleLayer, DiagonalHasTheStatedLogSingularity) {
 namespace bendcap {
 namespace {
 
-// The AGM evaluation of K and E against GSL's Carlson forms, over the whole range of k used by
-// the kernels, including k' -> 0 next to the ring. 1e-14 relative: both are exact to a few ulps.
+// The AGM evaluation of K and E, and the gsl one, against GSL's Carlson forms over the whole range
+// of k used by the kernels, including k' -> 0 next to the ring. 1e-14 relative: both are exact to a
+// few ulps (E = K - k^2 R_D / 3 loses a few more to cancellation as k' -> 0).
 TEST(CompleteEllipticIntegrals, AgreeWithGslCarlsonForms) {
   for (double kp2 : {1e-14, 1e-10, 1e-6, 1e-3, 0.05, 0.3, 0.5, 0.8, 0.9, 0.99}) {
     const double k2 = 1.0 - kp2;
@@ -122,11 +123,28 @@ TEST(CompleteEllipticIntegrals, AgreeWithGslCarlsonForms) {
     const double E = K - k2 / 3.0 * gsl_sf_ellint_RD(0.0, kp2, 1.0, GSL_PREC_DOUBLE);
     EXPECT_NEAR(ke.K / K, 1.0, 1e-14) << "k'^2 = " << kp2;
     EXPECT_NEAR(ke.E / E, 1.0, 1e-14) << "k'^2 = " << kp2;
+    const CompleteEllipticIntegrals by_gsl = complete_elliptic_integrals(k2, kp2, EllipticIntegrals::gsl);
+    EXPECT_NEAR(by_gsl.K / K, 1.0, 1e-14) << "k'^2 = " << kp2;
+    EXPECT_NEAR(by_gsl.E / E, 1.0, 1e-14) << "k'^2 = " << kp2;
   }
   // GSL's own complete integrals take the modulus k (not m = k^2).
   const CompleteEllipticIntegrals half = complete_elliptic_integrals(0.25, 0.75);
   EXPECT_NEAR(half.K, gsl_sf_ellint_Kcomp(0.5, GSL_PREC_DOUBLE), 1e-14);
   EXPECT_NEAR(half.E, gsl_sf_ellint_Ecomp(0.5, GSL_PREC_DOUBLE), 1e-14);
+}
+
+// The kernels with either evaluation of K and E (discretization.elliptic_integrals), far from the
+// source, next to it (k -> 1) and with the target on the axis (k = 0: the series path, where the
+// two must agree exactly).
+TEST(RingKernels, AgmAndGslEllipticIntegralsGiveTheSameKernels) {
+  const Vector2d source(0.3, 1.1), normal(0.6, 0.8);
+  for (const Vector2d& x0 : {Vector2d(-1.0, 0.4), Vector2d(0.3 + 1e-5, 1.1 - 2e-5), Vector2d(0.9, 0.0)}) {
+    const Matrix2d M = ring_single_layer(x0, source), M_gsl = ring_single_layer(x0, source, EllipticIntegrals::gsl);
+    const Matrix2d D = ring_double_layer(x0, source, normal),
+                   D_gsl = ring_double_layer(x0, source, normal, EllipticIntegrals::gsl);
+    EXPECT_LT((M - M_gsl).cwiseAbs().maxCoeff(), 1e-13 * M.cwiseAbs().maxCoeff()) << x0.transpose();
+    EXPECT_LT((D - D_gsl).cwiseAbs().maxCoeff(), 1e-13 * D.cwiseAbs().maxCoeff()) << x0.transpose();
+  }
 }
 
 }  // namespace

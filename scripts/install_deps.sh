@@ -7,7 +7,7 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev libgsl-dev libboost-dev
   libgtest-dev libgmock-dev
-  libtomlplusplus-dev libcli11-dev
+  libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   python3 python3-matplotlib python3-numpy
   python3-vtk9  # the test that reads the 3D snapshots with VTK's own reader
 )

@@ -29,13 +29,11 @@ namespace {
 /// The family's parameter of a run, from its resolved configuration: a derived group or any
 /// numeric "section.key" (e.g. "discretization.level").
 double parameter_of(const RunData& r, const std::string& parameter) {
-  if (parameter == "kappa_hat") {  // kappa_hat = kappa_B / (a_eq^2 E_s), section 6 of [Pozrikidis2001]
-    const double radius = r.param("shape", "equivalent_radius", 1.0);
-    return r.param("bending", "modulus", 0.0) / (radius * radius * r.param("membrane", "elastic_modulus", 0.0));
-  }
-  if (parameter == "G") return r.param("fluid", "viscosity", 1.0) * r.param("flow", "rate", 1.0) *
-                               r.param("shape", "equivalent_radius", 1.0) / r.param("membrane", "elastic_modulus", 0.0);
-  if (parameter == "lambda") return r.param("fluid", "viscosity_ratio", 1.0);
+  // The derived groups as the solvers compute them (derived_groups, section 6 of [Pozrikidis2001]).
+  const DerivedGroups groups = derived_groups(r.params);
+  if (parameter == "kappa_hat") return groups.kappa_hat;
+  if (parameter == "G") return groups.capillary_G;
+  if (parameter == "lambda") return groups.lambda;
   if (const size_t dot = parameter.find('.'); dot != std::string::npos) {
     const double value = r.param(parameter.substr(0, dot), parameter.substr(dot + 1), std::nan(""));
     if (!std::isnan(value)) return value;

@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <regex>
+#include <limits>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
+
+#include "common/config.hpp"
 
 namespace bendcap::validation {
 namespace fs = std::filesystem;
@@ -121,12 +124,11 @@ std::string read_all(const fs::path& file) {
   return ss.str();
 }
 
-// The first top-level-looking "key": value in a JSON text (the summary's keys are unique enough).
-std::string json_field(const std::string& text, const std::string& key) {
-  const std::regex re("\"" + key + "\"\\s*:\\s*(\"([^\"]*)\"|[-+0-9.eE]+|null)");
-  std::smatch m;
-  if (!std::regex_search(text, m, re)) return "";
-  return m[2].matched ? m[2].str() : m[1].str();
+// The number at top-level `key` of a JSON object, NaN when absent or null (a summary of a run that
+// failed before its end has no wall time).
+double number_at(const nlohmann::json& object, const char* key) {
+  const auto it = object.find(key);
+  return it != object.end() && it->is_number() ? it->get<double>() : std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace
@@ -136,15 +138,27 @@ RunData load_run(const fs::path& dir, const std::string& solver) {
   r.dir = dir;
   r.solver = solver;
   r.series = read_csv(dir / "timeseries.csv");
+  const fs::path config_file = dir / "config.toml";
+  const std::string config_text = read_all(config_file);
   try {
-    r.config = toml::parse_file((dir / "config.toml").string());
+    r.config = toml::parse(config_text, config_file.string());
+    r.params = parse_config(config_text, config_file.string(), {}, solver == "axisym" ? SolverKind::axisym : SolverKind::threed);
   } catch (const toml::parse_error& e) {
-    throw std::runtime_error((dir / "config.toml").string() + ": " + std::string(e.description()));
+    throw std::runtime_error(config_file.string() + ": " + std::string(e.description()));
+  } catch (const ConfigError& e) {
+    throw std::runtime_error(e.what());
   }
-  const std::string summary = read_all(dir / "summary.json");
-  r.version = json_field(summary, "version");
-  r.solver_wall_seconds = std::strtod(json_field(summary, "wall_seconds").c_str(), nullptr);
-  r.max_volume_change = std::strtod(json_field(summary, "max_volume_change").c_str(), nullptr);
+  const fs::path summary_file = dir / "summary.json";
+  nlohmann::json summary;
+  try {
+    summary = nlohmann::json::parse(read_all(summary_file));
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(summary_file.string() + ": not JSON (" + e.what() + ")");
+  }
+  if (!summary.is_object()) throw std::runtime_error(summary_file.string() + ": not a JSON object");
+  r.version = summary.value("version", "");
+  r.solver_wall_seconds = number_at(summary, "wall_seconds");
+  r.max_volume_change = number_at(summary, "max_volume_change");
   return r;
 }
 

@@ -12,6 +12,8 @@
 
 #include <toml++/toml.h>
 
+#include "common/parameters.hpp"
+
 namespace bendcap::validation {
 
 /// A CSV table: columns by header name. Lines starting with '#' are comments.
@@ -39,7 +41,8 @@ struct RunData {
   std::filesystem::path dir;
   std::string solver;                   ///< "axisym" or "3d"
   Table series;                         ///< timeseries.csv
-  toml::table config;                   ///< config.toml, the resolved configuration
+  toml::table config;                   ///< config.toml, the resolved configuration, as a table
+  RunParams params;                     ///< the same, read by the solvers' own parser (parse_config)
   std::string version;                  ///< from summary.json
   double solver_wall_seconds = 0;       ///< from summary.json
   double max_volume_change = 0;         ///< from summary.json

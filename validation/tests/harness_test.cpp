@@ -8,6 +8,7 @@
 #include <fstream>
 #include <tuple>
 
+#include "common/config.hpp"
 #include "common/output.hpp"
 #include "common/tests/scratch_files.hpp"
 #include "validation/checks.hpp"
@@ -247,6 +248,29 @@ TEST(HarnessData, CsvAndInterpolation) {
   EXPECT_DOUBLE_EQ(interpolate(t.column("t"), t.column("D"), 1.5), 5.0);
   EXPECT_DOUBLE_EQ(interpolate(t.column("t"), t.column("D"), -1.0), 1.0);  // clamped
   EXPECT_THROW(t.column("nope"), std::runtime_error);
+}
+
+// A run's summary.json is read as JSON, not searched as text: a nested key of the same name and a
+// string holding quotes do not fool it; config.toml is read by the solvers' own parser, so the
+// derived groups are the solvers' (G = mu k a / E_s, kappa_hat = kappa_B / (a^2 E_s)).
+TEST(HarnessData, RunOutputsAreReadByTheirFormatsParsers) {
+  const fs::path d = temp_dir("run");
+  write(d / "timeseries.csv", "t,volume,area,a,b,D\n0,4.18,12.5,1,1,0\n");
+  RunParams p = parse_config("[membrane]\nelastic_modulus = 2.0\n[bending]\nmodulus = 0.1\n[flow]\nkind = \"simple_shear\"\n"
+                             "rate = 0.5\n",
+                             "test", {}, SolverKind::threed);
+  write(d / "config.toml", to_toml(p));
+  write(d / "summary.json",
+        "{\"error\": \"a \\\"wall_seconds\\\": 7 in a string\", \"provenance\": {\"wall_seconds\": 99, \"version\": \"x\"},\n"
+        " \"version\": \"bendcap 9.9\", \"wall_seconds\": 1.5, \"max_volume_change\": 2e-5}");
+  const RunData r = load_run(d, "3d");
+  EXPECT_EQ(r.version, "bendcap 9.9");
+  EXPECT_EQ(r.solver_wall_seconds, 1.5);
+  EXPECT_EQ(r.max_volume_change, 2e-5);
+  EXPECT_DOUBLE_EQ(derived_groups(r.params).capillary_G, 0.25);
+  EXPECT_DOUBLE_EQ(derived_groups(r.params).kappa_hat, 0.05);
+  write(d / "summary.json", "{\"version\": ");
+  EXPECT_THROW((void)load_run(d, "3d"), std::runtime_error);
 }
 
 TEST(HarnessVerdict, ToleranceIsInclusiveAndNanIsAnError) {

@@ -5,6 +5,7 @@
 // (compare_threads), so that the speed-up compares evaluations made seconds apart.
 //   bendcap-bench            axisym 64, 128, 256 elements; 3D levels 2 and 3
 //   bendcap-bench --level4   also 3D level 4
+//   bendcap-bench --section 3d|throughput|loads|axisym   one part only
 //   bendcap-bench --spectrum LEVEL [--operator nodal|spectral] [--part bending|elastic]
 //                            the linearised operators about the sphere at one 3D level
 //   bendcap-bench --help
@@ -233,34 +234,8 @@ int spectrum(int level, const std::vector<bendcap::BendingOperator>& operators, 
   return 0;
 }
 
-int main(int argc, char** argv) {
-  bendcap::keep_freed_memory();  // as the solver binaries do
-  CLI::App app{"bendcap-bench: what one velocity evaluation costs, part by part, for both solvers, with 1 and 2 "
-               "threads (medians over interleaved rounds); or the linearised operators about the sphere"};
-  bool level4 = false;
-  int spectrum_level = -1;
-  std::string operator_name = "both", part = "both";
-  app.add_flag("--level4", level4, "also the 3D level 4 (minutes)");
-  app.add_option("--spectrum", spectrum_level, "print the spectra of the linearised operators at this 3D level instead")
-      ->check(CLI::Range(0, 4));
-  app.add_option("--operator", operator_name, "with --spectrum: nodal, spectral or both (default)")
-      ->check(CLI::IsMember({"nodal", "spectral", "both"}));
-  app.add_option("--part", part, "with --spectrum: bending, elastic (law (4.5), 3n evaluations) or both (default)")
-      ->check(CLI::IsMember({"bending", "elastic", "both"}));
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;  // --help: 0; bad usage: 2, as the solvers
-  }
-  if (spectrum_level >= 0) {
-    std::vector<bendcap::BendingOperator> operators;
-    if (operator_name != "spectral") operators.push_back(bendcap::BendingOperator::nodal);
-    if (operator_name != "nodal") operators.push_back(bendcap::BendingOperator::spectral);
-    return spectrum(spectrum_level, operators, part != "elastic", part != "bending");
-  }
-  std::printf("# bendcap-bench %s: one velocity evaluation (= one Euler step), figure-2 spheroid, bending only, "
-              "full capsule (no symmetry); medians in ms\n",
-              BENDCAP_VERSION);
+// One evaluation of the 3D model, part by part, with 1 and 2 threads, at levels 2 .. last_level.
+void threed_steps(int last_level) {
   // Rows "moved": the quadrature layout of an earlier state moved with the nodes (what most
   // evaluations of a run do: LayerPotentials::update); "new": a layout built for the state, at
   // lambda = 1 only (the alternating states would spoil the GMRES initial guess at lambda = 5; a new
@@ -268,7 +243,7 @@ int main(int argc, char** argv) {
   std::printf("\n## 3D\n%6s %6s %7s %5s %7s %7s %9s %8s %8s %10s %9s  %s\n", "level", "lambda", "threads", "nodes",
               "layout", "loads", "quadrat.", "single", "solve", "iterations", "step",
               "speed-up of 2 threads: median over rounds (range)");
-  for (int level = 2; level <= (level4 ? 4 : 3); ++level) {
+  for (int level = 2; level <= last_level; ++level) {
     for (double lambda : {1.0, 5.0}) {
       bendcap::RunParams p = figure2(lambda);
       p.discretization.level = level;
@@ -287,9 +262,13 @@ int main(int argc, char** argv) {
     }
   }
 
+}
+
+// The single layer's Stokeslet throughput against a plain loop over as many pairs.
+void stokeslet_throughput(int last_level) {
   std::printf("\n## 3D Stokeslet throughput, one thread (pairs = source point - target evaluations)\n");
   set_threads(1);
-  for (int level = 2; level <= (level4 ? 4 : 3); ++level) {
+  for (int level = 2; level <= last_level; ++level) {
     bendcap::RunParams p = figure2(1.0);
     p.discretization.level = level;
     const bendcap::threed::CapsuleModel model(p);
@@ -310,11 +289,15 @@ int main(int argc, char** argv) {
                 layers.pair_count(), production, plain, production / plain);
   }
 
+}
+
+// The membrane loads, node-wise against spectral, and their share of an evaluation.
+void membrane_loads(int last_level) {
   std::printf("\n## 3D membrane loads, one thread: the paper's node-wise operator against the spectral one\n"
               "%6s %6s %7s %10s %10s %8s %12s %11s\n", "level", "nodes", "degree", "nodal", "spectral", "ratio",
               "spectral/step", "setup [s]");
   set_threads(1);
-  for (int level = 2; level <= (level4 ? 4 : 3); ++level) {
+  for (int level = 2; level <= last_level; ++level) {
     bendcap::RunParams p = figure2(1.0);
     p.discretization.level = level;
     const bendcap::threed::CapsuleModel nodal(p);
@@ -337,6 +320,10 @@ int main(int argc, char** argv) {
                 setup_s);
   }
 
+}
+
+// One evaluation of the axisymmetric model with 1 and 2 threads.
+void axisym_steps() {
   std::printf("\n## axisym\n%8s %6s %7s %9s  %s\n", "elements", "lambda", "threads", "step",
               "speed-up of 2 threads: median over rounds (range)");
   for (double lambda : {1.0, 5.0}) {
@@ -350,5 +337,43 @@ int main(int argc, char** argv) {
                     threads == 2 ? speedup_text(c.speedups).c_str() : "");
     }
   }
+}
+
+int main(int argc, char** argv) {
+  bendcap::keep_freed_memory();  // as the solver binaries do
+  CLI::App app{"bendcap-bench: what one velocity evaluation costs, part by part, for both solvers, with 1 and 2 "
+               "threads (medians over interleaved rounds); or the linearised operators about the sphere"};
+  bool level4 = false;
+  int spectrum_level = -1;
+  std::string operator_name = "both", part = "both";
+  std::string section = "all";
+  app.add_flag("--level4", level4, "also the 3D level 4 (minutes)");
+  app.add_option("--section", section, "only this part: 3d, throughput, loads, axisym or all (default)")
+      ->check(CLI::IsMember({"all", "3d", "throughput", "loads", "axisym"}));
+  app.add_option("--spectrum", spectrum_level, "print the spectra of the linearised operators at this 3D level instead")
+      ->check(CLI::Range(0, 4));
+  app.add_option("--operator", operator_name, "with --spectrum: nodal, spectral or both (default)")
+      ->check(CLI::IsMember({"nodal", "spectral", "both"}));
+  app.add_option("--part", part, "with --spectrum: bending, elastic (law (4.5), 3n evaluations) or both (default)")
+      ->check(CLI::IsMember({"bending", "elastic", "both"}));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;  // --help: 0; bad usage: 2, as the solvers
+  }
+  if (spectrum_level >= 0) {
+    std::vector<bendcap::BendingOperator> operators;
+    if (operator_name != "spectral") operators.push_back(bendcap::BendingOperator::nodal);
+    if (operator_name != "nodal") operators.push_back(bendcap::BendingOperator::spectral);
+    return spectrum(spectrum_level, operators, part != "elastic", part != "bending");
+  }
+  std::printf("# bendcap-bench %s: one velocity evaluation (= one Euler step), figure-2 spheroid, bending only, "
+              "full capsule (no symmetry); medians in ms\n",
+              BENDCAP_VERSION);
+  const int last_level = level4 ? 4 : 3;
+  if (section == "all" || section == "3d") threed_steps(last_level);
+  if (section == "all" || section == "throughput") stokeslet_throughput(last_level);
+  if (section == "all" || section == "loads") membrane_loads(last_level);
+  if (section == "all" || section == "axisym") axisym_steps();
   return 0;
 }

@@ -50,7 +50,7 @@ Eigen::MatrixXd basis_transpose_times(const Eigen::MatrixXd& basis, const Eigen:
 // basis C [n x k] for series coefficients C [size x k], k small: per block of nodes, the sum over
 // the basis columns, so that the block of the result stays in cache while the basis streams once.
 Eigen::MatrixXd basis_times(const Eigen::MatrixXd& basis, const Eigen::MatrixXd& C) {
-  constexpr Eigen::Index kRows = 256;
+  constexpr Eigen::Index kRows = 1024;
   const Eigen::Index n = basis.rows(), size = basis.cols(), k = C.cols();
   Eigen::MatrixXd out = Eigen::MatrixXd::Zero(n, k);
 #pragma omp parallel for schedule(static)

@@ -6,6 +6,7 @@
 //   bendcap-bench            axisym 64, 128, 256 elements; 3D levels 2 and 3
 //   bendcap-bench --level4   also 3D level 4
 //   bendcap-bench --section 3d|throughput|loads|axisym   one part only
+//   bendcap-bench --section level5   the level-5 setup, memory and evaluation (minutes, 3 GB)
 //   bendcap-bench --spectrum LEVEL [--operator nodal|spectral] [--part bending|elastic]
 //                            the linearised operators about the sphere at one 3D level
 //   bendcap-bench --help
@@ -20,6 +21,8 @@
 #include <random>
 #include <string>
 #include <vector>
+
+#include <sys/resource.h>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -322,6 +325,29 @@ void membrane_loads(int last_level) {
 
 }
 
+// Level 5 (16 386 nodes, degree 89): the model's setup, its memory, and one evaluation at lambda = 1
+// with 1 and 2 threads, part by part.
+void level5_evaluation() {
+  bendcap::RunParams p = figure2(1.0);
+  p.discretization.level = 5;
+  set_threads(2);
+  const auto setup_start = clock_type::now();
+  const bendcap::threed::CapsuleModel model(p);
+  const double setup_s = 1e-3 * ms_since(setup_start);
+  const ThreadComparison c = threed_step(model, 2, 30.0, false);
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  std::printf("\n## 3D level 5, lambda = 1: %d nodes, setup %.1f s on 2 threads, peak memory %.2f GB\n",
+              model.mesh().node_count(), setup_s, usage.ru_maxrss / 1048576.0);
+  std::printf("%7s %9s %9s %9s %12s  %s\n", "threads", "loads", "quadrat.", "single", "step [ms]", "loads / step");
+  for (int threads : {1, 2}) {
+    const double loads = c.median_of(threads, &Sample::loads), step = c.median_of(threads, &Sample::step);
+    std::printf("%7d %9.1f %9.1f %9.1f %12.1f  %.3f\n", threads, loads, c.median_of(threads, &Sample::quadrature),
+                c.median_of(threads, &Sample::single_layer), step, loads / step);
+  }
+  std::printf("speed-up of 2 threads: %s\n", speedup_text(c.speedups).c_str());
+}
+
 // One evaluation of the axisymmetric model with 1 and 2 threads.
 void axisym_steps() {
   std::printf("\n## axisym\n%8s %6s %7s %9s  %s\n", "elements", "lambda", "threads", "step",
@@ -348,8 +374,8 @@ int main(int argc, char** argv) {
   std::string operator_name = "both", part = "both";
   std::string section = "all";
   app.add_flag("--level4", level4, "also the 3D level 4 (minutes)");
-  app.add_option("--section", section, "only this part: 3d, throughput, loads, axisym or all (default)")
-      ->check(CLI::IsMember({"all", "3d", "throughput", "loads", "axisym"}));
+  app.add_option("--section", section, "only this part: 3d, throughput, loads, axisym, level5 (not in all) or all (default)")
+      ->check(CLI::IsMember({"all", "3d", "throughput", "loads", "axisym", "level5"}));
   app.add_option("--spectrum", spectrum_level, "print the spectra of the linearised operators at this 3D level instead")
       ->check(CLI::Range(0, 4));
   app.add_option("--operator", operator_name, "with --spectrum: nodal, spectral or both (default)")
@@ -375,5 +401,6 @@ int main(int argc, char** argv) {
   if (section == "all" || section == "throughput") stokeslet_throughput(last_level);
   if (section == "all" || section == "loads") membrane_loads(last_level);
   if (section == "all" || section == "axisym") axisym_steps();
+  if (section == "level5") level5_evaluation();
   return 0;
 }

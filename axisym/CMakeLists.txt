@@ -2,7 +2,7 @@
 add_library(bendcap_axisym STATIC
   meridian_basis.cpp meridian_quadrature.cpp membrane_mechanics.cpp boundary_integral.cpp capsule_model.cpp)
 add_library(bendcap::axisym ALIAS bendcap_axisym)
-target_link_libraries(bendcap_axisym PUBLIC bendcap::common PRIVATE bendcap::warnings)
+target_link_libraries(bendcap_axisym PUBLIC bendcap::common PRIVATE Boost::headers bendcap::warnings)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(bendcap_axisym PUBLIC OpenMP::OpenMP_CXX)
 endif()

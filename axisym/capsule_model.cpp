@@ -1,8 +1,11 @@
 #include "axisym/capsule_model.hpp"
 
 #include <Eigen/LU>
+#include <boost/math/tools/minima.hpp>
 #include <cmath>
+#include <cstdint>
 #include <functional>
+#include <limits>
 #include <numbers>
 #include <string>
 
@@ -13,23 +16,17 @@
 namespace bendcap::axisym {
 namespace {
 
-// Largest value of a smooth function of theta near the best of the markers: golden-section
-// search on the spectral interpolant over the two neighbouring intervals.
+// Largest value of a smooth function of theta near the best of the markers: Brent's minimisation
+// (Boost.Math) of -f on the spectral interpolant over the two neighbouring intervals. Brent locates
+// the argument to sqrt(eps) (half the double's digits), which puts the value at the smooth
+// maximum to rounding.
 double refined_maximum(const std::function<double(double)>& f, double theta_best, double h) {
-  double lo = std::max(0.0, theta_best - h), hi = std::min(std::numbers::pi, theta_best + h);
-  const double ratio = 0.5 * (std::sqrt(5.0) - 1.0);
-  double c = hi - ratio * (hi - lo), d = lo + ratio * (hi - lo);
-  double fc = f(c), fd = f(d);
-  for (int it = 0; it < 60; ++it) {
-    if (fc > fd) {
-      hi = d, d = c, fd = fc;
-      c = hi - ratio * (hi - lo), fc = f(c);
-    } else {
-      lo = c, c = d, fc = fd;
-      d = lo + ratio * (hi - lo), fd = f(d);
-    }
-  }
-  return std::max({fc, fd, f(theta_best)});
+  const double lo = std::max(0.0, theta_best - h), hi = std::min(std::numbers::pi, theta_best + h);
+  std::uintmax_t iterations = 100;
+  const auto [theta, minus_f] = boost::math::tools::brent_find_minima([&](double t) { return -f(t); }, lo, hi,
+                                                                     std::numeric_limits<double>::digits / 2, iterations);
+  (void)theta;
+  return std::max(-minus_f, f(theta_best));
 }
 
 }  // namespace

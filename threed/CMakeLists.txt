@@ -3,7 +3,7 @@ file(GLOB BENDCAP_THREED_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*
 list(FILTER BENDCAP_THREED_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
 add_library(bendcap_threed STATIC ${BENDCAP_THREED_SOURCES})
 add_library(bendcap::threed ALIAS bendcap_threed)
-target_link_libraries(bendcap_threed PUBLIC bendcap::common PRIVATE bendcap::warnings)
+target_link_libraries(bendcap_threed PUBLIC bendcap::common PRIVATE Boost::headers bendcap::warnings)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(bendcap_threed PUBLIC OpenMP::OpenMP_CXX)
 endif()

@@ -1,5 +1,7 @@
 #include "threed/plane_trace.hpp"
 
+#include <boost/math/tools/roots.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -123,8 +125,8 @@ class SectionBuilder {
 
   /// The trace point on the sub-edge p-q (whose end nodes lie on opposite sides), computed once
   /// per sub-edge: along a straight line in (xi, eta) the element's position is quadratic in the
-  /// line parameter t, so z(t) = 0 is solved on the curved surface by bisection (the end values
-  /// are the shared node values, so every element sees the same sign change).
+  /// line parameter t, so z(t) = 0 is solved on the curved surface by TOMS 748 (Boost.Math; the
+  /// end values are the shared node values, so every element sees the same sign change).
   int crossing(GridPoint p, GridPoint q) {
     int a = node_id(p);
     int b = node_id(q);
@@ -151,13 +153,11 @@ class SectionBuilder {
       auto along = [&](double t) -> Vector3d {
         return (1.0 - t) * (1.0 - 2.0 * t) * xa + 4.0 * t * (1.0 - t) * xm + t * (2.0 * t - 1.0) * xb;
       };
-      double lo = 0.0;  // z(lo) on the side of xa, z(hi) on the side of xb
-      double hi = 1.0;
-      const bool a_above = xa.z() >= 0.0;
-      for (int iter = 0; iter < 60 && hi - lo > 1e-16; ++iter) {
-        const double mid = 0.5 * (lo + hi);
-        ((along(mid).z() >= 0.0) == a_above ? lo : hi) = mid;
-      }
+      // z(0) = xa.z() and z(1) = xb.z() have opposite signs (neither is 0 here): a bracket.
+      std::uintmax_t iterations = 100;
+      const auto [lo, hi] = boost::math::tools::toms748_solve([&](double t) { return along(t).z(); }, 0.0, 1.0, xa.z(),
+                                                              xb.z(), boost::math::tools::eps_tolerance<double>(),
+                                                              iterations);
       point = along(0.5 * (lo + hi));
     }
     points_.emplace_back(point.x(), point.y());

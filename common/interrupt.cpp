@@ -11,6 +11,9 @@ volatile std::sig_atomic_t g_interrupt_signal = 0;
 
 extern "C" void record_signal(int signal_number) { g_interrupt_signal = signal_number; }
 
+// How many InterruptsDeferred are alive (the main thread's: safe points are outside parallel regions).
+int g_deferrals = 0;
+
 }  // namespace
 
 void install_interrupt_handlers() {
@@ -30,7 +33,10 @@ int interrupt_signal() { return g_interrupt_signal; }
 void request_interrupt(int signal_number) { g_interrupt_signal = signal_number; }
 
 void stop_if_interrupted() {
-  if (g_interrupt_signal != 0) throw Interrupted();
+  if (g_interrupt_signal != 0 && g_deferrals == 0) throw Interrupted();
 }
+
+InterruptsDeferred::InterruptsDeferred() { ++g_deferrals; }
+InterruptsDeferred::~InterruptsDeferred() { --g_deferrals; }
 
 }  // namespace bendcap

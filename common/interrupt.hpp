@@ -26,9 +26,20 @@ int interrupt_signal();
 /// Records an interruption as the handler does (for tests, and for callers that stop a run).
 void request_interrupt(int signal_number);
 
-/// Throws Interrupted when a signal has asked the run to stop. Costs one load: call it between
-/// pieces of work short enough (about 0.1 s) to keep a run responsive, never inside an OpenMP
-/// parallel region (an exception may not leave one).
+/// Throws Interrupted when a signal has asked the run to stop, unless an InterruptsDeferred is
+/// alive. Costs one load: call it between pieces of work short enough (about 0.1 s) to keep a run
+/// responsive, never inside an OpenMP parallel region (an exception may not leave one).
 void stop_if_interrupted();
+
+/// While one is alive, stop_if_interrupted does not throw (the signal stays recorded and is acted
+/// on at the next safe point after it): for work that must finish once begun, such as writing the
+/// outputs of a whole step (a 3D snapshot evaluates the velocity, whose GMRES has safe points).
+class InterruptsDeferred {
+ public:
+  InterruptsDeferred();
+  ~InterruptsDeferred();
+  InterruptsDeferred(const InterruptsDeferred&) = delete;
+  InterruptsDeferred& operator=(const InterruptsDeferred&) = delete;
+};
 
 }  // namespace bendcap

@@ -100,7 +100,7 @@ int solver_main(int argc, const char* const* argv, SolverKind solver, std::strin
     const TimeLoopReport report = run_time_loop(model, params, setup);
     write_file_atomic(cli->out / "summary.json", run_summary_json(params, solver, report));
     return report_outcome(report, program, cli->out, cli->quiet);
-  } catch (const Interrupted&) {  // in the model's setup, before the first step
+  } catch (const Interrupted&) {  // in the model's setup (the time loop handles its own)
     return report_interrupted_setup(program, !cli->restart.empty());
   } catch (const std::exception& e) {
     const bool user_error = dynamic_cast<const ConfigError*>(&e) || dynamic_cast<const OutputError*>(&e) ||

@@ -123,7 +123,8 @@ TimeLoopReport run_time_loop(const Model& model, const RunParams& params, const 
   }
   const bool progress = !setup.quiet && isatty(fileno(stderr));
 
-  auto record = [&](long step) {
+  auto record = [&](long step) {  // the outputs of a whole step: written whole
+    const InterruptsDeferred deferred;
     const double t = step * report.dt;
     if (step % every == 0 || step == steps) series->row(model.timeseries_row(t, state));
     if (is_snapshot_step(step)) model.write_snapshot(snapshot_dir, t, state);
@@ -198,6 +199,7 @@ TimeLoopReport run_time_loop(const Model& model, const RunParams& params, const 
       write_checkpoint(report.checkpoint, checkpoint(step - 1, good_state, good_stepper, good_history,
                                                      series->contents().substr(0, good_rows), good_max_change));
       std::filesystem::create_directories(shape_dir);
+      const InterruptsDeferred deferred;
       model.write_snapshot(shape_dir, (step - 1) * report.dt, good_state);
       report.trouble = trouble_message(step, step * report.dt, trouble, step - 1, report.dt, report.checkpoint, shape_dir);
       state = good_state;

@@ -40,6 +40,10 @@ class ToyModel {
   }
   ShapeDiagnostics diagnostics(const Eigen::VectorXd& y) const { return {1.0, 2.0, y(0), y(1), y(2)}; }
   void write_snapshot(const fs::path& dir, double t, const Eigen::VectorXd& y) const {
+    if (interrupt_in_snapshot) {  // as a 3D snapshot's velocity evaluation meets a safe point
+      request_interrupt(SIGTERM);
+      stop_if_interrupted();
+    }
     write_csv(dir / ("toy_t" + std::to_string(t) + ".csv"), {"y0", "y1", "y2"}, {{y(0), y(1), y(2)}});
   }
   ModelHistory save_history() const { return {{"memory", {memory_}}}; }
@@ -50,6 +54,7 @@ class ToyModel {
   }
 
   long interrupt_after = -1;
+  bool interrupt_in_snapshot = false;
   long fail_solve_at = -1;  ///< the evaluation whose solve fails
   double trouble_below = -1.0;
 
@@ -127,6 +132,21 @@ TEST(TimeLoopInterrupt, AbandonsTheStepInProgressAndCheckpointsTheLastWholeStep)
   EXPECT_EQ(continued.status, RunStatus::complete) << continued.trouble;
   EXPECT_EQ(continued.final_state, straight.final_state);  // ==: bit for bit
   EXPECT_EQ(read_all(dir / "interrupted" / "timeseries.csv"), read_all(dir / "straight" / "timeseries.csv"));
+}
+
+// A signal while a step's outputs are written (a snapshot) lets them finish: the snapshot is on
+// disk, and the run stops at the next safe point, the first evaluation of the next step.
+TEST(TimeLoopInterrupt, TheOutputsOfAWholeStepAreWrittenWhole) {
+  const fs::path dir = scratch_dir();
+  RunParams p = toy_params(IntegratorKind::rk4, 6);
+  p.output.snapshots = {2.0 / 64.0};
+  ToyModel model;
+  model.interrupt_in_snapshot = true;
+  const TimeLoopReport r = run(model, p, dir);
+  EXPECT_EQ(r.status, RunStatus::interrupted);
+  EXPECT_EQ(r.last_step, 2);
+  EXPECT_EQ(read_checkpoint(r.checkpoint).step, 2);
+  EXPECT_TRUE(fs::exists(dir / "snapshots" / ("toy_t" + std::to_string(2.0 / 64.0) + ".csv")));
 }
 
 TEST(TimeLoopTrouble, AFailedCheckKeepsTheLastGoodStateAndSaysWhere) {

@@ -1,7 +1,7 @@
 #include "validation/pair_case.hpp"
 
 #include <algorithm>
-#include <cmath>
+#include <cctype>
 #include <limits>
 
 #include "common/config.hpp"

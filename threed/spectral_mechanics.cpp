@@ -34,6 +34,7 @@ void store(Eigen::MatrixXd& M, int q, int column, const Eigen::Matrix3d& T) {
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) M(q, column + 3 * i + j) = T(i, j);
 }
+
 // basis^T X [size x k] for the basis [n x size] at the nodes and node fields X [n x k], k small.
 // Each coefficient's basis column is read once and dotted with every column of X: the whole
 // product streams the basis once, where a general matrix product would first copy it into packed
@@ -83,7 +84,7 @@ SpectralMechanics::SpectralMechanics(const Eigen::Matrix3Xd& material, const Eig
                                 std::to_string(harmonics_.size()) + " coefficients, more than the " +
                                 std::to_string(material.cols()) + " nodes");
   // The Gram matrix basis^T basis, its lower half only (what LLT reads): half the work of a product.
-  // In blocks of nodes, with a safe point between them: at level 5 this is most of a minute.
+  // In blocks of nodes, with a safe point between them: at level 5 this is most of the setup's 30 s.
   Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(harmonics_.size(), harmonics_.size());
   constexpr Eigen::Index kBlock = 512;
   for (Eigen::Index first = 0; first < basis_.rows(); first += kBlock) {

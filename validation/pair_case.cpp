@@ -34,9 +34,9 @@ RunParams read_case(const PairRequest& r, SolverKind solver) {
 
 Check pair_check_for_case(const PairRequest& request, const fs::path& data_dir) {
   const RunParams axisym = read_case(request, SolverKind::axisym);
-  PairRequest with_level = request;
-  with_level.sets.push_back("discretization.level=" + std::to_string(request.level3d));
-  (void)read_case(with_level, SolverKind::threed);
+  PairRequest threed = request;  // the 3D run's request: the same with its level
+  threed.sets.push_back("discretization.level=" + std::to_string(request.level3d));
+  (void)read_case(threed, SolverKind::threed);
 
   const double t_end = axisym.time.t_end;
   std::vector<double> times = request.times;
@@ -58,11 +58,12 @@ Check pair_check_for_case(const PairRequest& request, const fs::path& data_dir) 
                   ": the 3D run against the axisymmetric reference at t = " + snapshots + ".";
   c.data_dir = data_dir;
   const fs::path case_file = fs::absolute(request.case_file);
-  std::vector<std::string> sets = request.sets;
-  sets.push_back("output.snapshots=[" + snapshots + "]");
-  c.runs.push_back({"axisym", "axisym", case_file, sets});
-  sets.push_back("discretization.level=" + std::to_string(request.level3d));
-  c.runs.push_back({"3d-L" + std::to_string(request.level3d), "3d", case_file, sets});
+  const std::string snapshot_set = "output.snapshots=[" + snapshots + "]";
+  std::vector<std::string> axisym_sets = request.sets, threed_sets = threed.sets;
+  axisym_sets.push_back(snapshot_set);
+  threed_sets.push_back(snapshot_set);
+  c.runs.push_back({"axisym", "axisym", case_file, axisym_sets});
+  c.runs.push_back({"3d-L" + std::to_string(request.level3d), "3d", case_file, threed_sets});
   const double no_tolerance = std::numeric_limits<double>::infinity();
   for (const char* metric : {"max_rel_diff_a", "max_rel_diff_b", "max_abs_diff_D"})
     c.metrics.push_back({metric, c.runs.back().label, no_tolerance, "a comparison of the user's case: no tolerance"});

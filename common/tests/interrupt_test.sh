@@ -13,8 +13,10 @@ source "$(dirname "${BASH_SOURCE[0]}")/solver_test_lib.sh"
 "$bin" "$case_file" "${overrides[@]}" --set time.dt=$dt --set time.t_end=1024 --set output.every=$dt \
   --set "output.snapshots=[]" --out "$work/run" --quiet 2> "$work/err" &
 pid=$!
-for _ in $(seq 1 200); do  # wait (at most 20 s) until a few steps are on disk
-  [ -f "$work/run/timeseries.csv" ] && [ "$(wc -l < "$work/run/timeseries.csv")" -ge 4 ] && break
+# Wait (at most 20 s) until three whole steps are on disk: the header, t = 0 and steps 1-3. The
+# signal then abandons the step in progress, so the checkpoint holds step 3 or later.
+for _ in $(seq 1 200); do
+  [ -f "$work/run/timeseries.csv" ] && [ "$(wc -l < "$work/run/timeseries.csv")" -ge 5 ] && break
   sleep 0.1
 done
 grep -q '"status": "running"' "$work/run/summary.json" || fail "summary.json is not marked running during the run"

@@ -6,7 +6,7 @@ target_include_directories(bendcap_common PUBLIC $<BUILD_INTERFACE:${PROJECT_SOU
                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/bendcap>)
 target_compile_definitions(bendcap_common PUBLIC BENDCAP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(bendcap_common
-  PUBLIC Eigen3::Eigen GSL::gsl tomlplusplus::tomlplusplus bendcap_cli11
+  PUBLIC Eigen3::Eigen GSL::gsl tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json bendcap_cli11
          bendcap::codegen  # PUBLIC: every target must see the same Eigen vector width (alignment, ODR)
   PRIVATE bendcap::warnings)
 # Provenance (common/provenance.hpp): the git commit, compiler and flags, refreshed at every build.

@@ -142,7 +142,7 @@ std::string header_of(const RunCheckpoint& c, std::string_view payload) {
   header += "solver: " + std::string(name_of(c.solver)) + "\n";
   header += "step: " + std::to_string(c.step) + "\n";
   header += "t: " + std::string(t) + "\n";
-  header += "dt: " + json_number(c.dt) + "\n";
+  header += "dt: " + csv_number(c.dt) + "\n";
   header += "state_size: " + std::to_string(c.state.size()) + "\n";
   // Two runs that agree bit for bit have the same state checksum: scripts compare this line.
   const std::string_view state_bytes(reinterpret_cast<const char*>(c.state.data()), c.state.size() * sizeof(double));

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <type_traits>
 
+#include <nlohmann/json.hpp>
 #include <toml++/toml.h>
 
 #include "common/bounded_input.hpp"
@@ -202,16 +203,18 @@ void read_value(const toml::node& n, std::vector<double>& out) {
 }
 
 // JSON for each field type.
-void set_json(JsonObject& o, std::string key, double v) { o.set(std::move(key), v); }
-void set_json(JsonObject& o, std::string key, int v) { o.set(std::move(key), v); }
-void set_json(JsonObject& o, std::string key, bool v) { o.set(std::move(key), v); }
+template <class T>
+Json json_value(const T& v) {
+  return v;
+}
 template <class E>
   requires std::is_enum_v<E>
-void set_json(JsonObject& o, std::string key, E v) {
-  o.set(std::move(key), spelling_of(v));
+Json json_value(const E& v) {
+  return std::string(spelling_of(v));
 }
-void set_json(JsonObject& o, std::string key, std::span<const double> v) {
-  o.set(std::move(key), std::vector<double>(v.begin(), v.end()));
+template <class T, std::size_t N>
+Json json_value(const std::array<T, N>& v) {
+  return std::vector<T>(v.begin(), v.end());
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -223,7 +226,7 @@ struct Field {
   std::string_view key;
   void (*read)(const toml::node&, RunParams&);
   std::string (*toml)(const RunParams&);
-  void (*json)(const RunParams&, JsonObject&);
+  Json (*json)(const RunParams&);
 
   std::string path() const { return std::string(section) + "." + std::string(key); }
 };
@@ -233,7 +236,7 @@ struct Field {
     #section, #key,                                                                      \
         [](const toml::node& n, RunParams& p) { read_value(n, p.section.key); },         \
         [](const RunParams& p) { return toml_text(p.section.key); },                     \
-        [](const RunParams& p, JsonObject& o) { set_json(o, #key, p.section.key); }      \
+        [](const RunParams& p) { return json_value(p.section.key); }                     \
   }
 const Field fields[] = {
     BENDCAP_FIELD(fluid, viscosity),
@@ -513,16 +516,10 @@ std::string to_toml(const RunParams& p) {
   return out;
 }
 
-std::string to_json(const RunParams& p) {
-  JsonObject root;
-  for (const std::string& section : section_names()) {
-    JsonObject values;
-    for (const Field& f : fields) {
-      if (f.section == section) f.json(p, values);
-    }
-    root.set(section, values);
-  }
-  return root.dump();
+Json to_json(const RunParams& p) {
+  Json root = Json::object();
+  for (const Field& f : fields) root[std::string(f.section)][std::string(f.key)] = f.json(p);
+  return root;
 }
 
 std::string_view name_of(ShapeKind v) { return spelling_of(v); }
@@ -546,7 +543,9 @@ namespace config_detail {
 std::string toml_text(double v) {
   if (std::isnan(v)) return "nan";
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  return json_number(v);  // shortest exact form, always with '.' or an exponent
+  std::string text = csv_number(v);  // the shortest form that reads back exactly
+  if (text.find_first_of(".e") == std::string::npos) text += ".0";  // a float, not an integer
+  return text;
 }
 std::string toml_text(int v) { return std::to_string(v); }
 std::string toml_text(bool v) { return v ? "true" : "false"; }

@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "common/json.hpp"
 #include "common/parameters.hpp"
 
 namespace bendcap {
@@ -45,8 +46,8 @@ void validate(const RunParams& p, SolverKind solver);
 
 /// The resolved configuration as TOML text (every key, the same schema; reads back exactly).
 std::string to_toml(const RunParams& p);
-/// The resolved configuration as a JSON object text, {"fluid": {"viscosity": ...}, ...}.
-std::string to_json(const RunParams& p);
+/// The resolved configuration as a JSON object, {"fluid": {"viscosity": ...}, ...}.
+Json to_json(const RunParams& p);
 
 /// Enum -> text, the spellings of the schema ("pozrikidis2001", "simple_shear", ...).
 std::string_view name_of(ShapeKind v);

@@ -1,11 +1,10 @@
 #pragma once
 // Output helpers shared by the solver binaries: the output directory, crash-safe file writes,
-// CSV tables and a small JSON builder for summary files. Every failure to create, open or write
+// CSV tables (JSON: common/json.hpp). Every failure to create, open or write
 // is an OutputError naming the path.
 
 #include <filesystem>
 #include <fstream>
-#include <memory>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -86,46 +85,9 @@ class CsvWriter {
 void write_csv(const std::filesystem::path& path, const std::vector<std::string>& columns,
                const std::vector<std::vector<double>>& rows);
 
-/// Minimal JSON builder for summary files: an object whose keys keep their insertion order.
-/// Setting an existing key replaces its value in place. Non-finite doubles become null;
-/// strings are escaped.
-class JsonObject {
- public:
-  JsonObject& set(std::string key, double v);
-  JsonObject& set(std::string key, long long v);
-  JsonObject& set(std::string key, int v) { return set(std::move(key), static_cast<long long>(v)); }
-  JsonObject& set(std::string key, bool v);
-  JsonObject& set(std::string key, std::string_view v);
-  JsonObject& set(std::string key, const char* v) { return set(std::move(key), std::string_view(v)); }
-  JsonObject& set(std::string key, const std::vector<double>& v);
-  JsonObject& set(std::string key, const JsonObject& v);
-  /// Already formatted JSON (e.g. to_json(params)); re-indented to its depth by dump().
-  JsonObject& set_raw(std::string key, std::string json_text);
-
-  /// The object as JSON text: indent > 0 puts one key per line, indented by `indent` spaces per
-  /// level; indent == 0 gives one line.
-  std::string dump(int indent = 2) const;
-
- private:
-  struct Entry {
-    std::string key;
-    std::string text;                            ///< the value as JSON text, unless `object`
-    std::shared_ptr<const JsonObject> object;    ///< a nested object, laid out by dump()
-  };
-  JsonObject& put(std::string key, std::string text, std::shared_ptr<const JsonObject> object);
-  void dump_to(std::string& out, int indent, int depth) const;
-  std::vector<Entry> entries_;
-};
-
 /// s with the five XML special characters (& < > " ') escaped: for XML and HTML text and
 /// attribute values.
 std::string xml_escape(std::string_view s);
-
-/// A string as a JSON string literal (quoted and escaped).
-std::string json_string(std::string_view s);
-/// A number as JSON text: the shortest text that reads back exactly, with ".0" added to
-/// integral values so they stay floats; null when not finite.
-std::string json_number(double v);
 
 /// The time in snapshot file names, "t0.2500" (both solvers: meridian_t0.2500.csv,
 /// trace_z0_t0.2500.csv, ...). It keeps 4 decimals: the configuration refuses snapshot times

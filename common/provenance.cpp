@@ -9,6 +9,8 @@
 #include <omp.h>
 #endif
 
+#include <nlohmann/json.hpp>
+
 #include "bendcap_build_info.hpp"
 #include "common/cli.hpp"
 
@@ -46,12 +48,10 @@ Provenance provenance() {
   return p;
 }
 
-JsonObject provenance_json(const Provenance& p) {
-  JsonObject j;
-  j.set("version", p.version).set("git_commit", p.git_commit).set("git_dirty", p.git_dirty);
-  j.set("compiler", p.compiler).set("build_type", p.build_type).set("flags", p.flags);
-  j.set("threads", p.threads).set("host", p.host).set("cpu", p.cpu).set("cpus", p.cpus);
-  return j;
+Json provenance_json(const Provenance& p) {
+  return {{"version", p.version},   {"git_commit", p.git_commit}, {"git_dirty", p.git_dirty}, {"compiler", p.compiler},
+          {"build_type", p.build_type}, {"flags", p.flags},     {"threads", p.threads},     {"host", p.host},
+          {"cpu", p.cpu},           {"cpus", p.cpus}};
 }
 
 }  // namespace bendcap

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "common/output.hpp"
+#include "common/json.hpp"
 
 namespace bendcap {
 
@@ -27,6 +27,6 @@ struct Provenance {
 Provenance provenance();
 
 /// As a JSON object with the members' names as keys.
-JsonObject provenance_json(const Provenance& p);
+Json provenance_json(const Provenance& p);
 
 }  // namespace bendcap

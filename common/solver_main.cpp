@@ -2,6 +2,8 @@
 
 #include <csignal>
 
+#include <nlohmann/json.hpp>
+
 #include "common/provenance.hpp"
 
 namespace bendcap {
@@ -9,16 +11,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-JsonObject diagnostics_json(const ShapeDiagnostics& d) {
-  JsonObject j;
-  j.set("volume", d.volume).set("area", d.area).set("a", d.a).set("b", d.b).set("D", d.D);
-  return j;
+Json diagnostics_json(const ShapeDiagnostics& d) {
+  return {{"volume", d.volume}, {"area", d.area}, {"a", d.a}, {"b", d.b}, {"D", d.D}};
 }
 
-JsonObject groups_json(const DerivedGroups& g) {
-  JsonObject j;
-  j.set("G", g.capillary_G).set("kappa_hat", g.kappa_hat).set("lambda", g.lambda).set("bending_time", g.bending_time);
-  return j;
+Json groups_json(const DerivedGroups& g) {
+  return {{"G", g.capillary_G}, {"kappa_hat", g.kappa_hat}, {"lambda", g.lambda}, {"bending_time", g.bending_time}};
 }
 
 std::string_view status_name(RunStatus s) {
@@ -36,42 +34,40 @@ std::string signal_name(int signal_number) {
   return "signal " + std::to_string(signal_number);
 }
 
-JsonObject summary_head(const RunParams& params, SolverKind solver, std::string_view status) {
-  JsonObject summary;
-  summary.set("status", status)
-      .set("version", version_string())
-      .set("solver", name_of(solver))
-      .set_raw("config", to_json(params))
-      .set("derived", groups_json(derived_groups(params)))
-      .set("provenance", provenance_json(provenance()));
-  return summary;
+Json summary_head(const RunParams& params, SolverKind solver, std::string_view status) {
+  return {{"status", status},
+          {"version", version_string()},
+          {"solver", name_of(solver)},
+          {"config", to_json(params)},
+          {"derived", groups_json(derived_groups(params))},
+          {"provenance", provenance_json(provenance())}};
 }
 
 }  // namespace
 
 std::string run_summary_json(const RunParams& params, SolverKind solver, const TimeLoopReport& report) {
-  JsonObject summary = summary_head(params, solver, status_name(report.status));
-  summary.set("steps", static_cast<long long>(report.steps))
-      .set("first_step", static_cast<long long>(report.first_step))
-      .set("last_step", static_cast<long long>(report.last_step))
-      .set("t", double(report.last_step) * report.dt)
-      .set("dt", report.dt)
-      .set("velocity_evaluations", static_cast<long long>(report.evaluations))
-      .set("wall_seconds", report.wall_seconds)
-      .set("initial", diagnostics_json(report.initial))
-      .set("final", diagnostics_json(report.final))
-      .set("max_volume_change", report.max_volume_change)
-      .set("checkpoint", report.checkpoint.string());
-  if (report.status == RunStatus::failed) summary.set("trouble", report.trouble);
-  if (report.status == RunStatus::interrupted) summary.set("signal", signal_name(report.signal));
-  return summary.dump(2) + "\n";
+  Json summary = summary_head(params, solver, status_name(report.status));
+  summary["steps"] = report.steps;
+  summary["first_step"] = report.first_step;
+  summary["last_step"] = report.last_step;
+  summary["t"] = double(report.last_step) * report.dt;
+  summary["dt"] = report.dt;
+  summary["velocity_evaluations"] = report.evaluations;
+  summary["wall_seconds"] = report.wall_seconds;
+  summary["initial"] = diagnostics_json(report.initial);
+  summary["final"] = diagnostics_json(report.final);
+  summary["max_volume_change"] = report.max_volume_change;
+  summary["checkpoint"] = report.checkpoint.string();
+  if (report.status == RunStatus::failed) summary["trouble"] = report.trouble;
+  if (report.status == RunStatus::interrupted) summary["signal"] = signal_name(report.signal);
+  return json_text(summary) + "\n";
 }
 
 std::string provisional_summary_json(const RunParams& params, SolverKind solver, std::string_view status,
                                      std::string_view error) {
-  JsonObject summary = summary_head(params, solver, status);
-  if (!error.empty()) summary.set("error", error);
-  return summary.dump(2) + "\n";
+  Json summary = summary_head(params, solver, status);
+  if (!error.empty()) summary["error"] = error;
+  return json_text(summary) + "\n";
 }
 
 void print_dry_run(const RunParams& params, SolverKind solver) {

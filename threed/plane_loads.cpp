@@ -2,11 +2,8 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <fstream>
 #include <numbers>
-#include <stdexcept>
 
 #include "common/output.hpp"
 
@@ -24,7 +21,7 @@ std::vector<int> nodes_on_plane_z0(const TriangleMesh& mesh) {
 void write_plane_loads_csv(const std::filesystem::path& file, const Eigen::Matrix3Xd& nodes, const MembraneLoads& loads,
                            const std::vector<int>& plane_nodes, const Eigen::Vector2d& centre) {
   const Eigen::Vector3d e_z = Eigen::Vector3d::UnitZ();
-  std::vector<std::array<double, 6>> rows;
+  std::vector<std::vector<double>> rows;
   for (int i : plane_nodes) {
     const Eigen::Vector3d t = e_z.cross(loads.normals.col(i)).normalized();
     double theta = std::atan2(nodes(1, i) - centre.y(), nodes(0, i) - centre.x()) * 180.0 / std::numbers::pi;
@@ -33,14 +30,7 @@ void write_plane_loads_csv(const std::filesystem::path& file, const Eigen::Matri
                     loads.q.col(i).dot(t)});
   }
   std::sort(rows.begin(), rows.end());
-  std::ofstream out(file);
-  if (!out) throw std::runtime_error("cannot write " + file.string());
-  out << "theta,x,y,tau_xy,tau_z,q_s\n";
-  for (const auto& r : rows) {
-    for (size_t k = 0; k < r.size(); ++k) out << (k ? "," : "") << json_number(r[k]);
-    out << '\n';
-  }
-  if (!out) throw std::runtime_error("cannot write " + file.string());
+  write_csv(file, {"theta", "x", "y", "tau_xy", "tau_z", "q_s"}, rows);
 }
 
 }  // namespace bendcap::threed

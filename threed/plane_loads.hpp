@@ -19,7 +19,7 @@ std::vector<int> nodes_on_plane_z0(const TriangleMesh& mesh);
 
 /// Writes theta (degrees in [0, 360), counterclockwise from +x about `centre`), x, y, tau_xy, tau_z,
 /// q_s at `plane_nodes` [indices into nodes/loads], sorted by theta, as CSV with a header.
-/// Throws std::runtime_error when the file cannot be written.
+/// Written atomically; an OutputError when the file cannot be written.
 void write_plane_loads_csv(const std::filesystem::path& file, const Eigen::Matrix3Xd& nodes, const MembraneLoads& loads,
                            const std::vector<int>& plane_nodes, const Eigen::Vector2d& centre);
 

@@ -3,7 +3,7 @@ add_library(bendcap_validation STATIC
   suite.cpp pair_case.cpp run_pool.cpp run_data.cpp checks.cpp pair_check.cpp family_check.cpp profile_check.cpp analytic_checks.cpp
   reference_check.cpp golden_check.cpp report_json.cpp report_text.cpp)
 add_library(bendcap::validation ALIAS bendcap_validation)
-target_link_libraries(bendcap_validation PUBLIC bendcap::common PRIVATE nlohmann_json::nlohmann_json bendcap::warnings)
+target_link_libraries(bendcap_validation PUBLIC bendcap::common PRIVATE bendcap::warnings)
 add_executable(bendcap-validate validate_main.cpp)
 target_link_libraries(bendcap-validate PRIVATE bendcap::validation bendcap::warnings)
 target_compile_definitions(bendcap-validate PRIVATE BENDCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

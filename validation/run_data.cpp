@@ -126,7 +126,7 @@ std::string read_all(const fs::path& file) {
 
 // The number at top-level `key` of a JSON object, NaN when absent or null (a summary of a run that
 // failed before its end has no wall time).
-double number_at(const nlohmann::json& object, const char* key) {
+double number_at(const Json& object, const char* key) {
   const auto it = object.find(key);
   return it != object.end() && it->is_number() ? it->get<double>() : std::numeric_limits<double>::quiet_NaN();
 }
@@ -149,10 +149,10 @@ RunData load_run(const fs::path& dir, const std::string& solver) {
     throw std::runtime_error(e.what());
   }
   const fs::path summary_file = dir / "summary.json";
-  nlohmann::json summary;
+  Json summary;
   try {
-    summary = nlohmann::json::parse(read_all(summary_file));
-  } catch (const nlohmann::json::exception& e) {
+    summary = Json::parse(read_all(summary_file));
+  } catch (const Json::exception& e) {
     throw std::runtime_error(summary_file.string() + ": not JSON (" + e.what() + ")");
   }
   if (!summary.is_object()) throw std::runtime_error(summary_file.string() + ": not a JSON object");

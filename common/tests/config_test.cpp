@@ -1,10 +1,12 @@
 // Tests of common/config: TOML -> RunParams, overrides, strict errors (with the corpus
 // data/cases/bad/*.toml), TOML/JSON output, enum spellings; and derived_groups.
 
-#include "common/tests/scratch_files.hpp"
 #include "common/config.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "common/tests/scratch_files.hpp"
 
 #include <sys/stat.h>
 
@@ -190,13 +192,14 @@ TEST(ConfigRoundTrip, ToTomlWritesEverySectionInSchemaOrder) {
 }
 
 TEST(ConfigJson, ToJsonNestsSectionsAndSpellsEnums) {
-  const std::string json = to_json(figure2());
-  EXPECT_EQ(json.front(), '{');
-  EXPECT_NE(json.find("\"fluid\": {"), std::string::npos);
-  EXPECT_NE(json.find("\"kind\": \"spheroid\""), std::string::npos);
-  EXPECT_NE(json.find("\"axes\": [1.0, 2.0, 2.0]"), std::string::npos);
-  EXPECT_NE(json.find("\"level\": 3"), std::string::npos);
-  EXPECT_NE(json.find("\"vtk\": true"), std::string::npos);
+  const Json j = to_json(figure2());
+  EXPECT_EQ(j.begin().key(), "fluid");  // the sections in the schema's order
+  EXPECT_EQ(j["fluid"]["viscosity"].get<double>(), 1.0);
+  EXPECT_EQ(j["shape"]["kind"], "spheroid");
+  EXPECT_EQ(j["shape"]["axes"], Json::parse("[1.0, 2.0, 2.0]"));
+  EXPECT_TRUE(j["discretization"]["level"].is_number_integer());
+  EXPECT_EQ(j["discretization"]["level"], 3);
+  EXPECT_EQ(j["output"]["vtk"], true);
 }
 
 TEST(ConfigNames, EnumsAreSpelledAsTheirEnumerators) {

@@ -3,6 +3,9 @@
 #include "common/output.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "common/json.hpp"
 
 #include "common/solver_main.hpp"
 #include "common/tests/scratch_files.hpp"
@@ -216,46 +219,38 @@ TEST(OutputDir, UncreatableLocationIsAnErrorNamingIt) {
   EXPECT_THROW((void)prepare_output_dir(file, true), OutputError);  // exists, not a directory
 }
 
-TEST(Json, EscapesStrings) {
-  JsonObject o;
-  o.set("s", "quote\" backslash\\ newline\n tab\t bell\x07 caf\xc3\xa9");
-  EXPECT_EQ(o.dump(0), R"({"s": "quote\" backslash\\ newline\n tab\t bell\u0007 café"})");
+TEST(Json, EscapesStringsAndReplacesInvalidUtf8) {
+  EXPECT_EQ(json_string("quote\" backslash\\ newline\n tab\t bell\x07 caf\xc3\xa9"),
+            R"("quote\" backslash\\ newline\n tab\t bell\u0007 café")");
+  EXPECT_EQ(json_string("bad \xff byte"), "\"bad \xef\xbf\xbd byte\"");  // U+FFFD, not an exception
 }
 
 TEST(Json, NonFiniteNumbersAreNull) {
-  JsonObject o;
-  o.set("nan", std::numeric_limits<double>::quiet_NaN());
-  o.set("inf", -std::numeric_limits<double>::infinity());
-  o.set("list", std::vector<double>{1.5, std::numeric_limits<double>::quiet_NaN()});
-  EXPECT_EQ(o.dump(0), R"({"nan": null, "inf": null, "list": [1.5, null]})");
+  const Json j = {{"nan", std::numeric_limits<double>::quiet_NaN()},
+                  {"inf", -std::numeric_limits<double>::infinity()},
+                  {"list", std::vector<double>{1.5, std::numeric_limits<double>::quiet_NaN()}}};
+  EXPECT_EQ(json_text(j, -1), R"({"nan":null,"inf":null,"list":[1.5,null]})");
 }
 
-TEST(Json, NumbersKeepTheirKind) {
-  JsonObject o;
-  o.set("float", 1.0).set("int", 3).set("long", 10000000000LL).set("tiny", 0.1).set("flag", false);
-  EXPECT_EQ(o.dump(0), R"({"float": 1.0, "int": 3, "long": 10000000000, "tiny": 0.1, "flag": false})");
+TEST(Json, NumbersKeepTheirKindInTheShortestExactForm) {
+  const Json j = {{"float", 1.0}, {"int", 3}, {"long", 10000000000LL}, {"tiny", 0.1}, {"sum", 0.1 + 0.2},
+                  {"flag", false}};
+  EXPECT_EQ(json_text(j, -1),
+            R"({"float":1.0,"int":3,"long":10000000000,"tiny":0.1,"sum":0.30000000000000004,"flag":false})");
+  EXPECT_EQ(Json::parse(json_text(j))["sum"].get<double>(), 0.1 + 0.2);  // reads back exactly
 }
 
-TEST(Json, KeepsInsertionOrderAndReplacesInPlace) {
-  JsonObject o;
-  o.set("b", 1).set("a", 2).set("b", "x");
-  EXPECT_EQ(o.dump(0), R"({"b": "x", "a": 2})");
-}
-
-TEST(Json, NestsObjectsAndReindentsRawText) {
-  JsonObject inner;
-  inner.set("steps", 10);
-  JsonObject o;
-  o.set("version", "bendcap 0.1.0").set("run", inner).set_raw("config", "{\n  \"dt\": 0.5\n}");
-  o.set("empty", JsonObject{});
-  EXPECT_EQ(o.dump(),
+TEST(Json, KeepsInsertionOrderAndIndentsNestedObjects) {
+  Json j;
+  j["version"] = "bendcap 0.1.0";
+  j["run"] = {{"steps", 10}};
+  j["empty"] = Json::object();
+  j["version"] = "bendcap 0.2.0";  // replaced in place
+  EXPECT_EQ(json_text(j),
             "{\n"
-            "  \"version\": \"bendcap 0.1.0\",\n"
+            "  \"version\": \"bendcap 0.2.0\",\n"
             "  \"run\": {\n"
             "    \"steps\": 10\n"
-            "  },\n"
-            "  \"config\": {\n"
-            "    \"dt\": 0.5\n"
             "  },\n"
             "  \"empty\": {}\n"
             "}");

@@ -3,6 +3,7 @@
 #include "common/provenance.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cctype>
@@ -24,7 +25,7 @@ TEST(Provenance, NamesTheVersionTheBuildAndTheMachine) {
   EXPECT_GE(p.threads, 1);
   EXPECT_GE(p.cpus, 1);
   EXPECT_FALSE(p.host.empty());
-  const std::string json = provenance_json(p).dump(0);
+  const std::string json = json_text(provenance_json(p), -1);
   for (const char* key : {"version", "git_commit", "git_dirty", "compiler", "build_type", "flags", "threads", "host",
                           "cpu", "cpus"})
     EXPECT_NE(json.find("\"" + std::string(key) + "\":"), std::string::npos) << key << " in " << json;

@@ -12,10 +12,15 @@ cp "$relaxation" "$work/my case.toml"
 
 "$validate" --pair "$work/my case.toml" --set time.t_end=0.05 --set time.dt=0.005 --level3d 1 --times 0.025,0.05 \
   --out "$work/out" --quiet > /dev/null 2> "$work/err" || fail "--pair exited $?: $(cat "$work/err")"
-for metric in max_rel_diff_a max_rel_diff_b max_abs_diff_D; do
-  grep -q "\"name\": \"$metric\", \"run\": \"3d-L1\", \"value\": [0-9]" "$work/out/results.json" ||
-    fail "results.json has no finite $metric of the 3D run"
-done
+/usr/bin/env python3 - "$work/out/results.json" <<'EOF' || fail "results.json lacks a finite metric of the 3D run"
+import json, math, sys
+metrics = {m["name"]: m["value"] for c in json.load(open(sys.argv[1]))["checks"] for m in c["metrics"]
+           if m["run"] == "3d-L1"}
+for name in ("max_rel_diff_a", "max_rel_diff_b", "max_abs_diff_D"):
+    value = metrics.get(name)
+    if value is None or not math.isfinite(value):
+        sys.exit(f"{name}: {value}")
+EOF
 for figure in history shapes; do
   [ -f "$work/out/figures/pair-my_case_$figure.png" ] || fail "no $figure figure"
 done

@@ -124,15 +124,43 @@ ShapeDiagnostics CapsuleModel::diagnostics(const Eigen::VectorXd& state) const {
   return d;
 }
 
+SurfaceQuadrature CapsuleModel::surface_quadrature(const Eigen::VectorXd& state) const {
+  // The meridian's Gauss points swept about the axis by the trapezoidal rule in phi, whose
+  // n_phi points integrate exactly the harmonics cos(m phi), |m| <= kLastReportedMode, that the
+  // mode projection multiplies an axisymmetric r by.
+  constexpr int n_phi = 2 * kLastReportedMode + 2;
+  const int n = basis_.nodes();
+  const PointSet& pts = diagnostics_points_;
+  const Eigen::VectorXd xq = pts.even * state.head(n), sq = pts.odd * state.tail(n);
+  const Eigen::VectorXd x_t = pts.even_d1 * state.head(n), s_t = pts.odd_d1 * state.tail(n);
+  SurfaceQuadrature s{Eigen::Matrix3Xd(3, pts.size() * n_phi), Eigen::Matrix3Xd(3, pts.size() * n_phi),
+                      Eigen::VectorXd(pts.size() * n_phi)};
+  for (int p = 0; p < pts.size(); ++p) {
+    const double metric = std::hypot(x_t(p), s_t(p));
+    for (int k = 0; k < n_phi; ++k) {
+      const double phi = 2.0 * std::numbers::pi * k / n_phi, c = std::cos(phi), sn = std::sin(phi);
+      const int q = p * n_phi + k;
+      s.points.col(q) << xq(p), sq(p) * c, sq(p) * sn;
+      s.normals.col(q) << -s_t(p) / metric, x_t(p) / metric * c, x_t(p) / metric * sn;  // outward
+      s.weights(q) = pts.weight[p] * sq(p) * metric * 2.0 * std::numbers::pi / n_phi;
+    }
+  }
+  return s;
+}
+
 std::vector<std::string> CapsuleModel::timeseries_columns() const {
-  return {"t", "volume", "area", "a", "b", "D", "dimple"};
+  std::vector<std::string> columns = {"t", "volume", "area", "a", "b", "D", "dimple"};
+  for (const std::string& c : mode_columns()) columns.push_back(c);
+  return columns;
 }
 
 std::vector<double> CapsuleModel::timeseries_row(double t, const Eigen::VectorXd& state) const {
   const ShapeDiagnostics d = diagnostics(state);
   // The first and last nodes are the poles (theta = 0 and pi, on the axis): the thickness there.
   const double axial_half_thickness = 0.5 * (state(basis_.nodes() - 1) - state(0));
-  return {t, d.volume, d.area, d.a, d.b, d.D, d.a - axial_half_thickness};
+  std::vector<double> row = {t, d.volume, d.area, d.a, d.b, d.D, d.a - axial_half_thickness};
+  for (const double a : reported_mode_amplitudes(surface_quadrature(state))) row.push_back(a);
+  return row;
 }
 
 void CapsuleModel::write_snapshot(const std::filesystem::path& dir, double t, const Eigen::VectorXd& state) const {

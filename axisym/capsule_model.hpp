@@ -14,6 +14,7 @@
 #include "common/checkpoint.hpp"
 #include "common/diagnostics.hpp"
 #include "common/parameters.hpp"
+#include "common/shape_modes.hpp"
 
 namespace bendcap::axisym {
 
@@ -37,9 +38,13 @@ class CapsuleModel {
   /// Volume and area by Gauss quadrature of the spectral meridian; a, b from its extrema.
   ShapeDiagnostics diagnostics(const Eigen::VectorXd& state) const;
 
+  /// The surface of revolution as a quadrature: the Gauss points of the meridian, swept about x.
+  SurfaceQuadrature surface_quadrature(const Eigen::VectorXd& state) const;
+
   /// timeseries.csv: the shared columns t,volume,area,a,b,D, then dimple: a minus half the
   /// thickness along the axis (> 0 while the shape is dimpled at the axis, as a biconcave disk;
-  /// 0 once its thickness is largest on the axis).
+  /// 0 once its thickness is largest on the axis), then mode_2..mode_6: the shape-mode amplitudes
+  /// of common/shape_modes.hpp.
   std::vector<std::string> timeseries_columns() const;
   std::vector<double> timeseries_row(double t, const Eigen::VectorXd& state) const;
   /// snapshots/meridian_t<T>.csv: the markers with every membrane field (see the README).

@@ -8,7 +8,7 @@ target_compile_definitions(bendcap_common PUBLIC BENDCAP_VERSION="${PROJECT_VERS
 target_link_libraries(bendcap_common
   PUBLIC Eigen3::Eigen GSL::gsl tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json bendcap_cli11
          bendcap::codegen  # PUBLIC: every target must see the same Eigen vector width (alignment, ODR)
-  PRIVATE bendcap::warnings)
+  PRIVATE Boost::headers bendcap::warnings)
 # Provenance (common/provenance.hpp): the git commit, compiler and flags, refreshed at every build.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _build_type)
 set(_flags "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_build_type}} -fno-math-errno")

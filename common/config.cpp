@@ -39,7 +39,7 @@ struct Spelling {
 #define BENDCAP_SPELL(E, v) Spelling<E>{E::v, #v}
 constexpr Spelling<ShapeKind> shape_kinds[] = {
     BENDCAP_SPELL(ShapeKind, sphere), BENDCAP_SPELL(ShapeKind, spheroid),
-    BENDCAP_SPELL(ShapeKind, biconcave)};
+    BENDCAP_SPELL(ShapeKind, biconcave), BENDCAP_SPELL(ShapeKind, modes)};
 constexpr Spelling<MembraneLawKind> membrane_laws[] = {
     BENDCAP_SPELL(MembraneLawKind, pozrikidis2001), BENDCAP_SPELL(MembraneLawKind, neo_hookean),
     BENDCAP_SPELL(MembraneLawKind, skalak), BENDCAP_SPELL(MembraneLawKind, none)};
@@ -196,6 +196,26 @@ void read_value(const toml::node& n, std::array<double, 3>& out) {
   std::copy(values.begin(), values.end(), out.begin());
 }
 
+/// shape.modes: an array of [l, m, amplitude] triples, l and m integers.
+void read_value(const toml::node& n, std::vector<ShapeMode>& out) {
+  const std::string expected = "an array of [l, m, amplitude] triples, l and m integers";
+  const auto* a = n.as_array();
+  if (!a) throw Problem{.key = {}, .what = "wrong type", .expected = expected};
+  out.clear();
+  for (const toml::node& entry : *a) {
+    const auto* triple = entry.as_array();
+    if (!triple || triple->size() != 3 || !(*triple)[0].is_integer() || !(*triple)[1].is_integer() ||
+        !(*triple)[2].is_number()) {
+      throw Problem{.key = {}, .what = "wrong type", .expected = expected};
+    }
+    ShapeMode mode;
+    read_value((*triple)[0], mode.degree);
+    read_value((*triple)[1], mode.order);
+    mode.amplitude = read_number((*triple)[2]);
+    out.push_back(mode);
+  }
+}
+
 /// A list of times (the only list is output.snapshots): any order, stored ascending.
 void read_value(const toml::node& n, std::vector<double>& out) {
   out = read_numbers(n, "an array of numbers");
@@ -215,6 +235,11 @@ Json json_value(const E& v) {
 template <class T, std::size_t N>
 Json json_value(const std::array<T, N>& v) {
   return std::vector<T>(v.begin(), v.end());
+}
+Json json_value(const std::vector<ShapeMode>& modes) {
+  Json list = Json::array();
+  for (const ShapeMode& m : modes) list.push_back({m.degree, m.order, m.amplitude});
+  return list;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -243,6 +268,7 @@ const Field fields[] = {
     BENDCAP_FIELD(fluid, viscosity_ratio),
     BENDCAP_FIELD(shape, kind),
     BENDCAP_FIELD(shape, axes),
+    BENDCAP_FIELD(shape, modes),
     BENDCAP_FIELD(shape, equivalent_radius),
     BENDCAP_FIELD(shape, rotation),
     BENDCAP_FIELD(membrane, law),
@@ -552,6 +578,14 @@ std::string toml_text(bool v) { return v ? "true" : "false"; }
 std::string toml_text(std::span<const double> v) {
   std::string out = "[";
   for (std::size_t i = 0; i < v.size(); ++i) out += (i > 0 ? ", " : "") + toml_text(v[i]);
+  return out + "]";
+}
+std::string toml_text(const std::vector<ShapeMode>& modes) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < modes.size(); ++i) {
+    out += (i > 0 ? ", [" : "[") + std::to_string(modes[i].degree) + ", " + std::to_string(modes[i].order) + ", " +
+           toml_text(modes[i].amplitude) + "]";
+  }
   return out + "]";
 }
 

@@ -48,6 +48,7 @@ std::string toml_text(double v);
 std::string toml_text(int v);
 std::string toml_text(bool v);
 std::string toml_text(std::span<const double> v);
+std::string toml_text(const std::vector<ShapeMode>& modes);
 template <class E>
   requires std::is_enum_v<E>
 std::string toml_text(E v) {

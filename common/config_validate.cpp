@@ -17,6 +17,7 @@ namespace {
 // The sane range of sizes: shape.axes entries (ratios), their spread, shape.equivalent_radius.
 constexpr double kMinAxis = 1e-3, kMaxAxis = 1e3, kMaxAxisRatio = 1e3;
 constexpr double kMinRadius = 1e-6, kMaxRadius = 1e6;
+constexpr int kMaxModeDegree = 16;  // shape.modes: finer than any level-5 mesh resolves
 
 /// Collects the first failed requirement.
 class Checker {
@@ -63,6 +64,24 @@ std::optional<Problem> first_problem(const RunParams& p, SolverKind solver) {
   c.require(p.shape.kind == ShapeKind::spheroid || p.shape.axes == ShapeParams{}.axes, "shape.axes",
             toml_text(p.shape.axes), "used only by shape.kind = \"spheroid\"",
             "no shape.axes with shape.kind = " + toml_text(p.shape.kind));
+  // A modes shape: degrees up to kMaxModeDegree, and sum |amplitude| < 1, which keeps r > 0
+  // (|Y_lm| <= 1 in the normalisation of common/surface_harmonics.hpp).
+  double amplitude_sum = 0.0;
+  bool modes_valid = true;
+  for (const ShapeMode& m : p.shape.modes) {
+    amplitude_sum += std::abs(m.amplitude);
+    modes_valid = modes_valid && m.degree >= 1 && m.degree <= kMaxModeDegree && std::abs(m.order) <= m.degree &&
+                  std::isfinite(m.amplitude);
+  }
+  c.require(modes_valid && amplitude_sum < 1.0, "shape.modes", toml_text(p.shape.modes),
+            "[l, m, amplitude] with 1 <= l <= " + std::to_string(kMaxModeDegree) +
+                ", |m| <= l, finite amplitudes whose absolute values sum to less than 1",
+            "");
+  c.require((p.shape.kind == ShapeKind::modes) == !p.shape.modes.empty(), "shape.modes", toml_text(p.shape.modes),
+            p.shape.kind == ShapeKind::modes ? "shape.kind = \"modes\" needs at least one mode"
+                                             : "used only by shape.kind = \"modes\"",
+            p.shape.kind == ShapeKind::modes ? "e.g. modes = [[2, 0, 0.01]]"
+                                             : "no shape.modes with shape.kind = " + toml_text(p.shape.kind));
   c.in_range(p.shape.equivalent_radius >= kMinRadius && p.shape.equivalent_radius <= kMaxRadius,
              "shape.equivalent_radius", p.shape.equivalent_radius, "a number in [1e-6, 1e6]");
   c.in_range(all(p.shape.rotation, finite), "shape.rotation", p.shape.rotation, "3 finite angles");
@@ -141,6 +160,8 @@ std::optional<Problem> first_problem(const RunParams& p, SolverKind solver) {
               "quiescent or uniaxial_extension with axisym");
     c.require(p.shape.kind != ShapeKind::spheroid || p.shape.axes[1] == p.shape.axes[2], "shape.axes",
               toml_text(p.shape.axes), "axisym needs axes[1] == axes[2] (symmetry about x)", "");
+    c.require(std::all_of(p.shape.modes.begin(), p.shape.modes.end(), [](const ShapeMode& m) { return m.order == 0; }),
+              "shape.modes", toml_text(p.shape.modes), "axisym takes zonal modes only (m = 0: symmetry about x)", "");
     c.require(all(p.shape.rotation, [](double a) { return a == 0; }), "shape.rotation",
               toml_text(p.shape.rotation), "axisym takes no rotation",
               "[0.0, 0.0, 0.0]: the axis of symmetry is x");
@@ -159,11 +180,16 @@ std::optional<Problem> first_problem(const RunParams& p, SolverKind solver) {
     c.require(p.discretization.elliptic_integrals == DiscretizationParams{}.elliptic_integrals,
               "discretization.elliptic_integrals", toml_text(p.discretization.elliptic_integrals),
               "elliptic_integrals is an axisym option (the 3D kernels need none)", "no elliptic_integrals with threed");
-    // Every shape and flow here is symmetric about z = 0 unless the shape is turned about x or y.
+    // Every shape and flow here is symmetric about z = 0 unless the shape is turned about x or y,
+    // or has a mode odd in z (m < 0: sin(|m| phi), phi measured from y toward z).
     c.require(p.discretization.symmetry == SymmetryKind::none ||
                   (p.shape.rotation[0] == 0 && p.shape.rotation[1] == 0),
               "shape.rotation", toml_text(p.shape.rotation),
               "symmetry z0 needs a shape symmetric about z = 0", "rotation about z only: [0.0, 0.0, angle]");
+    c.require(p.discretization.symmetry == SymmetryKind::none ||
+                  std::all_of(p.shape.modes.begin(), p.shape.modes.end(), [](const ShapeMode& m) { return m.order >= 0; }),
+              "shape.modes", toml_text(p.shape.modes), "symmetry z0 needs modes with m >= 0 (m < 0 is odd in z)",
+              "symmetry = \"none\", or m >= 0");
     c.require(p.discretization.node_motion == NodeMotion::material ||
                   p.membrane.law == MembraneLawKind::none || p.membrane.elastic_modulus == 0,
               "discretization.node_motion", toml_text(p.discretization.node_motion),

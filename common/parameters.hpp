@@ -20,11 +20,21 @@ struct FluidParams {
   double viscosity_ratio = 1.0;  ///< lambda = interior viscosity / mu
 };
 
-enum class ShapeKind { sphere, spheroid, biconcave };
+enum class ShapeKind { sphere, spheroid, biconcave, modes };
+
+/// One surface harmonic of a `modes` shape: r = R [1 + sum amplitude Y_lm(theta, phi)], with Y_lm
+/// the real harmonic of common/surface_harmonics.hpp (polar axis x; Y_l0 = P_l(cos theta)).
+struct ShapeMode {
+  int degree = 2;          ///< l >= 1
+  int order = 0;           ///< m, |m| <= l; m < 0 takes sin(|m| phi)
+  double amplitude = 0.0;  ///< epsilon_lm, dimensionless
+  bool operator==(const ShapeMode&) const = default;
+};
 
 struct ShapeParams {
   ShapeKind kind = ShapeKind::spheroid;
   std::array<double, 3> axes = {1.0, 2.0, 2.0};      ///< semi-axis ratios along x, y, z (spheroid)
+  std::vector<ShapeMode> modes;                      ///< kind = modes: the harmonics added to a sphere
   double equivalent_radius = 1.0;                    ///< a_eq: radius of the sphere of equal volume
   std::array<double, 3> rotation = {0.0, 0.0, 0.0};  ///< 3D only: rotation about x, y, z [degrees]
 };

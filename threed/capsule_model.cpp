@@ -11,6 +11,7 @@
 
 #include "common/imposed_flow.hpp"
 #include "common/output.hpp"
+#include "common/shape_modes.hpp"
 #include "threed/load_smoothing.hpp"
 #include "threed/net_load.hpp"
 #include "threed/orbit_frequency.hpp"
@@ -207,8 +208,12 @@ ShapeDiagnostics CapsuleModel::diagnostics(const Eigen::VectorXd& state) const {
 }
 
 std::vector<std::string> CapsuleModel::timeseries_columns() const {
-  return {"t", "volume", "area", "a", "b", "D", "D_xy", "theta_xy", "tt_angle", "tt_frequency", "tt_frequency_orbit",
-          "gmres_iterations", "gmres_residual"};
+  std::vector<std::string> columns = {"t",        "volume",       "area",         "a",
+                                      "b",        "D",            "D_xy",         "theta_xy",
+                                      "tt_angle", "tt_frequency", "tt_frequency_orbit", "gmres_iterations",
+                                      "gmres_residual"};
+  for (const std::string& c : mode_columns()) columns.push_back(c);
+  return columns;
 }
 
 std::vector<double> CapsuleModel::timeseries_row(double t, const Eigen::VectorXd& state) const {
@@ -243,8 +248,11 @@ std::vector<double> CapsuleModel::timeseries_row(double t, const Eigen::VectorXd
     orbit = orbit_frequency(last_row_plane_, plane, t - last_row_t_, trace_centroid(trace), params_.flow.rate);
   last_row_t_ = t;
   last_row_plane_ = plane;
-  return {t,     d.volume,  d.area, d.a, d.b, d.D, m.D_xy, m.theta_xy, angle, frequency,
-          orbit, double(last_solve_.iterations), last_solve_.residual};
+  std::vector<double> row = {t,     d.volume,  d.area, d.a, d.b, d.D, m.D_xy, m.theta_xy, angle, frequency,
+                             orbit, double(last_solve_.iterations), last_solve_.residual};
+  const SurfaceSamples s = sample_surface(mesh_, nodes, triangle_rule(5));
+  for (const double a : reported_mode_amplitudes({s.x, s.normal, s.weight})) row.push_back(a);
+  return row;
 }
 
 void CapsuleModel::write_snapshot(const std::filesystem::path& dir, double t, const Eigen::VectorXd& state) const {

@@ -62,7 +62,9 @@ class CapsuleModel {
   /// frequency from the turn of every material point of the z = 0 trace since the last row
   /// (threed/orbit_frequency.hpp; exact for a stationary shape as the rows get closer; simple shear
   /// only, 0 otherwise and in the first row); gmres_iterations, gmres_residual of the
-  /// last solve (lambda != 1; 0 otherwise). Rows must be requested in time order.
+  /// last solve (lambda != 1; 0 otherwise); mode_2..mode_6, the shape-mode amplitudes of
+  /// common/shape_modes.hpp (degree-5 rule on the curved elements). Rows must be requested in time
+  /// order.
   std::vector<std::string> timeseries_columns() const;
   std::vector<double> timeseries_row(double t, const Eigen::VectorXd& state) const;
   /// snapshots/trace_z0_t<T>.csv, snapshots/loads_z0_t<T>.csv (threed/plane_loads.hpp: tensions

@@ -37,8 +37,4 @@ Eigen::VectorXd zonal_harmonic(const Eigen::Matrix3Xd& normals, int l) {
   return w;
 }
 
-double lamb_bending_rate(int l) {
-  return double(l - 1) * l * (l + 1) * (l + 2) * (2 * l * l + 2 * l - 3) / ((2 * l - 1) * (2 * l + 1) * (2 * l + 3));
-}
-
 }  // namespace bendcap::threed

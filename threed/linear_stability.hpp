@@ -25,8 +25,4 @@ Eigen::MatrixXd velocity_jacobian(const CapsuleModel& model, double h = 1e-8);
 /// [3 x n] (unnormalised): a linear bending mode of the sphere.
 Eigen::VectorXd zonal_harmonic(const Eigen::Matrix3Xd& normals, int l);
 
-/// Lamb's decay rate of the bending mode Y_l of a sphere with the law (4.6), flat reference,
-/// lambda = 1 (docs/bending_mode_theory.md), in kappa_B / (mu a^3).
-double lamb_bending_rate(int l);
-
 }  // namespace bendcap::threed

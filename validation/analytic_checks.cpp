@@ -20,10 +20,10 @@ struct Fit {
   int points = 0;
 };
 
-// Least squares of ln D = ln D0 - s t over the rows with t in [t0, t1].
-Fit fit_decay(const RunData& run, double t0, double t1) {
+// Least squares of ln y = ln y0 - s t over the rows with t in [t0, t1], y the column `column`.
+Fit fit_decay(const RunData& run, const std::string& column, double t0, double t1) {
   const auto& t = run.series.column("t");
-  const auto& D = run.series.column("D");
+  const auto& D = run.series.column(column);
   double n = 0, st = 0, sy = 0, stt = 0, sty = 0;
   for (size_t i = 0; i < t.size(); ++i) {
     if (t[i] < t0 - 1e-12 || t[i] > t1 + 1e-12 || !(D[i] > 0)) continue;
@@ -35,38 +35,45 @@ Fit fit_decay(const RunData& run, double t0, double t1) {
   return {-slope, (sy - slope * st) / n, static_cast<int>(n)};
 }
 
+// The column a rate check fits: D, or for the theory "bending_mode" the amplitude mode_l of the
+// degree of the run's one shape mode.
+std::string fitted_column(const std::string& theory, const RunData& run) {
+  return theory == "bending_mode" ? "mode_" + std::to_string(single_mode_degree(run)) : "D";
+}
+
 }  // namespace
 
 void evaluate_rate(const Check& check, const Loaded& runs, CheckResult& result) {
   const std::string theory = check.text("theory");
   TextTable table;
-  table.caption = "Decay rate of D(t), least-squares fit of ln D against t; theory " + theory_formula(theory);
-  table.header = {"run", "resolution", "fit window", "rows", "measured s", "theory s", "rel. error"};
+  table.caption = "Decay rate, least-squares fit of the log of the column against t; theory " + theory_formula(theory);
+  table.header = {"run", "resolution", "column", "fit window", "rows", "measured s", "theory s", "rel. error"};
   Figure fig;
   fig.file = check.name + "_decay.png";
-  fig.caption = "D(t) on a log scale with the theory decay D(0) exp(-s t) (" + theory_formula(theory) + ")";
+  fig.caption = "The fitted column on a log scale with the theory decay y(0) exp(-s t) (" + theory_formula(theory) + ")";
   Panel p;
-  p.title = "l = 2 mode decay";
+  p.title = theory == "bending_mode" ? "shape-mode decay" : "l = 2 mode decay";
   p.xlabel = "t  [" + check.text("time_unit", "μ a / γ") + "]";
-  p.ylabel = "D = |a - b| / (a + b)";
+  p.ylabel = theory == "bending_mode" ? "mode amplitude A_l" : "D = |a - b| / (a + b)";
   p.log_y = true;
   for (size_t i = 0; i < runs.size(); ++i) {
     const RunData& r = runs[i];
     const auto [t0, t1] = window_of(check, r);
-    const Fit fit = fit_decay(r, t0, t1);
+    const std::string column = fitted_column(theory, r);
+    const Fit fit = fit_decay(r, column, t0, t1);
     const double s_theory = theory_value(theory, r);
     const double err = std::abs(fit.rate / s_theory - 1.0);
     set_metric(check, result, "rel_error_rate", check.runs[i].label, err);
     set_metric(check, result, "rate", check.runs[i].label, fit.rate);
-    table.rows.push_back({check.runs[i].label, r.resolution(), "[" + fmt(t0, 3) + ", " + fmt(t1, 3) + "]",
+    table.rows.push_back({check.runs[i].label, r.resolution(), column, "[" + fmt(t0, 3) + ", " + fmt(t1, 3) + "]",
                           std::to_string(fit.points), fmt(fit.rate, 7), fmt(s_theory, 7), fmt(err, 3)});
     const auto& t = r.series.column("t");
-    p.series.push_back({r.resolution() + ", λ = " + fmt(r.param("fluid", "viscosity_ratio", 1.0), 3), t, r.series.column("D"),
+    p.series.push_back({check.runs[i].label + ", " + column + ", λ = " + fmt(r.param("fluid", "viscosity_ratio", 1.0), 3), t, r.series.column(column),
                         i == 0 ? "-" : "--", static_cast<int>(i)});
     Series th{"theory: s = " + fmt(s_theory, 5) + " (λ = " + fmt(r.param("fluid", "viscosity_ratio", 1.0), 3) + ")", {}, {}, ":",
               runs.size() == 1 ? 9 : static_cast<int>(i)};
-    const double D0 = r.series.column("D").front();
-    for (double tt : t) th.x.push_back(tt), th.y.push_back(D0 * std::exp(-s_theory * tt));
+    const double y0 = r.series.column(column).front();
+    for (double tt : t) th.x.push_back(tt), th.y.push_back(y0 * std::exp(-s_theory * tt));
     p.series.push_back(th);
   }
   fig.panels.push_back(p);

@@ -31,6 +31,7 @@
 #include "axisym/capsule_model.hpp"
 #include "common/heap_tuning.hpp"
 #include "common/config.hpp"
+#include "common/mode_theory.hpp"
 #include "threed/capsule_model.hpp"
 #include "threed/linear_stability.hpp"
 
@@ -220,7 +221,7 @@ int spectrum(int level, const std::vector<bendcap::BendingOperator>& operators, 
       const Eigen::Matrix3Xd normals = bending.mesh().nodes.colwise().normalized();
       for (int l = 2; l <= 4; ++l) {
         const Eigen::VectorXd w = bendcap::threed::zonal_harmonic(normals, l);
-        const double rate = -w.dot(J * w) / w.squaredNorm(), lamb = bendcap::threed::lamb_bending_rate(l);
+        const double rate = -w.dot(J * w) / w.squaredNorm(), lamb = bendcap::lamb_bending_rate(l);
         std::printf("         l = %d zonal mode: rate %.4f, Lamb %.4f (%+.2f %%)\n", l, rate, lamb, 100 * (rate / lamb - 1));
       }
     }

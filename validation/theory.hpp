@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/mode_theory.hpp"
 #include "validation/run_data.hpp"
 
 namespace bendcap::validation {
@@ -16,11 +17,11 @@ inline double drop_l2_rate(double lambda, double gamma, double mu, double a) {
   return 40.0 * (lambda + 1.0) / ((2.0 * lambda + 3.0) * (19.0 * lambda + 16.0)) * gamma / (mu * a);
 }
 
-/// Linear decay rate of the l = 2 mode of a capsule with bending alone (m = kappa_B B, flat
-/// reference, E_s = 0): s_2 = 24 (7 lambda + 8) / ((2 lambda + 3)(19 lambda + 16)) kappa_B / (mu a^3),
-/// from Lamb's solution (docs/bending_mode_theory.md, section 0).
-inline double bending_l2_rate(double lambda, double kappa_B, double mu, double a) {
-  return 24.0 * (7.0 * lambda + 8.0) / ((2.0 * lambda + 3.0) * (19.0 * lambda + 16.0)) * kappa_B / (mu * a * a * a);
+/// Linear decay rate of the mode of degree l of a capsule with bending alone (m = kappa_B B, flat
+/// reference, E_s = 0), common/mode_theory.hpp in units: for l = 2,
+/// s_2 = 24 (7 lambda + 8) / ((2 lambda + 3)(19 lambda + 16)) kappa_B / (mu a^3).
+inline double bending_rate(int l, double lambda, double kappa_B, double mu, double a) {
+  return lamb_bending_rate(l, lambda) * kappa_B / (mu * a * a * a);
 }
 
 /// Small-deformation Taylor parameter of a spherical capsule in simple shear with the law (4.5)
@@ -32,8 +33,16 @@ inline double small_deformation_D(double mu, double k, double a, double E_s, dou
   return 6.25 * mu * k * a / (E_s * (1.0 + 24.0 * kappa_B / (a * a * E_s)));
 }
 
-/// The theory value named in a suite file ("drop_l2", "bending_l2" — rates; "bending_plus_tension_l2"
-/// — their sum; "small_deformation_shear" — D), evaluated with the run's parameters.
+/// The degree of a run's shape when it is one mode (shape.kind = "modes"); runtime_error otherwise.
+inline int single_mode_degree(const RunData& run) {
+  if (run.params.shape.kind != ShapeKind::modes || run.params.shape.modes.size() != 1)
+    throw std::runtime_error(run.dir.string() + ": the theory \"bending_mode\" needs a shape of one mode (shape.kind = \"modes\")");
+  return run.params.shape.modes.front().degree;
+}
+
+/// The theory value named in a suite file ("drop_l2", "bending_l2" — rates of the l = 2 mode;
+/// "bending_mode" — the rate of the degree of the run's one shape mode; "bending_plus_tension_l2"
+/// — the sum of the first two; "small_deformation_shear" — D), evaluated with the run's parameters.
 inline double theory_value(const std::string& name, const RunData& run) {
   const double mu = run.param("fluid", "viscosity", 1.0);
   const double lambda = run.param("fluid", "viscosity_ratio", 1.0);
@@ -41,8 +50,9 @@ inline double theory_value(const std::string& name, const RunData& run) {
   const double gamma = run.param("membrane", "surface_tension", 0.0);
   const double kappa_B = run.param("bending", "modulus", 0.0);
   if (name == "drop_l2") return drop_l2_rate(lambda, gamma, mu, a);
-  if (name == "bending_l2") return bending_l2_rate(lambda, kappa_B, mu, a);
-  if (name == "bending_plus_tension_l2") return drop_l2_rate(lambda, gamma, mu, a) + bending_l2_rate(lambda, kappa_B, mu, a);
+  if (name == "bending_l2") return bending_rate(2, lambda, kappa_B, mu, a);
+  if (name == "bending_mode") return bending_rate(single_mode_degree(run), lambda, kappa_B, mu, a);
+  if (name == "bending_plus_tension_l2") return drop_l2_rate(lambda, gamma, mu, a) + bending_rate(2, lambda, kappa_B, mu, a);
   if (name == "small_deformation_shear")
     return small_deformation_D(mu, run.param("flow", "rate", 1.0), a, run.param("membrane", "elastic_modulus", 0.0),
                                kappa_B);
@@ -53,6 +63,8 @@ inline double theory_value(const std::string& name, const RunData& run) {
 inline std::string theory_formula(const std::string& name) {
   if (name == "drop_l2") return "s = 40(λ+1)/((2λ+3)(19λ+16)) γ/(μa)";
   if (name == "bending_l2") return "s = 24(7λ+8)/((2λ+3)(19λ+16)) κ_B/(μa³)";
+  if (name == "bending_mode")
+    return "s_l = (l−1)l(l+1)(l+2)[l(l+2)(2l−1)+(l²−1)(2l+3)λ] / ([2(l²−1)λ+2l²+1][(2l²+4l+3)λ+2l(l+2)]) κ_B/(μa³)";
   if (name == "bending_plus_tension_l2") return "s = [24(7λ+8) κ_B/a² + 40(λ+1) γ]/((2λ+3)(19λ+16)μa)";
   if (name == "small_deformation_shear") return "D = (25/4) G / (1 + 24 κ̂), G = μka/E_s, κ̂ = κ_B/(a²E_s)";
   return name;

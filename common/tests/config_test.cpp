@@ -28,6 +28,7 @@ void expect_same(const RunParams& a, const RunParams& b) {
   EXPECT_EQ(a.fluid.viscosity_ratio, b.fluid.viscosity_ratio);
   EXPECT_EQ(a.shape.kind, b.shape.kind);
   EXPECT_EQ(a.shape.axes, b.shape.axes);
+  EXPECT_EQ(a.shape.modes, b.shape.modes);
   EXPECT_EQ(a.shape.equivalent_radius, b.shape.equivalent_radius);
   EXPECT_EQ(a.shape.rotation, b.shape.rotation);
   EXPECT_EQ(a.membrane.law, b.membrane.law);
@@ -174,6 +175,23 @@ TEST(ConfigRoundTrip, NonDefaultValuesSurviveToTomlAndBack) {
   t.flow.kind = FlowKind::simple_shear;
   t.output.snapshots = {};
   expect_same(parse_config(to_toml(t), "resolved.toml", {}, SolverKind::threed), t);
+}
+
+TEST(ConfigModes, ReadAsTriplesAndSurviveToTomlAndBack) {
+  const RunParams p = parse_config("[bending]\nmodulus = 1.0\n[shape]\nkind = \"modes\"\n"
+                                   "modes = [[2, 0, 0.01], [5, -3, -1e-3]]\n",
+                                   "modes.toml", {}, SolverKind::threed);
+  ASSERT_EQ(p.shape.modes.size(), 2u);
+  EXPECT_EQ(p.shape.modes[1], (ShapeMode{5, -3, -1e-3}));
+  RunParams q = p;
+  q.shape.modes[0].amplitude = 0.1 + 0.2;  // must read back bit for bit
+  EXPECT_NE(to_toml(q).find("modes = [[2, 0, 0.30000000000000004], [5, -3, -0.001]]"), std::string::npos) << to_toml(q);
+  expect_same(parse_config(to_toml(q), "resolved.toml", {}, SolverKind::threed), q);
+  EXPECT_EQ(to_json(q)["shape"]["modes"], Json::parse("[[2, 0, 0.30000000000000004], [5, -3, -0.001]]"));
+  // --set takes the same text.
+  const RunParams r = parse_config("[bending]\nmodulus = 1.0\n[shape]\nkind = \"modes\"\nmodes = [[2, 0, 0.01]]\n",
+                                   "modes.toml", {"shape.modes=[[4, 0, 0.002]]"}, SolverKind::axisym);
+  EXPECT_EQ(r.shape.modes, (std::vector<ShapeMode>{{4, 0, 0.002}}));
 }
 
 TEST(ConfigRoundTrip, ToTomlWritesEverySectionInSchemaOrder) {

@@ -14,6 +14,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "common/mode_theory.hpp"
 #include "common/time_integrators.hpp"
 #include "threed/capsule_model.hpp"
 #include "threed/linear_stability.hpp"

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <sstream>
 #include <string>
 #include <vector>
@@ -62,15 +64,17 @@ TEST(ThreedRestart, TwoNStepsEqualNStepsRestartNSteps) {
   EXPECT_EQ(split.evaluations, straight.evaluations);
   EXPECT_EQ(testing_support::read_all(dir / "split" / "timeseries.csv"),
             testing_support::read_all(dir / "straight" / "timeseries.csv"));
-  // ... including a tt_frequency_orbit that is not 0 (the last column but two).
+  // ... including a tt_frequency_orbit that is not 0.
   const std::string series = testing_support::read_all(dir / "straight" / "timeseries.csv");
   const std::string last_row = series.substr(series.rfind('\n', series.size() - 2) + 1);
   std::vector<std::string> fields;
   std::stringstream in(last_row);
   for (std::string field; std::getline(in, field, ',');) fields.push_back(field);
-  ASSERT_EQ(straight_model.timeseries_columns().size(), fields.size());
-  ASSERT_EQ(straight_model.timeseries_columns()[fields.size() - 3], "tt_frequency_orbit");
-  EXPECT_GT(std::stod(fields[fields.size() - 3]), 0.0);
+  const std::vector<std::string> columns = straight_model.timeseries_columns();
+  ASSERT_EQ(columns.size(), fields.size());
+  const auto orbit = std::find(columns.begin(), columns.end(), "tt_frequency_orbit");
+  ASSERT_NE(orbit, columns.end());
+  EXPECT_GT(std::stod(fields[static_cast<size_t>(orbit - columns.begin())]), 0.0);
 
   // Without the layout in the history (the GMRES guess kept) the continuation differs: the test can tell.
   ModelHistory without_layout = c.history;

@@ -281,8 +281,17 @@ TEST(HarnessVerdict, ToleranceIsInclusiveAndNanIsAnError) {
 
 TEST(HarnessTheory, RatesMatchTheirClosedForms) {
   EXPECT_NEAR(drop_l2_rate(1.0, 1.0, 1.0, 1.0), 16.0 / 35.0, 1e-15);
-  EXPECT_NEAR(bending_l2_rate(1.0, 1.0, 1.0, 1.0), 72.0 / 35.0, 1e-15);
-  EXPECT_NEAR(bending_l2_rate(5.0, 1.0, 1.0, 1.0), 344.0 / 481.0, 1e-15);
+  EXPECT_NEAR(bending_rate(2, 1.0, 1.0, 1.0, 1.0), 72.0 / 35.0, 1e-15);
+  EXPECT_NEAR(bending_rate(2, 5.0, 1.0, 1.0, 1.0), 344.0 / 481.0, 1e-15);
+  EXPECT_NEAR(bending_rate(3, 1.0, 1.0, 1.0, 1.0), 8.0, 1e-14);
+  EXPECT_NEAR(bending_rate(4, 1.0, 1.0, 1.0, 1.0), 13320.0 / 693.0, 1e-14);
+  // At lambda = 1 the general form reduces to (l-1) l (l+1)(l+2)(2l^2+2l-3) / ((2l-1)(2l+1)(2l+3)).
+  for (int l = 2; l <= 8; ++l) {
+    const double L = l, reduced = (L - 1) * L * (L + 1) * (L + 2) * (2 * L * L + 2 * L - 3) / ((2 * L - 1) * (2 * L + 1) * (2 * L + 3));
+    EXPECT_NEAR(lamb_bending_rate(l, 1.0) / reduced, 1.0, 1e-14) << "l = " << l;
+  }
+  // Units: kappa_B / (mu a^3).
+  EXPECT_NEAR(bending_rate(3, 1.0, 2.0, 4.0, 0.5), 8.0 * 2.0 / (4.0 * 0.125), 1e-13);
   EXPECT_NEAR(small_deformation_D(1.0, 1.0, 1.0, 200.0, 0.0), 0.03125, 1e-15);
   // kappa_hat = 0.0375: D / G = 125/38 (docs/small_deformation_bending.md's table).
   EXPECT_NEAR(small_deformation_D(1.0, 1.0, 1.0, 200.0, 7.5), 0.005 * 125.0 / 38.0, 1e-15);

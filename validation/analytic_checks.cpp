@@ -68,9 +68,9 @@ void evaluate_rate(const Check& check, const Loaded& runs, CheckResult& result) 
     table.rows.push_back({check.runs[i].label, r.resolution(), column, "[" + fmt(t0, 3) + ", " + fmt(t1, 3) + "]",
                           std::to_string(fit.points), fmt(fit.rate, 7), fmt(s_theory, 7), fmt(err, 3)});
     const auto& t = r.series.column("t");
-    p.series.push_back({check.runs[i].label + ", " + column + ", λ = " + fmt(r.param("fluid", "viscosity_ratio", 1.0), 3), t, r.series.column(column),
+    p.series.push_back({check.runs[i].label + ", " + column + ", λ = " + fmt(r.params.fluid.viscosity_ratio, 3), t, r.series.column(column),
                         i == 0 ? "-" : "--", static_cast<int>(i)});
-    Series th{"theory: s = " + fmt(s_theory, 5) + " (λ = " + fmt(r.param("fluid", "viscosity_ratio", 1.0), 3) + ")", {}, {}, ":",
+    Series th{"theory: s = " + fmt(s_theory, 5) + " (λ = " + fmt(r.params.fluid.viscosity_ratio, 3) + ")", {}, {}, ":",
               runs.size() == 1 ? 9 : static_cast<int>(i)};
     const double y0 = r.series.column(column).front();
     for (double tt : t) th.x.push_back(tt), th.y.push_back(y0 * std::exp(-s_theory * tt));

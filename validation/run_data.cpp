@@ -94,19 +94,9 @@ double RunData::param(const std::string& section, const std::string& key, double
   return config[section][key].value_or(fallback);
 }
 
-std::string RunData::param_text(const std::string& section, const std::string& key) const {
-  if (const auto s = config[section][key].value<std::string>()) return *s;
-  if (const auto v = config[section][key].value<double>()) {
-    std::ostringstream os;
-    os << *v;
-    return os.str();
-  }
-  return "";
-}
-
 std::string RunData::resolution() const {
-  if (solver == "axisym") return "axisym, " + param_text("discretization", "elements") + " elements";
-  return "3D, level " + param_text("discretization", "level");
+  if (solver == "axisym") return "axisym, " + std::to_string(params.discretization.elements) + " elements";
+  return "3D, level " + std::to_string(params.discretization.level);
 }
 
 double RunData::t_end() const {

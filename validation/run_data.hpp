@@ -51,9 +51,9 @@ struct RunData {
   std::optional<Outline> outline_at(double t) const;
   /// snapshots/<prefix><T>.csv with T nearest to t (within 0.006), and T, if any.
   std::optional<std::pair<std::filesystem::path, double>> snapshot_near(const std::string& prefix, double t) const;
-  /// config value section.key as a number, else fallback.
+  /// config value section.key as a number, else fallback (for keys a suite names; the solvers'
+  /// own fields are in `params`).
   double param(const std::string& section, const std::string& key, double fallback) const;
-  std::string param_text(const std::string& section, const std::string& key) const;
   /// "axisym, 48 elements" or "3D, level 2": for legends.
   std::string resolution() const;
   double t_end() const;                 ///< the last time in timeseries.csv

@@ -44,18 +44,15 @@ inline int single_mode_degree(const RunData& run) {
 /// "bending_mode" — the rate of the degree of the run's one shape mode; "bending_plus_tension_l2"
 /// — the sum of the first two; "small_deformation_shear" — D), evaluated with the run's parameters.
 inline double theory_value(const std::string& name, const RunData& run) {
-  const double mu = run.param("fluid", "viscosity", 1.0);
-  const double lambda = run.param("fluid", "viscosity_ratio", 1.0);
-  const double a = run.param("shape", "equivalent_radius", 1.0);
-  const double gamma = run.param("membrane", "surface_tension", 0.0);
-  const double kappa_B = run.param("bending", "modulus", 0.0);
+  const RunParams& p = run.params;
+  const double mu = p.fluid.viscosity, lambda = p.fluid.viscosity_ratio, a = p.shape.equivalent_radius;
+  const double gamma = p.membrane.surface_tension, kappa_B = p.bending.modulus;
   if (name == "drop_l2") return drop_l2_rate(lambda, gamma, mu, a);
   if (name == "bending_l2") return bending_rate(2, lambda, kappa_B, mu, a);
   if (name == "bending_mode") return bending_rate(single_mode_degree(run), lambda, kappa_B, mu, a);
   if (name == "bending_plus_tension_l2") return drop_l2_rate(lambda, gamma, mu, a) + bending_rate(2, lambda, kappa_B, mu, a);
   if (name == "small_deformation_shear")
-    return small_deformation_D(mu, run.param("flow", "rate", 1.0), a, run.param("membrane", "elastic_modulus", 0.0),
-                               kappa_B);
+    return small_deformation_D(mu, p.flow.rate, a, p.membrane.elastic_modulus, kappa_B);
   throw std::runtime_error("unknown theory \"" + name + "\"");
 }
 

@@ -97,7 +97,9 @@ Eigen::Vector2d ReferenceShape::meridian(double theta) const {
   if (!is_axisymmetric()) throw std::logic_error("ReferenceShape::meridian: the shape is not axisymmetric about x");
   if (kind_ == ShapeKind::biconcave) return scale_ * unit_biconcave(theta);
   // theta = 0 is the pole of smallest x: the polar angle from +x is pi - theta.
-  if (kind_ == ShapeKind::modes) return scale_ * mode_factor(std::numbers::pi - theta, 0.0) * Eigen::Vector2d(-std::cos(theta), std::sin(theta));
+  if (kind_ == ShapeKind::modes) {
+    return scale_ * mode_factor(std::numbers::pi - theta, 0.0) * Eigen::Vector2d(-std::cos(theta), std::sin(theta));
+  }
   return {-axes_(0) * std::cos(theta), axes_(1) * std::sin(theta)};
 }
 
@@ -106,9 +108,12 @@ Eigen::Vector3d ReferenceShape::surface(double theta, double phi) const {
     const Eigen::Vector2d p = scale_ * unit_biconcave(theta);
     return {p(0), p(1) * std::cos(phi), p(1) * std::sin(phi)};
   }
-  const Eigen::Vector3d direction(-std::cos(theta), std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi));
-  if (kind_ == ShapeKind::modes) return scale_ * mode_factor(std::numbers::pi - theta, phi) * direction;
-  return axes_.cwiseProduct(direction);
+  if (kind_ == ShapeKind::modes) {
+    const Eigen::Vector3d direction(-std::cos(theta), std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi));
+    return scale_ * mode_factor(std::numbers::pi - theta, phi) * direction;
+  }
+  return {-axes_(0) * std::cos(theta), axes_(1) * std::sin(theta) * std::cos(phi),
+          axes_(2) * std::sin(theta) * std::sin(phi)};
 }
 
 }  // namespace bendcap

@@ -23,7 +23,7 @@ endif()
 if(BENDCAP_BUILD_TESTS)
   add_test(NAME AxisymCli.SmokeRun
            COMMAND ${PROJECT_SOURCE_DIR}/common/tests/solver_cli_smoke_test.sh $<TARGET_FILE:bendcap-axisym> axisym
-                   ${PROJECT_SOURCE_DIR}/data/cases/axisym/fig2_spheroid.toml "t,volume,area,a,b,D,dimple,mode_2,mode_3,mode_4,mode_5,mode_6"
+                   ${PROJECT_SOURCE_DIR}/data/cases/axisym/fig2_spheroid.toml "t,volume,area,a,b,D,mode_2,mode_3,mode_4,mode_5,mode_6,dimple"
                    snapshots/meridian_t0.0000.csv snapshots/meridian_t0.0200.csv
                    -- --set discretization.elements=16 --set time.t_end=0.02 --set "output.snapshots=[0.0, 0.02]")
   set_tests_properties(AxisymCli.SmokeRun PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1)

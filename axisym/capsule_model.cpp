@@ -12,6 +12,8 @@
 #include "common/imposed_flow.hpp"
 #include "common/output.hpp"
 #include "common/reference_shapes.hpp"
+#include "common/timeseries_columns.hpp"
+#include "common/velocity_equation.hpp"
 
 namespace bendcap::axisym {
 namespace {
@@ -70,8 +72,7 @@ CapsuleEvaluation CapsuleModel::evaluate(const Eigen::VectorXd& state) const {
   out.geometry = meridian_geometry(operators_, x, sigma);
   out.loads = membrane_loads(operators_, out.geometry, reference_, membrane_, bending_);
 
-  const double mu = params_.fluid.viscosity;
-  const double lambda = params_.fluid.viscosity_ratio;
+  const VelocityEquation equation{params_.fluid.viscosity, params_.fluid.viscosity_ratio};
   Eigen::VectorXd u_inf(2 * n);
   for (int j = 0; j < n; ++j) {
     const Eigen::Vector2d u = imposed_velocity_axisymmetric(params_.flow, Eigen::Vector2d(x(j), sigma(j)));
@@ -79,15 +80,14 @@ CapsuleEvaluation CapsuleModel::evaluate(const Eigen::VectorXd& state) const {
     u_inf(n + j) = u(1);
   }
   const Eigen::VectorXd S = integral_.single_layer(x, sigma, out.loads.df_x, out.loads.df_sigma);
-  if (lambda == 1.0) {
-    // Eq. (2.2) with lambda = 1: u = u_inf - 1/(8 pi mu) int M Delta f dl.
-    out.velocity = u_inf - S / (8.0 * std::numbers::pi * mu);
+  if (equation.explicit_velocity()) {
+    out.velocity = equation.single_layer_velocity(u_inf, S);  // eq. (2.2), lambda = 1
   } else {
-    // Eq. (2.2): (I - (1-lambda)/(1+lambda) A / (4 pi)) u = 2/(1+lambda) u_inf - S / (4 pi mu (1+lambda)).
-    // The system is small and dense: LU. The radial velocity of the poles is zero by symmetry.
-    const double c = (1.0 - lambda) / (1.0 + lambda);
-    Eigen::MatrixXd system = Eigen::MatrixXd::Identity(2 * n, 2 * n) - c / (4.0 * std::numbers::pi) * integral_.double_layer_operator(x, sigma);
-    Eigen::VectorXd rhs = 2.0 / (1.0 + lambda) * u_inf - S / (4.0 * std::numbers::pi * mu * (1.0 + lambda));
+    // Eq. (2.2), (I - K) u = rhs: the system is small and dense, LU. The radial velocity of the
+    // poles is zero by symmetry.
+    Eigen::MatrixXd system = Eigen::MatrixXd::Identity(2 * n, 2 * n) -
+                             equation.double_layer_factor() * integral_.double_layer_operator(x, sigma);
+    Eigen::VectorXd rhs = equation.right_hand_side(u_inf, S);
     for (int pole : {n, 2 * n - 1}) {
       system.row(pole).setZero();
       system(pole, pole) = 1.0;
@@ -149,8 +149,8 @@ SurfaceQuadrature CapsuleModel::surface_quadrature(const Eigen::VectorXd& state)
 }
 
 std::vector<std::string> CapsuleModel::timeseries_columns() const {
-  std::vector<std::string> columns = {"t", "volume", "area", "a", "b", "D", "dimple"};
-  for (const std::string& c : mode_columns()) columns.push_back(c);
+  std::vector<std::string> columns = shape_columns();
+  columns.push_back("dimple");
   return columns;
 }
 
@@ -158,8 +158,8 @@ std::vector<double> CapsuleModel::timeseries_row(double t, const Eigen::VectorXd
   const ShapeDiagnostics d = diagnostics(state);
   // The first and last nodes are the poles (theta = 0 and pi, on the axis): the thickness there.
   const double axial_half_thickness = 0.5 * (state(basis_.nodes() - 1) - state(0));
-  std::vector<double> row = {t, d.volume, d.area, d.a, d.b, d.D, d.a - axial_half_thickness};
-  for (const double a : reported_mode_amplitudes(surface_quadrature(state))) row.push_back(a);
+  std::vector<double> row = shape_row(t, d, surface_quadrature(state));
+  row.push_back(d.a - axial_half_thickness);
   return row;
 }
 

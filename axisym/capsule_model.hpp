@@ -13,6 +13,7 @@
 #include "axisym/meridian_basis.hpp"
 #include "common/checkpoint.hpp"
 #include "common/diagnostics.hpp"
+#include "common/model.hpp"
 #include "common/parameters.hpp"
 #include "common/shape_modes.hpp"
 
@@ -41,10 +42,9 @@ class CapsuleModel {
   /// The surface of revolution as a quadrature: the Gauss points of the meridian, swept about x.
   SurfaceQuadrature surface_quadrature(const Eigen::VectorXd& state) const;
 
-  /// timeseries.csv: the shared columns t,volume,area,a,b,D, then dimple: a minus half the
-  /// thickness along the axis (> 0 while the shape is dimpled at the axis, as a biconcave disk;
-  /// 0 once its thickness is largest on the axis), then mode_2..mode_6: the shape-mode amplitudes
-  /// of common/shape_modes.hpp.
+  /// timeseries.csv: the shared columns of common/timeseries_columns.hpp, then dimple: a minus
+  /// half the thickness along the axis (> 0 while the shape is dimpled at the axis, as a biconcave
+  /// disk; 0 once its thickness is largest on the axis).
   std::vector<std::string> timeseries_columns() const;
   std::vector<double> timeseries_row(double t, const Eigen::VectorXd& state) const;
   /// snapshots/meridian_t<T>.csv: the markers with every membrane field (see the README).
@@ -78,5 +78,7 @@ class CapsuleModel {
   /// Neighbouring markers this much closer than at t = 0 no longer resolve the meridian.
   static constexpr double kMinSpacingRatio = 1e-4;
 };
+
+static_assert(Model<CapsuleModel>);  // the contract of the time loop, common/model.hpp
 
 }  // namespace bendcap::axisym

@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <numbers>
-#include <string>
 
 #include "common/surface_harmonics.hpp"
 
@@ -38,17 +37,6 @@ std::vector<double> degree_amplitudes(const SurfaceQuadrature& s, int max_degree
     amplitudes[static_cast<std::size_t>(l)] = std::sqrt(sum);
   }
   return amplitudes;
-}
-
-std::vector<std::string> mode_columns() {
-  std::vector<std::string> names;
-  for (int l = kFirstReportedMode; l <= kLastReportedMode; ++l) names.push_back("mode_" + std::to_string(l));
-  return names;
-}
-
-std::vector<double> reported_mode_amplitudes(const SurfaceQuadrature& surface) {
-  const std::vector<double> a = degree_amplitudes(surface, kLastReportedMode);
-  return {a.begin() + kFirstReportedMode, a.end()};
 }
 
 }  // namespace bendcap

@@ -10,7 +10,6 @@
 // (docs/bending_mode_theory.md).
 
 #include <Eigen/Core>
-#include <string>
 #include <vector>
 
 namespace bendcap {
@@ -22,14 +21,10 @@ struct SurfaceQuadrature {
   Eigen::VectorXd weights;   ///< [Q] dS weights
 };
 
-/// The degrees of the timeseries.csv columns mode_2 .. mode_6.
+/// The degrees of the timeseries.csv columns mode_2 .. mode_6 (common/timeseries_columns.hpp).
 inline constexpr int kFirstReportedMode = 2, kLastReportedMode = 6;
 
 /// A_l for l = 0 .. max_degree (A_0 = 1); A_1 vanishes to second order about the volume centroid.
 std::vector<double> degree_amplitudes(const SurfaceQuadrature& surface, int max_degree);
-
-/// The column names mode_2 .. mode_6 and the amplitudes for them.
-std::vector<std::string> mode_columns();
-std::vector<double> reported_mode_amplitudes(const SurfaceQuadrature& surface);
 
 }  // namespace bendcap

@@ -2,18 +2,7 @@
 // The time loop shared by both solvers: fixed steps of an explicit integrator from t = 0 (or from
 // a checkpoint) to t_end, a timeseries row every output.every, shape snapshots at
 // output.snapshots, checks of the state after every step, checkpoints, interruption by
-// SIGINT/SIGTERM, and a progress line on a terminal.
-//
-// A Model provides
-//   Eigen::VectorXd initial_state() const;
-//   Eigen::VectorXd velocity(const Eigen::VectorXd& state) const;     // d state / dt
-//   std::vector<std::string> timeseries_columns() const;               // starts with t,volume,area,a,b,D
-//   std::vector<double> timeseries_row(double t, const Eigen::VectorXd& state) const;
-//   ShapeDiagnostics diagnostics(const Eigen::VectorXd& state) const;
-//   void write_snapshot(const std::filesystem::path& dir, double t, const Eigen::VectorXd& state) const;
-//   ModelHistory save_history() const;                                  // mutable history, for checkpoints
-//   std::string state_trouble(const Eigen::VectorXd& state) const;     // "" or a degenerate-geometry diagnosis
-//   std::string evaluation_trouble() const;                             // "" or why the last velocity evaluation failed
+// SIGINT/SIGTERM, and a progress line on a terminal, for any Model (common/model.hpp).
 //
 // Checks after every step, in this order (the first that fails stops the run, status failed):
 // a step the integrator refused (rkc: more stages than TimeStepper::kMaxStages); a failed or
@@ -38,6 +27,7 @@
 
 #include "common/checkpoint.hpp"
 #include "common/diagnostics.hpp"
+#include "common/model.hpp"
 #include "common/interrupt.hpp"
 #include "common/output.hpp"
 #include "common/parameters.hpp"
@@ -82,8 +72,8 @@ std::string trouble_message(long step, double t, const std::string& check, long 
 std::string progress_line(double t, double t_end, long step, long steps, double dt, int stages, double D,
                           double eta_seconds);
 
-template <class Model>
-TimeLoopReport run_time_loop(const Model& model, const RunParams& params, const TimeLoopSetup& setup) {
+template <Model M>
+TimeLoopReport run_time_loop(const M& model, const RunParams& params, const TimeLoopSetup& setup) {
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
   const TimeParams& time = params.time;

@@ -29,7 +29,7 @@ if(BENDCAP_BUILD_TESTS)
     add_test(NAME ThreedCli.SmokeRun
              COMMAND ${PROJECT_SOURCE_DIR}/common/tests/solver_cli_smoke_test.sh $<TARGET_FILE:bendcap-3d> threed
                      ${PROJECT_SOURCE_DIR}/data/cases/threed/fig2_spheroid.toml
-                     "t,volume,area,a,b,D,D_xy,theta_xy,tt_angle,tt_frequency,tt_frequency_orbit,gmres_iterations,gmres_residual,mode_2,mode_3,mode_4,mode_5,mode_6"
+                     "t,volume,area,a,b,D,mode_2,mode_3,mode_4,mode_5,mode_6,D_xy,theta_xy,tt_angle,tt_frequency,tt_frequency_orbit,gmres_iterations,gmres_residual"
                      snapshots/trace_z0_t0.0000.csv snapshots/capsule_t0.0000.vtu snapshots/capsule_t0.0020.vtu
                      -- --set discretization.level=1 --set time.t_end=0.002 --set "output.snapshots=[0.0, 0.002]")
     set_tests_properties(ThreedCli.SmokeRun PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1)

@@ -11,7 +11,8 @@
 
 #include "common/imposed_flow.hpp"
 #include "common/output.hpp"
-#include "common/shape_modes.hpp"
+#include "common/velocity_equation.hpp"
+#include "common/timeseries_columns.hpp"
 #include "threed/load_smoothing.hpp"
 #include "threed/net_load.hpp"
 #include "threed/orbit_frequency.hpp"
@@ -137,7 +138,7 @@ CapsuleEvaluation CapsuleModel::evaluate(const Eigen::VectorXd& state) const {
     restore_net_load(moments, nodes, net, out.loads.df);
   }
   lap(out.timings.loads);
-  const double mu = params_.fluid.viscosity, lambda = params_.fluid.viscosity_ratio;
+  const VelocityEquation equation{params_.fluid.viscosity, params_.fluid.viscosity_ratio};
   Eigen::Matrix3Xd u_inf(3, T);
   for (int t = 0; t < T; ++t) u_inf.col(t) = imposed_velocity(params_.flow, nodes.col(targets_[t]));
   if (layers_)
@@ -152,20 +153,18 @@ CapsuleEvaluation CapsuleModel::evaluate(const Eigen::VectorXd& state) const {
                    " near-singular quadrature points a node (a distorted mesh)");
   const Eigen::Matrix3Xd S = layers.single_layer(out.loads.df);
   lap(out.timings.single_layer);
-  if (lambda == 1.0) {
-    // Eq. (2.2) with lambda = 1: u = u_inf - 1/(8 pi mu) int G . Delta f dS.
-    out.velocity = expand(u_inf - S / (8.0 * std::numbers::pi * mu));
+  if (equation.explicit_velocity()) {
+    out.velocity = expand(equation.single_layer_velocity(u_inf, S));  // eq. (2.2), lambda = 1
     return out;
   }
-  // Eq. (2.2): (I - K) u = 2/(1+lambda) u_inf - S / (4 pi mu (1+lambda)), K = (1-lambda)/(1+lambda) A / (4 pi),
-  // with the double layer A applied matrix-free to the velocity at the targets (unfolded onto all
-  // nodes), from the last velocity as initial guess.
-  const double c = (1.0 - lambda) / (1.0 + lambda) / (4.0 * std::numbers::pi);
+  // Eq. (2.2), (I - K) u = rhs, with the double layer A of K applied matrix-free to the velocity at
+  // the targets (unfolded onto all nodes), from the last velocity as initial guess.
+  const double c = equation.double_layer_factor();
   const auto K = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
     const Eigen::Matrix3Xd Av = layers.double_layer(unfold(Eigen::Map<const Eigen::Matrix3Xd>(v.data(), 3, T)));
     return c * Eigen::Map<const Eigen::VectorXd>(Av.data(), Av.size());
   };
-  const Eigen::Matrix3Xd rhs = 2.0 / (1.0 + lambda) * u_inf - S / (4.0 * std::numbers::pi * mu * (1.0 + lambda));
+  const Eigen::Matrix3Xd rhs = equation.right_hand_side(u_inf, S);
   const Eigen::Map<const Eigen::VectorXd> b(rhs.data(), rhs.size());
   Eigen::VectorXd u = last_velocity_.size() == 3 * T ? last_velocity_ : Eigen::VectorXd::Zero(3 * T);
   if (params_.discretization.linear_solver == LinearSolverKind::successive_substitution) {
@@ -208,11 +207,10 @@ ShapeDiagnostics CapsuleModel::diagnostics(const Eigen::VectorXd& state) const {
 }
 
 std::vector<std::string> CapsuleModel::timeseries_columns() const {
-  std::vector<std::string> columns = {"t",        "volume",       "area",         "a",
-                                      "b",        "D",            "D_xy",         "theta_xy",
-                                      "tt_angle", "tt_frequency", "tt_frequency_orbit", "gmres_iterations",
-                                      "gmres_residual"};
-  for (const std::string& c : mode_columns()) columns.push_back(c);
+  std::vector<std::string> columns = shape_columns();
+  for (const char* c : {"D_xy", "theta_xy", "tt_angle", "tt_frequency", "tt_frequency_orbit", "gmres_iterations",
+                        "gmres_residual"})
+    columns.push_back(c);
   return columns;
 }
 
@@ -248,10 +246,10 @@ std::vector<double> CapsuleModel::timeseries_row(double t, const Eigen::VectorXd
     orbit = orbit_frequency(last_row_plane_, plane, t - last_row_t_, trace_centroid(trace), params_.flow.rate);
   last_row_t_ = t;
   last_row_plane_ = plane;
-  std::vector<double> row = {t,     d.volume,  d.area, d.a, d.b, d.D, m.D_xy, m.theta_xy, angle, frequency,
-                             orbit, double(last_solve_.iterations), last_solve_.residual};
   const SurfaceSamples s = sample_surface(mesh_, nodes, triangle_rule(5));
-  for (const double a : reported_mode_amplitudes({s.x, s.normal, s.weight})) row.push_back(a);
+  std::vector<double> row = shape_row(t, d, {s.x, s.normal, s.weight});
+  for (double v : {m.D_xy, m.theta_xy, angle, frequency, orbit, double(last_solve_.iterations), last_solve_.residual})
+    row.push_back(v);
   return row;
 }
 

@@ -12,6 +12,7 @@
 
 #include "common/checkpoint.hpp"
 #include "common/diagnostics.hpp"
+#include "common/model.hpp"
 #include "common/parameters.hpp"
 #include "threed/boundary_integral.hpp"
 #include "threed/gmres.hpp"
@@ -54,7 +55,8 @@ class CapsuleModel {
   /// distance from the x-axis (over the nodes), D = |a - b| / (a + b).
   ShapeDiagnostics diagnostics(const Eigen::VectorXd& state) const;
 
-  /// timeseries.csv: t,volume,area,a,b,D,D_xy,theta_xy (section 6: the z = 0 trace), then
+  /// timeseries.csv: the shared columns of common/timeseries_columns.hpp, D_xy,theta_xy (section 6:
+  /// the z = 0 trace), then
   /// tt_angle: the unwrapped polar angle [rad] about the trace centroid of the material point that
   /// starts on the x-axis at z = 0; tt_frequency: the reduced tank-treading frequency 4 pi / (k T)
   /// from the time T/2 the point took for its last half revolution (0 until it has made one; exact
@@ -62,9 +64,8 @@ class CapsuleModel {
   /// frequency from the turn of every material point of the z = 0 trace since the last row
   /// (threed/orbit_frequency.hpp; exact for a stationary shape as the rows get closer; simple shear
   /// only, 0 otherwise and in the first row); gmres_iterations, gmres_residual of the
-  /// last solve (lambda != 1; 0 otherwise); mode_2..mode_6, the shape-mode amplitudes of
-  /// common/shape_modes.hpp (degree-5 rule on the curved elements). Rows must be requested in time
-  /// order.
+  /// last solve (lambda != 1; 0 otherwise). The mode amplitudes by the degree-5 rule on the curved
+  /// elements. Rows must be requested in time order.
   std::vector<std::string> timeseries_columns() const;
   std::vector<double> timeseries_row(double t, const Eigen::VectorXd& state) const;
   /// snapshots/trace_z0_t<T>.csv, snapshots/loads_z0_t<T>.csv (threed/plane_loads.hpp: tensions
@@ -131,5 +132,7 @@ class CapsuleModel {
   /// here resist area change, so such a compression only happens in an element that is folding.
   static constexpr double kMinAreaRatio = 1e-4;
 };
+
+static_assert(Model<CapsuleModel>);  // the contract of the time loop, common/model.hpp
 
 }  // namespace bendcap::threed

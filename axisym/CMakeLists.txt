@@ -1,6 +1,7 @@
 # bendcap::axisym — the meridional boundary-element solver, and the bendcap-axisym binary.
 add_library(bendcap_axisym STATIC
-  meridian_basis.cpp meridian_quadrature.cpp membrane_mechanics.cpp boundary_integral.cpp capsule_model.cpp)
+  ring_kernels.cpp meridian_basis.cpp meridian_quadrature.cpp membrane_mechanics.cpp boundary_integral.cpp
+  capsule_model.cpp)
 add_library(bendcap::axisym ALIAS bendcap_axisym)
 target_link_libraries(bendcap_axisym PUBLIC bendcap::common PRIVATE Boost::headers bendcap::warnings)
 if(OpenMP_CXX_FOUND)

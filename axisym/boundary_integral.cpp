@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "common/ring_kernels.hpp"
+#include "axisym/ring_kernels.hpp"
 
 namespace bendcap::axisym {
 namespace {

@@ -1,6 +1,6 @@
 #pragma once
 // The boundary integrals of eq. (2.2) of [Pozrikidis2001] on the meridian, collocated at the
-// markers, with the ring kernels of common/ring_kernels.hpp:
+// markers, with the ring kernels of axisym/ring_kernels.hpp:
 //   single layer  S_i = int M(x_i, x) Delta f(x) dl(x),
 //   double layer  (A u)_i = PV int D(x_i, x) u(x) dl(x)
 //                        = int D_{a x} (u_x - u_x(x_i)) dl - 4 pi delta_{a x} u_x(x_i) + int D_{a s} u_s dl,
@@ -25,7 +25,7 @@ namespace bendcap::axisym {
 
 class BoundaryIntegral {
  public:
-  /// `elliptic`: how the ring kernels evaluate K and E (common/ring_kernels.hpp).
+  /// `elliptic`: how the ring kernels evaluate K and E (axisym/ring_kernels.hpp).
   BoundaryIntegral(const MeridianBasis& basis, int points_per_element, EllipticIntegrals elliptic);
 
   /// S at every marker [2(N+1)] for the traction jump given at the markers.

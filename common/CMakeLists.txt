@@ -31,9 +31,6 @@ target_include_directories(bendcap_common PRIVATE ${_generated})
 if(OpenMP_CXX_FOUND)
   target_link_libraries(bendcap_common PRIVATE OpenMP::OpenMP_CXX)  # provenance: the thread count
 endif()
-# The batch ring-kernel sums (ring_kernels.cpp) vectorize by `#pragma omp simd`: enable the pragma
-# alone, without the OpenMP runtime.
-target_compile_options(bendcap_common PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-fopenmp-simd>)
 
 if(BENDCAP_BUILD_TESTS)
   file(GLOB BENDCAP_COMMON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*_test.cpp)

@@ -1,5 +1,5 @@
 #pragma once
-// Shape diagnostics shared by both solvers (DESIGN.md, timeseries.csv columns).
+// Shape diagnostics shared by both solvers: the timeseries.csv columns volume, area, a, b, D.
 
 namespace bendcap {
 

@@ -78,7 +78,7 @@ struct DiscretizationParams {
   /// the singular elements (threed/boundary_integral.hpp; the regular rule is fixed).
   int quadrature_points = 6;
   double filter = 36.0;       ///< axisym: exponential filter strength alpha (0 disables)
-  /// axisym: how the ring kernels evaluate K(k) and E(k) (common/ring_kernels.hpp): agm, the
+  /// axisym: how the ring kernels evaluate K(k) and E(k) (axisym/ring_kernels.hpp): agm, the
   /// arithmetic-geometric mean (fast, vectorised); gsl, GSL's Carlson forms (the reference the
   /// quick suite holds agm to).
   EllipticIntegrals elliptic_integrals = EllipticIntegrals::agm;

@@ -46,6 +46,7 @@ CapsuleModel::CapsuleModel(const RunParams& params)
       bending_(BendingLaw::from_params(params.bending)),
       reference_(membrane_reference(mesh_, mesh_.nodes,
                                     uniform_reference_curvature(params.bending.reference, params.shape.equivalent_radius))),
+      symmetry_(mesh_, params.discretization.symmetry == SymmetryKind::z0),
       trace_nodes_(nodes_on_plane_z0(mesh_)) {
   if (params.discretization.load_smoothing > 0) neighbours_ = element_neighbours(mesh_);
   if (params.discretization.bending_operator == BendingOperator::spectral) {
@@ -53,29 +54,9 @@ CapsuleModel::CapsuleModel(const RunParams& params)
                                                                  : SpectralMechanics::default_degree(mesh_.node_count());
     spectral_.emplace(unit_sphere_mesh(params.discretization.level).nodes, mesh_.nodes, degree, reference_.kappa_m);
   }
-  const int n = mesh_.node_count();
   initial_area_elements_.resize(mesh_.element_count());
   for (int e = 0; e < mesh_.element_count(); ++e)
     for (int k = 0; k < 6; ++k) initial_area_elements_[e][k] = signed_area_element(element_nodes(mesh_, e), k);
-  source_.resize(n);
-  mirrored_.assign(n, false);
-  if (params.discretization.symmetry == SymmetryKind::z0) {
-    const std::vector<int> mirror = z_mirror_nodes(mesh_);
-    std::vector<int> target_of(n, -1);
-    for (int i = 0; i < n; ++i) {
-      if (mirror[i] == i) plane_nodes_.push_back(i);
-      if (mesh_.nodes(2, i) >= 0.0 || mirror[i] == i) {
-        target_of[i] = static_cast<int>(targets_.size());
-        targets_.push_back(i);
-      }
-    }
-    for (int i = 0; i < n; ++i) {
-      mirrored_[i] = target_of[i] < 0;
-      source_[i] = mirrored_[i] ? target_of[mirror[i]] : target_of[i];
-    }
-  } else {
-    for (int i = 0; i < n; ++i) targets_.push_back(i), source_[i] = i;
-  }
   // The node of largest x among those at z = 0 (the octahedron's +x vertex, before rotation).
   tracked_node_ = 0;
   for (int i = 0; i < mesh_.node_count(); ++i) {
@@ -88,22 +69,6 @@ Eigen::VectorXd CapsuleModel::initial_state() const {
   return Eigen::Map<const Eigen::VectorXd>(mesh_.nodes.data(), mesh_.nodes.size());
 }
 
-Eigen::Matrix3Xd CapsuleModel::unfold(const Eigen::Matrix3Xd& at_targets) const {
-  const int n = mesh_.node_count();
-  Eigen::Matrix3Xd u(3, n);
-  for (int i = 0; i < n; ++i) {
-    u.col(i) = at_targets.col(source_[i]);
-    if (mirrored_[i]) u(2, i) = -u(2, i);
-  }
-  return u;
-}
-
-Eigen::Matrix3Xd CapsuleModel::expand(const Eigen::Matrix3Xd& at_targets) const {
-  Eigen::Matrix3Xd u = unfold(at_targets);
-  for (int i : plane_nodes_) u(2, i) = 0.0;
-  return u;
-}
-
 CapsuleEvaluation CapsuleModel::refused(std::string why) const {
   refusal_ = std::move(why);
   CapsuleEvaluation out;
@@ -113,7 +78,7 @@ CapsuleEvaluation CapsuleModel::refused(std::string why) const {
 
 CapsuleEvaluation CapsuleModel::evaluate(const Eigen::VectorXd& state) const {
   const Eigen::Matrix3Xd nodes = as_nodes(state);
-  const int T = static_cast<int>(targets_.size());
+  const int T = static_cast<int>(symmetry_.targets().size());
   CapsuleEvaluation out;
   using clock = std::chrono::steady_clock;
   clock::time_point tick = clock::now();
@@ -140,11 +105,11 @@ CapsuleEvaluation CapsuleModel::evaluate(const Eigen::VectorXd& state) const {
   lap(out.timings.loads);
   const VelocityEquation equation{params_.fluid.viscosity, params_.fluid.viscosity_ratio};
   Eigen::Matrix3Xd u_inf(3, T);
-  for (int t = 0; t < T; ++t) u_inf.col(t) = imposed_velocity(params_.flow, nodes.col(targets_[t]));
+  for (int t = 0; t < T; ++t) u_inf.col(t) = imposed_velocity(params_.flow, nodes.col(symmetry_.targets()[t]));
   if (layers_)
     layers_->update(nodes);
   else
-    layers_.emplace(integral_.at(nodes, targets_));
+    layers_.emplace(integral_.at(nodes, symmetry_.targets()));
   const LayerPotentials& layers = *layers_;
   lap(out.timings.quadrature);
   if (!layers.within_budget())
@@ -154,14 +119,14 @@ CapsuleEvaluation CapsuleModel::evaluate(const Eigen::VectorXd& state) const {
   const Eigen::Matrix3Xd S = layers.single_layer(out.loads.df);
   lap(out.timings.single_layer);
   if (equation.explicit_velocity()) {
-    out.velocity = expand(equation.single_layer_velocity(u_inf, S));  // eq. (2.2), lambda = 1
+    out.velocity = symmetry_.node_velocities(equation.single_layer_velocity(u_inf, S));  // eq. (2.2), lambda = 1
     return out;
   }
   // Eq. (2.2), (I - K) u = rhs, with the double layer A of K applied matrix-free to the velocity at
-  // the targets (unfolded onto all nodes), from the last velocity as initial guess.
+  // the targets (carried to all nodes), from the last velocity as initial guess.
   const double c = equation.double_layer_factor();
   const auto K = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
-    const Eigen::Matrix3Xd Av = layers.double_layer(unfold(Eigen::Map<const Eigen::Matrix3Xd>(v.data(), 3, T)));
+    const Eigen::Matrix3Xd Av = layers.double_layer(symmetry_.to_all_nodes(Eigen::Map<const Eigen::Matrix3Xd>(v.data(), 3, T)));
     return c * Eigen::Map<const Eigen::VectorXd>(Av.data(), Av.size());
   };
   const Eigen::Matrix3Xd rhs = equation.right_hand_side(u_inf, S);
@@ -175,7 +140,7 @@ CapsuleEvaluation CapsuleModel::evaluate(const Eigen::VectorXd& state) const {
   lap(out.timings.solve);
   last_velocity_ = u;
   last_solve_ = out.solve;
-  out.velocity = expand(Eigen::Map<const Eigen::Matrix3Xd>(u.data(), 3, T));
+  out.velocity = symmetry_.node_velocities(Eigen::Map<const Eigen::Matrix3Xd>(u.data(), 3, T));
   return out;
 }
 
@@ -309,7 +274,7 @@ void CapsuleModel::restore_history(const ModelHistory& history) {
   const std::vector<double>& u = entry("last_velocity");
   const std::vector<double>& solve = entry("last_solve");
   const std::vector<double>& angles = entry("tracked_angles");
-  if ((!u.empty() && u.size() != 3 * targets_.size()) || solve.size() != 3 || angles.size() % 2 != 0) {
+  if ((!u.empty() && u.size() != 3 * symmetry_.targets().size()) || solve.size() != 3 || angles.size() % 2 != 0) {
     throw CheckpointError("the checkpoint's 3D model history does not fit this mesh");
   }
   // Checkpoints written before the layout was kept have none: the first evaluation builds one.
@@ -317,7 +282,7 @@ void CapsuleModel::restore_history(const ModelHistory& history) {
   if (layout != history.end() && !layout->second.empty()) {
     if (layout->second.size() != 3 * static_cast<size_t>(mesh_.node_count()))
       throw CheckpointError("the checkpoint's 3D model history does not fit this mesh");
-    layers_.emplace(integral_.at(Eigen::Map<const Eigen::Matrix3Xd>(layout->second.data(), 3, mesh_.node_count()), targets_));
+    layers_.emplace(integral_.at(Eigen::Map<const Eigen::Matrix3Xd>(layout->second.data(), 3, mesh_.node_count()), symmetry_.targets()));
   }
   // Checkpoints written before tt_frequency_orbit have no last row: the first row after it reads 0.
   const auto plane = history.find("last_row_plane");

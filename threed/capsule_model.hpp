@@ -18,6 +18,7 @@
 #include "threed/gmres.hpp"
 #include "threed/membrane_mechanics.hpp"
 #include "threed/mesh.hpp"
+#include "threed/mirror_symmetry.hpp"
 #include "threed/spectral_mechanics.hpp"
 
 namespace bendcap::threed {
@@ -88,19 +89,10 @@ class CapsuleModel {
   /// The membrane loads of a state by the configured operator; the spectral one fills only the
   /// traction jump and the normals unless all fields are asked for.
   MembraneLoads loads_of(const Eigen::Matrix3Xd& nodes, SpectralMechanics::Fields fields) const;
-  // Targets of the boundary integrals: every node, or with z0 symmetry those with z >= 0; each
-  // node's velocity is that of target source_[j] (times diag(1, 1, -1) when mirrored_[j]).
-  std::vector<int> targets_;
-  std::vector<int> source_;
-  std::vector<bool> mirrored_;
+  MirrorSymmetry symmetry_;  // the targets of the boundary integrals (discretization.symmetry)
   std::vector<int> trace_nodes_;  // nodes that start on z = 0 (the loads_z0 snapshot, tt_frequency_orbit)
-  std::vector<int> plane_nodes_;  // z0 symmetry: nodes on z = 0, whose velocity has no z part
   std::vector<std::array<double, 6>> initial_area_elements_;  // per element and local node, at t = 0
   std::vector<std::vector<int>> neighbours_;  // with discretization.load_smoothing: element_neighbours
-  /// Values at all nodes [3 x n] from values at the targets [3 x T] (mirrored where needed).
-  Eigen::Matrix3Xd unfold(const Eigen::Matrix3Xd& at_targets) const;
-  /// The node velocities: unfold, with no z part on the plane z = 0.
-  Eigen::Matrix3Xd expand(const Eigen::Matrix3Xd& at_targets) const;
   int tracked_node_;                        // material point for tt_angle
   mutable std::vector<std::pair<double, double>> tracked_angles_;  // (t, unwrapped angle) per row
   mutable double last_row_t_ = 0.0;           // time of the last row

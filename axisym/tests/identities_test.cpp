@@ -9,7 +9,7 @@
 #include "axisym/capsule_model.hpp"
 #include "common/quadrature.hpp"
 #include "common/reference_shapes.hpp"
-#include "common/ring_kernels.hpp"
+#include "axisym/ring_kernels.hpp"
 
 namespace bendcap::axisym {
 namespace {

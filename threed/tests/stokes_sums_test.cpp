@@ -5,6 +5,8 @@
 #include <random>
 #include <vector>
 
+#include "common/stokes_green.hpp"
+
 namespace bendcap::threed {
 namespace {
 
@@ -43,6 +45,25 @@ void expect_blocks_equal_the_plain_sum() {
   for (int b = 0; b < kBlocks; ++b) plain += sum_over_points<kind>(r.points, r.field, first[b], first[b] + kWidth, x0, u0);
   const Eigen::Vector3d blocked = sum_over_blocks<kind, kWidth>(r.points, r.field, first.data(), kBlocks, x0, u0);
   EXPECT_LT((blocked - plain).norm(), kReorderTol * plain.norm());
+}
+
+// The vectorised loops are the kernels of common/stokes_green.hpp, the normalisation of eq. (2.2):
+// sum_q w_q G(x_q - x0) f_q and sum_q w_q K(x_q - x0, n_q) (u_q - u0), summed here matrix by matrix.
+TEST(StokesSums, PlainSumsAreTheKernelsOfTheGreensFunctions) {
+  const RandomPoints r = random_points(37, 11);
+  const Eigen::Vector3d x0(0.1, -0.2, 0.3), u0(0.5, 0.25, -1.0);
+  Eigen::Vector3d single = Eigen::Vector3d::Zero(), dipole = Eigen::Vector3d::Zero();
+  for (int q = 0; q < 37; ++q) {
+    const Eigen::Vector3d d = Eigen::Vector3d(r.points.x[q], r.points.y[q], r.points.z[q]) - x0;
+    const Eigen::Vector3d n(r.points.nx[q], r.points.ny[q], r.points.nz[q]);
+    const Eigen::Vector3d f(r.field.x[q], r.field.y[q], r.field.z[q]);
+    single += r.points.w[q] * stokeslet(d) * f;
+    dipole += r.points.w[q] * stresslet_dot_normal(d, n) * (f - u0);
+  }
+  const Eigen::Vector3d S = sum_over_points<KernelKind::stokeslet>(r.points, r.field, 0, 37, x0, Eigen::Vector3d::Zero());
+  const Eigen::Vector3d D = sum_over_points<KernelKind::stresslet>(r.points, r.field, 0, 37, x0, u0);
+  EXPECT_LT((S - single).norm(), kReorderTol * single.norm());
+  EXPECT_LT((D - dipole).norm(), kReorderTol * dipole.norm());
 }
 
 TEST(StokesSums, BlockedSumEqualsThePlainSumForBothKernels) {

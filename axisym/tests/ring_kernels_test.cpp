@@ -1,4 +1,4 @@
-#include "common/ring_kernels.hpp"
+#include "axisym/ring_kernels.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +12,7 @@
 
 #include "common/stokes_green.hpp"
 
-namespace bendcap {
+namespace bendcap::axisym {
 namespace {
 
 using Eigen::Matrix2d;
@@ -107,9 +107,9 @@ TEST(RingSingleLayer, DiagonalHasTheStatedLogSingularity) {
 }
 
 }  // namespace
-}  // namespace bendcap
+}  // namespace bendcap::axisym
 
-namespace bendcap {
+namespace bendcap::axisym {
 namespace {
 
 // The AGM evaluation of K and E, and the gsl one, against GSL's Carlson forms over the whole range
@@ -148,9 +148,9 @@ TEST(RingKernels, AgmAndGslEllipticIntegralsGiveTheSameKernels) {
 }
 
 }  // namespace
-}  // namespace bendcap
+}  // namespace bendcap::axisym
 
-namespace bendcap {
+namespace bendcap::axisym {
 namespace {
 
 // The batch sums (vectorized over the points, both branches of the moments computed and one
@@ -208,4 +208,4 @@ TEST(RingKernelBatches, EqualThePointKernels) {
 }
 
 }  // namespace
-}  // namespace bendcap
+}  // namespace bendcap::axisym

@@ -1,4 +1,4 @@
-#include "common/ring_kernels.hpp"
+#include "axisym/ring_kernels.hpp"
 
 #include <gsl/gsl_sf_ellint.h>
 
@@ -7,7 +7,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace bendcap {
+namespace bendcap::axisym {
 namespace {
 
 // Everything before the public functions is inlined and its loops unrolled, so that the batch
@@ -272,4 +272,4 @@ void ring_double_layer_row(const Eigen::Vector2d& x0, const RingSourceView& s, c
     double_layer_row<EllipticIntegrals::agm>(x0, s, weight, begin, end, out);
 }
 
-}  // namespace bendcap
+}  // namespace bendcap::axisym

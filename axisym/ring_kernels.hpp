@@ -31,7 +31,7 @@
 
 #include "common/parameters.hpp"
 
-namespace bendcap {
+namespace bendcap::axisym {
 
 /// Coefficient of ln|x - x0| in the diagonal of the ring single layer M (see above).
 inline constexpr double kRingLogCoefficient = -2.0;
@@ -81,4 +81,4 @@ struct RingKernelRow {
 void ring_double_layer_row(const Eigen::Vector2d& x0, const RingSourceView& s, const double* weight, int begin, int end,
                            const RingKernelRow& out, EllipticIntegrals method = EllipticIntegrals::agm);
 
-}  // namespace bendcap
+}  // namespace bendcap::axisym

@@ -15,7 +15,6 @@
 #include "common/timeseries_columns.hpp"
 #include "threed/load_smoothing.hpp"
 #include "threed/net_load.hpp"
-#include "threed/orbit_frequency.hpp"
 #include "threed/plane_loads.hpp"
 #include "threed/plane_trace.hpp"
 #include "threed/successive_substitution.hpp"
@@ -47,7 +46,8 @@ CapsuleModel::CapsuleModel(const RunParams& params)
       reference_(membrane_reference(mesh_, mesh_.nodes,
                                     uniform_reference_curvature(params.bending.reference, params.shape.equivalent_radius))),
       symmetry_(mesh_, params.discretization.symmetry == SymmetryKind::z0),
-      trace_nodes_(nodes_on_plane_z0(mesh_)) {
+      trace_nodes_(nodes_on_plane_z0(mesh_)),
+      tank_treading_(mesh_, trace_nodes_, params.flow.rate, params.flow.kind == FlowKind::simple_shear) {
   if (params.discretization.load_smoothing > 0) neighbours_ = element_neighbours(mesh_);
   if (params.discretization.bending_operator == BendingOperator::spectral) {
     const int degree = params.discretization.harmonic_degree > 0 ? params.discretization.harmonic_degree
@@ -57,12 +57,6 @@ CapsuleModel::CapsuleModel(const RunParams& params)
   initial_area_elements_.resize(mesh_.element_count());
   for (int e = 0; e < mesh_.element_count(); ++e)
     for (int k = 0; k < 6; ++k) initial_area_elements_[e][k] = signed_area_element(element_nodes(mesh_, e), k);
-  // The node of largest x among those at z = 0 (the octahedron's +x vertex, before rotation).
-  tracked_node_ = 0;
-  for (int i = 0; i < mesh_.node_count(); ++i) {
-    const Eigen::Vector3d p = mesh_.nodes.col(i);
-    if (std::abs(p(2)) < 1e-12 && p(0) > mesh_.nodes(0, tracked_node_)) tracked_node_ = i;
-  }
 }
 
 Eigen::VectorXd CapsuleModel::initial_state() const {
@@ -184,36 +178,11 @@ std::vector<double> CapsuleModel::timeseries_row(double t, const Eigen::VectorXd
   const Eigen::Matrix3Xd nodes = as_nodes(state);
   const std::vector<Eigen::Vector2d> trace = z0_trace(mesh_, nodes);
   const TraceMeasures m = trace_measures(trace);
-  // Unwrap the tracked point's polar angle about the centroid by continuity with the last row.
-  const Eigen::Vector2d r = nodes.col(tracked_node_).head<2>() - trace_centroid(trace);
-  const double previous = tracked_angles_.empty() ? 0.0 : tracked_angles_.back().second;
-  const double angle = previous + std::remainder(std::atan2(r(1), r(0)) - previous, 2.0 * std::numbers::pi);
-  tracked_angles_.emplace_back(t, angle);
-  // The last half revolution: the time t* when the point was at angle +- pi, interpolated between
-  // rows. A stationary shape in simple shear is symmetric under x -> -x, so a half revolution takes
-  // T/2 exactly from any starting point: 4 pi / (k T) = 2 pi / (k (t - t*)).
-  double frequency = 0.0;
-  for (size_t j = tracked_angles_.size() - 1; j-- > 0;) {
-    const double swept = std::abs(angle - tracked_angles_[j].second);
-    if (swept < std::numbers::pi) continue;
-    const auto& [t_j, angle_j] = tracked_angles_[j];
-    const auto& [t_k, angle_k] = tracked_angles_[j + 1];
-    const double swept_k = std::abs(angle - angle_k);  // < pi
-    const double t_star = t_k + (t_j - t_k) * (std::numbers::pi - swept_k) / (swept - swept_k);
-    frequency = 2.0 * std::numbers::pi / (params_.flow.rate * (t - t_star));
-    break;
-  }
-  // The same frequency from the motion of every trace point since the last row (simple shear only).
-  Eigen::Matrix2Xd plane(2, static_cast<Eigen::Index>(trace_nodes_.size()));
-  for (size_t i = 0; i < trace_nodes_.size(); ++i) plane.col(static_cast<Eigen::Index>(i)) = nodes.col(trace_nodes_[i]).head<2>();
-  double orbit = 0.0;
-  if (params_.flow.kind == FlowKind::simple_shear && last_row_plane_.cols() == plane.cols())
-    orbit = orbit_frequency(last_row_plane_, plane, t - last_row_t_, trace_centroid(trace), params_.flow.rate);
-  last_row_t_ = t;
-  last_row_plane_ = plane;
+  const TankTreading tt = tank_treading_.record(t, nodes, trace_centroid(trace));
   const SurfaceSamples s = sample_surface(mesh_, nodes, triangle_rule(5));
   std::vector<double> row = shape_row(t, d, {s.x, s.normal, s.weight});
-  for (double v : {m.D_xy, m.theta_xy, angle, frequency, orbit, double(last_solve_.iterations), last_solve_.residual})
+  for (double v : {m.D_xy, m.theta_xy, tt.angle, tt.frequency, tt.orbit_frequency, double(last_solve_.iterations),
+                   last_solve_.residual})
     row.push_back(v);
   return row;
 }
@@ -252,13 +221,7 @@ ModelHistory CapsuleModel::save_history() const {
   ModelHistory h;
   h["last_velocity"] = std::vector<double>(last_velocity_.data(), last_velocity_.data() + last_velocity_.size());
   h["last_solve"] = {double(last_solve_.iterations), last_solve_.residual, last_solve_.converged ? 1.0 : 0.0};
-  std::vector<double>& angles = h["tracked_angles"];
-  for (const auto& [t, angle] : tracked_angles_) angles.insert(angles.end(), {t, angle});
-  std::vector<double>& plane = h["last_row_plane"];
-  if (last_row_plane_.cols() > 0) {
-    plane.push_back(last_row_t_);
-    plane.insert(plane.end(), last_row_plane_.data(), last_row_plane_.data() + last_row_plane_.size());
-  }
+  tank_treading_.save(h);
   // The state the quadrature layout was built for: a restart rebuilds it there (LayerPotentials::update).
   std::vector<double>& layout = h["quadrature_layout_nodes"];
   if (layers_) layout.assign(layers_->layout_nodes().data(), layers_->layout_nodes().data() + layers_->layout_nodes().size());
@@ -273,10 +236,10 @@ void CapsuleModel::restore_history(const ModelHistory& history) {
   };
   const std::vector<double>& u = entry("last_velocity");
   const std::vector<double>& solve = entry("last_solve");
-  const std::vector<double>& angles = entry("tracked_angles");
-  if ((!u.empty() && u.size() != 3 * symmetry_.targets().size()) || solve.size() != 3 || angles.size() % 2 != 0) {
+  if ((!u.empty() && u.size() != 3 * symmetry_.targets().size()) || solve.size() != 3) {
     throw CheckpointError("the checkpoint's 3D model history does not fit this mesh");
   }
+  tank_treading_.restore(history);
   // Checkpoints written before the layout was kept have none: the first evaluation builds one.
   const auto layout = history.find("quadrature_layout_nodes");
   if (layout != history.end() && !layout->second.empty()) {
@@ -284,21 +247,8 @@ void CapsuleModel::restore_history(const ModelHistory& history) {
       throw CheckpointError("the checkpoint's 3D model history does not fit this mesh");
     layers_.emplace(integral_.at(Eigen::Map<const Eigen::Matrix3Xd>(layout->second.data(), 3, mesh_.node_count()), symmetry_.targets()));
   }
-  // Checkpoints written before tt_frequency_orbit have no last row: the first row after it reads 0.
-  const auto plane = history.find("last_row_plane");
-  const Eigen::Index plane_size = 2 * static_cast<Eigen::Index>(trace_nodes_.size());
-  if (plane != history.end() && !plane->second.empty()) {
-    if (plane->second.size() != 1 + static_cast<size_t>(plane_size))
-      throw CheckpointError("the checkpoint's 3D model history does not fit this mesh");
-    last_row_t_ = plane->second[0];
-    last_row_plane_ = Eigen::Map<const Eigen::Matrix2Xd>(plane->second.data() + 1, 2, plane_size / 2);
-  } else {
-    last_row_plane_.resize(2, 0);
-  }
   last_velocity_ = Eigen::Map<const Eigen::VectorXd>(u.data(), static_cast<Eigen::Index>(u.size()));
   last_solve_ = {static_cast<int>(solve[0]), solve[1], solve[2] != 0.0};
-  tracked_angles_.clear();
-  for (std::size_t i = 0; i < angles.size(); i += 2) tracked_angles_.emplace_back(angles[i], angles[i + 1]);
 }
 
 std::string CapsuleModel::state_trouble(const Eigen::VectorXd& state) const {

@@ -19,6 +19,7 @@
 #include "threed/membrane_mechanics.hpp"
 #include "threed/mesh.hpp"
 #include "threed/mirror_symmetry.hpp"
+#include "threed/tank_treading.hpp"
 #include "threed/spectral_mechanics.hpp"
 
 namespace bendcap::threed {
@@ -93,10 +94,7 @@ class CapsuleModel {
   std::vector<int> trace_nodes_;  // nodes that start on z = 0 (the loads_z0 snapshot, tt_frequency_orbit)
   std::vector<std::array<double, 6>> initial_area_elements_;  // per element and local node, at t = 0
   std::vector<std::vector<int>> neighbours_;  // with discretization.load_smoothing: element_neighbours
-  int tracked_node_;                        // material point for tt_angle
-  mutable std::vector<std::pair<double, double>> tracked_angles_;  // (t, unwrapped angle) per row
-  mutable double last_row_t_ = 0.0;           // time of the last row
-  mutable Eigen::Matrix2Xd last_row_plane_;   // (x, y) of the trace_nodes_ at the last row (none before)
+  mutable TankTreadingRecorder tank_treading_;  // fed by timeseries_row, which comes in time order
   mutable std::optional<LayerPotentials> layers_;  // the quadrature of the last state, rebuilt in place
   mutable Eigen::VectorXd last_velocity_;   // GMRES initial guess for the next solve
   mutable SolveReport last_solve_{0, 0.0, true};

@@ -13,8 +13,6 @@
 #include "common/output.hpp"
 #include "common/velocity_equation.hpp"
 #include "common/timeseries_columns.hpp"
-#include "threed/load_smoothing.hpp"
-#include "threed/net_load.hpp"
 #include "threed/plane_loads.hpp"
 #include "threed/plane_trace.hpp"
 #include "threed/successive_substitution.hpp"
@@ -41,19 +39,10 @@ CapsuleModel::CapsuleModel(const RunParams& params)
     : params_(params),
       mesh_(capsule_mesh(params.shape, params.discretization.level)),
       integral_(mesh_, BoundaryIntegral::kDefaultRegularOrder, params.discretization.quadrature_points),
-      membrane_(MembraneLaw::from_params(params.membrane)),
-      bending_(BendingLaw::from_params(params.bending)),
-      reference_(membrane_reference(mesh_, mesh_.nodes,
-                                    uniform_reference_curvature(params.bending.reference, params.shape.equivalent_radius))),
+      mechanics_(mesh_, params),
       symmetry_(mesh_, params.discretization.symmetry == SymmetryKind::z0),
       trace_nodes_(nodes_on_plane_z0(mesh_)),
       tank_treading_(mesh_, trace_nodes_, params.flow.rate, params.flow.kind == FlowKind::simple_shear) {
-  if (params.discretization.load_smoothing > 0) neighbours_ = element_neighbours(mesh_);
-  if (params.discretization.bending_operator == BendingOperator::spectral) {
-    const int degree = params.discretization.harmonic_degree > 0 ? params.discretization.harmonic_degree
-                                                                 : SpectralMechanics::default_degree(mesh_.node_count());
-    spectral_.emplace(unit_sphere_mesh(params.discretization.level).nodes, mesh_.nodes, degree, reference_.kappa_m);
-  }
   initial_area_elements_.resize(mesh_.element_count());
   for (int e = 0; e < mesh_.element_count(); ++e)
     for (int k = 0; k < 6; ++k) initial_area_elements_[e][k] = signed_area_element(element_nodes(mesh_, e), k);
@@ -87,15 +76,7 @@ CapsuleEvaluation CapsuleModel::evaluate(const Eigen::VectorXd& state) const {
   if (!state.allFinite()) return refused("velocity evaluation refused: a stage state is not finite");
   if (const std::string folded = state_trouble(state); !folded.empty())
     return refused("velocity evaluation refused at a stage state: " + folded);
-  out.loads = loads_of(nodes, SpectralMechanics::Fields::traction);
-  if (params_.discretization.load_smoothing > 0) {
-    // The smoothing keeps the net force and torque of the load (threed/net_load.hpp).
-    const LoadMoments moments = load_moments(mesh_, nodes);
-    const NetLoad net = net_load(moments, out.loads.df);
-    for (int sweep = 0; sweep < params_.discretization.load_smoothing; ++sweep)
-      out.loads.df = smooth_over_neighbours(neighbours_, kLoadSmoothingWeight, out.loads.df);
-    restore_net_load(moments, nodes, net, out.loads.df);
-  }
+  out.loads = mechanics_.traction_jump(mesh_, nodes);
   lap(out.timings.loads);
   const VelocityEquation equation{params_.fluid.viscosity, params_.fluid.viscosity_ratio};
   Eigen::Matrix3Xd u_inf(3, T);
@@ -136,11 +117,6 @@ CapsuleEvaluation CapsuleModel::evaluate(const Eigen::VectorXd& state) const {
   last_solve_ = out.solve;
   out.velocity = symmetry_.node_velocities(Eigen::Map<const Eigen::Matrix3Xd>(u.data(), 3, T));
   return out;
-}
-
-MembraneLoads CapsuleModel::loads_of(const Eigen::Matrix3Xd& nodes, SpectralMechanics::Fields fields) const {
-  if (spectral_) return spectral_->loads(nodes, membrane_, bending_, fields);
-  return membrane_loads(mesh_, nodes, reference_, membrane_, bending_, params_.discretization.bending_operator);
 }
 
 Eigen::VectorXd CapsuleModel::velocity(const Eigen::VectorXd& state) const {
@@ -192,7 +168,7 @@ void CapsuleModel::write_snapshot(const std::filesystem::path& dir, double t, co
   const std::string stamp = snapshot_stamp(t);
   const std::vector<Eigen::Vector2d> trace = z0_trace(mesh_, nodes);
   write_trace_csv(dir / ("trace_z0_" + stamp + ".csv"), trace);
-  const MembraneLoads loads = loads_of(nodes, SpectralMechanics::Fields::all);
+  const MembraneLoads loads = mechanics_.all_fields(mesh_, nodes);
   write_plane_loads_csv(dir / ("loads_z0_" + stamp + ".csv"), nodes, loads, trace_nodes_,
                         trace_centroid(trace));
   if (!params_.output.vtk) return;

@@ -20,7 +20,7 @@
 #include "threed/mesh.hpp"
 #include "threed/mirror_symmetry.hpp"
 #include "threed/tank_treading.hpp"
-#include "threed/spectral_mechanics.hpp"
+#include "threed/traction_jump.hpp"
 
 namespace bendcap::threed {
 
@@ -83,17 +83,10 @@ class CapsuleModel {
   RunParams params_;
   TriangleMesh mesh_;
   BoundaryIntegral integral_;
-  MembraneLaw membrane_;
-  BendingLaw bending_;
-  MembraneReference reference_;
-  std::optional<SpectralMechanics> spectral_;  // with discretization.bending_operator = spectral
-  /// The membrane loads of a state by the configured operator; the spectral one fills only the
-  /// traction jump and the normals unless all fields are asked for.
-  MembraneLoads loads_of(const Eigen::Matrix3Xd& nodes, SpectralMechanics::Fields fields) const;
+  TractionJump mechanics_;  // from the node positions to the traction jump (3.9)
   MirrorSymmetry symmetry_;  // the targets of the boundary integrals (discretization.symmetry)
   std::vector<int> trace_nodes_;  // nodes that start on z = 0 (the loads_z0 snapshot, tt_frequency_orbit)
   std::vector<std::array<double, 6>> initial_area_elements_;  // per element and local node, at t = 0
-  std::vector<std::vector<int>> neighbours_;  // with discretization.load_smoothing: element_neighbours
   mutable TankTreadingRecorder tank_treading_;  // fed by timeseries_row, which comes in time order
   mutable std::optional<LayerPotentials> layers_;  // the quadrature of the last state, rebuilt in place
   mutable Eigen::VectorXd last_velocity_;   // GMRES initial guess for the next solve

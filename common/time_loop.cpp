@@ -1,6 +1,9 @@
 #include "common/time_loop.hpp"
 
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdio>
 
 namespace bendcap {
 
@@ -39,6 +42,25 @@ std::string progress_line(double t, double t_end, long step, long steps, double 
   std::snprintf(buf, sizeof buf, "  t = %.4f / %.4f  step %ld / %ld  dt = %.3g (%d stage%s)  D = %.5f  ETA %s   ", t,
                 t_end, step, steps, dt, stages, stages == 1 ? "" : "s", D, duration_text(eta_seconds).c_str());
   return buf;
+}
+
+ProgressDisplay::ProgressDisplay(bool shown, long first_step)
+    : shown_(shown && isatty(fileno(stderr))),
+      first_step_(first_step),
+      start_(std::chrono::steady_clock::now()),
+      last_(start_) {}
+
+ProgressDisplay::~ProgressDisplay() {
+  if (shown_) std::fprintf(stderr, "\r%100s\r", "");
+}
+
+void ProgressDisplay::update(double t, double t_end, long step, long steps, double dt, int stages, double D) {
+  const auto now = std::chrono::steady_clock::now();
+  if (!shown_ || now - last_ <= std::chrono::seconds(1)) return;
+  last_ = now;
+  const double elapsed = std::chrono::duration<double>(now - start_).count();
+  const double eta = elapsed * double(steps - step) / double(step - first_step_);
+  std::fprintf(stderr, "\r%s", progress_line(t, t_end, step, steps, dt, stages, D, eta).c_str());
 }
 
 }  // namespace bendcap

@@ -18,17 +18,15 @@
 
 #include <Eigen/Core>
 #include <chrono>
-#include <cstdio>
 #include <filesystem>
 #include <optional>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "common/checkpoint.hpp"
 #include "common/diagnostics.hpp"
-#include "common/model.hpp"
 #include "common/interrupt.hpp"
+#include "common/model.hpp"
 #include "common/output.hpp"
 #include "common/parameters.hpp"
 #include "common/state_checks.hpp"
@@ -72,6 +70,36 @@ std::string trouble_message(long step, double t, const std::string& check, long 
 std::string progress_line(double t, double t_end, long step, long steps, double dt, int stages, double D,
                           double eta_seconds);
 
+/// The progress line on a terminal's stderr, rewritten at most once a second and cleared at the end.
+class ProgressDisplay {
+ public:
+  /// Shown only when `shown` (not --quiet) and stderr is a terminal; `first_step` is where this
+  /// invocation starts, for the estimate of the time left.
+  ProgressDisplay(bool shown, long first_step);
+  ~ProgressDisplay();
+  ProgressDisplay(const ProgressDisplay&) = delete;
+  ProgressDisplay& operator=(const ProgressDisplay&) = delete;
+  void update(double t, double t_end, long step, long steps, double dt, int stages, double D);
+
+ private:
+  bool shown_;
+  long first_step_;
+  std::chrono::steady_clock::time_point start_, last_;
+};
+
+/// The first failed check of a state after a step, or "": a step the integrator refused (rkc: too
+/// many stages), then a failed or refused evaluation (it explains a non-finite state that follows
+/// from it), a non-finite entry, degenerate geometry (the volume is checked by the caller).
+template <Model M>
+std::string step_trouble(const M& model, const TimeStepper& stepper, const std::string& evaluation_trouble,
+                         const Eigen::VectorXd& state) {
+  if (!stepper.trouble().empty()) return stepper.trouble();
+  if (!evaluation_trouble.empty()) return evaluation_trouble;
+  if (const Eigen::Index i = first_non_finite(state); i >= 0)
+    return "non-finite state: entry " + std::to_string(i) + " of the state vector is " + std::to_string(state[i]);
+  return model.state_trouble(state);
+}
+
 template <Model M>
 TimeLoopReport run_time_loop(const M& model, const RunParams& params, const TimeLoopSetup& setup) {
   using clock = std::chrono::steady_clock;
@@ -111,7 +139,6 @@ TimeLoopReport run_time_loop(const M& model, const RunParams& params, const Time
     state = model.initial_state();
     report.initial = model.diagnostics(state);
   }
-  const bool progress = !setup.quiet && isatty(fileno(stderr));
 
   auto record = [&](long step) {  // the outputs of a whole step: written whole
     const InterruptsDeferred deferred;
@@ -140,7 +167,7 @@ TimeLoopReport run_time_loop(const M& model, const RunParams& params, const Time
   if (!setup.resume) record(0);
   report.last_step = report.first_step;
   ShapeDiagnostics now = report.initial;
-  auto last_progress = start;
+  ProgressDisplay progress(!setup.quiet, report.first_step);
   for (long step = report.first_step + 1; step <= steps; ++step) {
     // The state before the step: the last good state should this step fail.
     const Eigen::VectorXd good_state = state;
@@ -166,21 +193,11 @@ TimeLoopReport run_time_loop(const M& model, const RunParams& params, const Time
       history_of_last_step = good_history;
       break;
     }
-    // A failed or refused evaluation first: it explains a non-finite state that follows from it.
-    std::string trouble;
-    if (!stepper.trouble().empty()) {  // a step the integrator refused (rkc: too many stages)
-      trouble = stepper.trouble();
-    } else if (!evaluation_trouble.empty()) {
-      trouble = evaluation_trouble;
-    } else if (const Eigen::Index i = first_non_finite(state); i >= 0) {
-      trouble = "non-finite state: entry " + std::to_string(i) + " of the state vector is " + std::to_string(state[i]);
-    } else {
-      trouble = model.state_trouble(state);
-      if (trouble.empty()) {
-        now = model.diagnostics(state);
-        report.max_volume_change = std::max(report.max_volume_change, std::abs(now.volume / report.initial.volume - 1.0));
-        trouble = volume_trouble(now.volume, report.initial.volume, time.volume_change_limit);
-      }
+    std::string trouble = step_trouble(model, stepper, evaluation_trouble, state);
+    if (trouble.empty()) {
+      now = model.diagnostics(state);
+      report.max_volume_change = std::max(report.max_volume_change, std::abs(now.volume / report.initial.volume - 1.0));
+      trouble = volume_trouble(now.volume, report.initial.volume, time.volume_change_limit);
     }
     if (!trouble.empty()) {
       report.status = RunStatus::failed;
@@ -198,19 +215,12 @@ TimeLoopReport run_time_loop(const M& model, const RunParams& params, const Time
     report.last_step = step;
     record(step);
     if (checkpoint_every > 0 && step % checkpoint_every == 0 && step < steps) write_final_checkpoint(step, model.save_history());
-    if (progress && clock::now() - last_progress > std::chrono::seconds(1)) {
-      last_progress = clock::now();
-      const double elapsed = std::chrono::duration<double>(last_progress - start).count();
-      const double eta = elapsed * double(steps - step) / double(step - report.first_step);
-      std::fprintf(stderr, "\r%s", progress_line(step * report.dt, time.t_end, step, steps, report.dt,
-                                                 stepper.last_stages(), now.D, eta).c_str());
-    }
+    progress.update(step * report.dt, time.t_end, step, steps, report.dt, stepper.last_stages(), now.D);
     if ((report.signal = interrupt_signal()) != 0 && step < steps) {
       report.status = RunStatus::interrupted;
       break;
     }
   }
-  if (progress) std::fprintf(stderr, "\r%100s\r", "");
   if (report.status != RunStatus::failed) {
     write_final_checkpoint(report.last_step, history_of_last_step ? *history_of_last_step : model.save_history());
   }

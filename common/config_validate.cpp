@@ -41,16 +41,18 @@ class Checker {
   std::optional<Problem> first_;
 };
 
-}  // namespace
+bool positive(double v) { return std::isfinite(v) && v > 0; }
+bool non_negative(double v) { return std::isfinite(v) && v >= 0; }
+bool finite(double v) { return std::isfinite(v); }
+template <class Pred>
+bool all(std::span<const double> v, Pred pred) {
+  return std::all_of(v.begin(), v.end(), pred);
+}
 
-std::optional<Problem> first_problem(const RunParams& p, SolverKind solver) {
-  const auto positive = [](double v) { return std::isfinite(v) && v > 0; };
-  const auto non_negative = [](double v) { return std::isfinite(v) && v >= 0; };
-  const auto finite = [](double v) { return std::isfinite(v); };
-  const auto all = [](std::span<const double> v, auto pred) { return std::all_of(v.begin(), v.end(), pred); };
-  const bool axisym = solver == SolverKind::axisym;
-  Checker c;
+// Each group of checks records into c only if nothing failed before: called in this order,
+// they find the same first problem as one list.
 
+void check_physics(const RunParams& p, Checker& c) {
   c.in_range(positive(p.fluid.viscosity), "fluid.viscosity", p.fluid.viscosity, "a number > 0");
   c.in_range(positive(p.fluid.viscosity_ratio), "fluid.viscosity_ratio", p.fluid.viscosity_ratio,
              "a number > 0");
@@ -98,7 +100,10 @@ std::optional<Problem> first_problem(const RunParams& p, SolverKind solver) {
              p.bending.poisson_ratio, "a number in (-1, 0.5]");
 
   c.in_range(non_negative(p.flow.rate), "flow.rate", p.flow.rate, "a number >= 0");
+}
 
+void check_discretization(const RunParams& p, SolverKind solver, Checker& c) {
+  const bool axisym = solver == SolverKind::axisym;
   const DiscretizationParams& d = p.discretization;
   c.in_range(d.level >= 0 && d.level <= 5, "discretization.level", d.level, "an integer in 0..5");
   c.in_range(d.elements >= 8 && d.elements <= 4096, "discretization.elements", d.elements,
@@ -113,7 +118,9 @@ std::optional<Problem> first_problem(const RunParams& p, SolverKind solver) {
              "an integer in 0..64");
   c.in_range(d.harmonic_degree >= 0 && d.harmonic_degree <= 200, "discretization.harmonic_degree",
              d.harmonic_degree, "an integer in 0..200 (0: chosen by the level)");
+}
 
+void check_time_and_output(const RunParams& p, Checker& c) {
   c.in_range(positive(p.time.dt), "time.dt", p.time.dt, "a number > 0");
   c.in_range(non_negative(p.time.t_end), "time.t_end", p.time.t_end, "a number >= 0");
   // t_end / dt whole steps: at most kMaxSteps. (A dt longer than t_end is fine: the run takes one
@@ -151,71 +158,93 @@ std::optional<Problem> first_problem(const RunParams& p, SolverKind solver) {
   }
   c.in_range(non_negative(p.output.checkpoint_every), "output.checkpoint_every", p.output.checkpoint_every,
              "a number >= 0 (0: checkpoint only at the end and on an interruption)");
+}
 
-  // Combinations.
+/// What only the 3D solver can do, refused for axisym.
+void check_axisym_combination(const RunParams& p, Checker& c) {
   const FlowKind flow = p.flow.kind;
-  if (axisym) {
-    c.require(flow != FlowKind::simple_shear && flow != FlowKind::planar_extension, "flow.kind",
-              toml_text(flow), std::string(name_of(flow)) + " needs the 3D solver",
-              "quiescent or uniaxial_extension with axisym");
-    c.require(p.shape.kind != ShapeKind::spheroid || p.shape.axes[1] == p.shape.axes[2], "shape.axes",
-              toml_text(p.shape.axes), "axisym needs axes[1] == axes[2] (symmetry about x)", "");
-    c.require(std::all_of(p.shape.modes.begin(), p.shape.modes.end(), [](const ShapeMode& m) { return m.order == 0; }),
-              "shape.modes", toml_text(p.shape.modes), "axisym takes zonal modes only (m = 0: symmetry about x)", "");
-    c.require(all(p.shape.rotation, [](double a) { return a == 0; }), "shape.rotation",
-              toml_text(p.shape.rotation), "axisym takes no rotation",
-              "[0.0, 0.0, 0.0]: the axis of symmetry is x");
-    c.require(p.discretization.symmetry == SymmetryKind::none, "discretization.symmetry",
-              toml_text(p.discretization.symmetry), "symmetry is a 3D option", "none with axisym");
-    c.require(p.discretization.node_motion == NodeMotion::material, "discretization.node_motion",
-              toml_text(p.discretization.node_motion), "node_motion is a 3D option", "material with axisym");
-    c.require(p.discretization.bending_operator == DiscretizationParams{}.bending_operator,
-              "discretization.bending_operator", toml_text(p.discretization.bending_operator),
-              "bending_operator is a 3D option", "no bending_operator with axisym");
-    c.require(p.discretization.harmonic_degree == 0, "discretization.harmonic_degree",
-              toml_text(p.discretization.harmonic_degree), "harmonic_degree is a 3D option", "0 with axisym");
-    c.require(p.discretization.load_smoothing == 0, "discretization.load_smoothing",
-              toml_text(p.discretization.load_smoothing), "load_smoothing is a 3D option", "0 with axisym");
-  } else {
-    c.require(p.discretization.elliptic_integrals == DiscretizationParams{}.elliptic_integrals,
-              "discretization.elliptic_integrals", toml_text(p.discretization.elliptic_integrals),
-              "elliptic_integrals is an axisym option (the 3D kernels need none)", "no elliptic_integrals with threed");
-    // Every shape and flow here is symmetric about z = 0 unless the shape is turned about x or y,
-    // or has a mode odd in z (m < 0: sin(|m| phi), phi measured from y toward z).
-    c.require(p.discretization.symmetry == SymmetryKind::none ||
-                  (p.shape.rotation[0] == 0 && p.shape.rotation[1] == 0),
-              "shape.rotation", toml_text(p.shape.rotation),
-              "symmetry z0 needs a shape symmetric about z = 0", "rotation about z only: [0.0, 0.0, angle]");
-    c.require(p.discretization.symmetry == SymmetryKind::none ||
-                  std::all_of(p.shape.modes.begin(), p.shape.modes.end(), [](const ShapeMode& m) { return m.order >= 0; }),
-              "shape.modes", toml_text(p.shape.modes), "symmetry z0 needs modes with m >= 0 (m < 0 is odd in z)",
-              "symmetry = \"none\", or m >= 0");
-    c.require(p.discretization.node_motion == NodeMotion::material ||
-                  p.membrane.law == MembraneLawKind::none || p.membrane.elastic_modulus == 0,
-              "discretization.node_motion", toml_text(p.discretization.node_motion),
-              "normal node motion loses the material points the elastic tensions need",
-              "material, or membrane.law = \"none\" / elastic_modulus = 0");
-    const DiscretizationParams& d3 = p.discretization;
-    const long nodes = 16L * (1L << (2 * std::clamp(d3.level, 0, 5))) + 2;  // threed/mesh.hpp
-    c.require(d3.harmonic_degree == 0 || d3.bending_operator == BendingOperator::spectral,
-              "discretization.harmonic_degree", toml_text(d3.harmonic_degree),
-              "harmonic_degree is used only by the spectral bending_operator", "0, or bending_operator = \"spectral\"");
-    c.require(long(d3.harmonic_degree + 1) * (d3.harmonic_degree + 1) <= nodes, "discretization.harmonic_degree",
-              toml_text(d3.harmonic_degree),
-              "(degree + 1)^2 coefficients need at least as many nodes (" + std::to_string(nodes) + " at level " +
-                  std::to_string(d3.level) + ")",
-              "0 (chosen by the level)");
-    c.require(p.bending.law == BendingLawKind::cartesian, "bending.law", toml_text(p.bending.law),
-              std::string(name_of(p.bending.law)) + " is an axisym law", "cartesian with threed");
-    c.require(p.bending.reference != BendingReference::initial, "bending.reference",
-              toml_text(p.bending.reference), "initial is axisym only", "flat or sphere with threed");
-  }
+  c.require(flow != FlowKind::simple_shear && flow != FlowKind::planar_extension, "flow.kind",
+            toml_text(flow), std::string(name_of(flow)) + " needs the 3D solver",
+            "quiescent or uniaxial_extension with axisym");
+  c.require(p.shape.kind != ShapeKind::spheroid || p.shape.axes[1] == p.shape.axes[2], "shape.axes",
+            toml_text(p.shape.axes), "axisym needs axes[1] == axes[2] (symmetry about x)", "");
+  c.require(std::all_of(p.shape.modes.begin(), p.shape.modes.end(), [](const ShapeMode& m) { return m.order == 0; }),
+            "shape.modes", toml_text(p.shape.modes), "axisym takes zonal modes only (m = 0: symmetry about x)", "");
+  c.require(all(p.shape.rotation, [](double a) { return a == 0; }), "shape.rotation",
+            toml_text(p.shape.rotation), "axisym takes no rotation",
+            "[0.0, 0.0, 0.0]: the axis of symmetry is x");
+  c.require(p.discretization.symmetry == SymmetryKind::none, "discretization.symmetry",
+            toml_text(p.discretization.symmetry), "symmetry is a 3D option", "none with axisym");
+  c.require(p.discretization.node_motion == NodeMotion::material, "discretization.node_motion",
+            toml_text(p.discretization.node_motion), "node_motion is a 3D option", "material with axisym");
+  c.require(p.discretization.bending_operator == DiscretizationParams{}.bending_operator,
+            "discretization.bending_operator", toml_text(p.discretization.bending_operator),
+            "bending_operator is a 3D option", "no bending_operator with axisym");
+  c.require(p.discretization.harmonic_degree == 0, "discretization.harmonic_degree",
+            toml_text(p.discretization.harmonic_degree), "harmonic_degree is a 3D option", "0 with axisym");
+  c.require(p.discretization.load_smoothing == 0, "discretization.load_smoothing",
+            toml_text(p.discretization.load_smoothing), "load_smoothing is a 3D option", "0 with axisym");
+}
+
+/// What only the axisymmetric solver can do, and what needs a symmetric shape, refused for threed.
+void check_threed_combination(const RunParams& p, Checker& c) {
+  c.require(p.discretization.elliptic_integrals == DiscretizationParams{}.elliptic_integrals,
+            "discretization.elliptic_integrals", toml_text(p.discretization.elliptic_integrals),
+            "elliptic_integrals is an axisym option (the 3D kernels need none)", "no elliptic_integrals with threed");
+  // Every shape and flow here is symmetric about z = 0 unless the shape is turned about x or y,
+  // or has a mode odd in z (m < 0: sin(|m| phi), phi measured from y toward z).
+  c.require(p.discretization.symmetry == SymmetryKind::none ||
+                (p.shape.rotation[0] == 0 && p.shape.rotation[1] == 0),
+            "shape.rotation", toml_text(p.shape.rotation),
+            "symmetry z0 needs a shape symmetric about z = 0", "rotation about z only: [0.0, 0.0, angle]");
+  c.require(p.discretization.symmetry == SymmetryKind::none ||
+                std::all_of(p.shape.modes.begin(), p.shape.modes.end(), [](const ShapeMode& m) { return m.order >= 0; }),
+            "shape.modes", toml_text(p.shape.modes), "symmetry z0 needs modes with m >= 0 (m < 0 is odd in z)",
+            "symmetry = \"none\", or m >= 0");
+  c.require(p.discretization.node_motion == NodeMotion::material ||
+                p.membrane.law == MembraneLawKind::none || p.membrane.elastic_modulus == 0,
+            "discretization.node_motion", toml_text(p.discretization.node_motion),
+            "normal node motion loses the material points the elastic tensions need",
+            "material, or membrane.law = \"none\" / elastic_modulus = 0");
+  const DiscretizationParams& d3 = p.discretization;
+  const long nodes = 16L * (1L << (2 * std::clamp(d3.level, 0, 5))) + 2;  // threed/mesh.hpp
+  c.require(d3.harmonic_degree == 0 || d3.bending_operator == BendingOperator::spectral,
+            "discretization.harmonic_degree", toml_text(d3.harmonic_degree),
+            "harmonic_degree is used only by the spectral bending_operator", "0, or bending_operator = \"spectral\"");
+  c.require(long(d3.harmonic_degree + 1) * (d3.harmonic_degree + 1) <= nodes, "discretization.harmonic_degree",
+            toml_text(d3.harmonic_degree),
+            "(degree + 1)^2 coefficients need at least as many nodes (" + std::to_string(nodes) + " at level " +
+                std::to_string(d3.level) + ")",
+            "0 (chosen by the level)");
+  c.require(p.bending.law == BendingLawKind::cartesian, "bending.law", toml_text(p.bending.law),
+            std::string(name_of(p.bending.law)) + " is an axisym law", "cartesian with threed");
+  c.require(p.bending.reference != BendingReference::initial, "bending.reference",
+            toml_text(p.bending.reference), "initial is axisym only", "flat or sphere with threed");
+}
+
+/// Something must drive or restore the capsule.
+void check_something_moves(const RunParams& p, Checker& c) {
+  const FlowKind flow = p.flow.kind;
   const bool driven = flow != FlowKind::quiescent && p.flow.rate > 0;
   const bool restored = (p.membrane.law != MembraneLawKind::none && p.membrane.elastic_modulus > 0) ||
                         p.bending.modulus > 0 || p.membrane.surface_tension > 0;
   c.require(driven || restored, "flow.kind", toml_text(flow), "nothing drives or restores the capsule",
             "a flow with rate > 0, or a restoring force: membrane.elastic_modulus > 0 (with a "
             "membrane.law), bending.modulus > 0 or membrane.surface_tension > 0");
+}
+
+}  // namespace
+
+std::optional<Problem> first_problem(const RunParams& p, SolverKind solver) {
+  Checker c;
+  check_physics(p, c);
+  check_discretization(p, solver, c);
+  check_time_and_output(p, c);
+  if (solver == SolverKind::axisym)
+    check_axisym_combination(p, c);
+  else
+    check_threed_combination(p, c);
+  check_something_moves(p, c);
   return c.first();
 }
 

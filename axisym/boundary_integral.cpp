@@ -15,7 +15,7 @@ RingSourceView view(const SourcePoints& s) { return {s.x.data(), s.sigma.data(),
 }  // namespace
 
 BoundaryIntegral::BoundaryIntegral(const MeridianBasis& basis, int points_per_element, EllipticIntegrals elliptic)
-    : N_(basis.intervals()),
+    : intervals_(basis.intervals()),
       element_angle_(basis.theta(1) - basis.theta(0)),
       elliptic_(elliptic),
       coarse_(gauss_points(basis, points_per_element, 1)),
@@ -35,7 +35,7 @@ BoundaryIntegral::Treatment BoundaryIntegral::treatment(int i, int e, const Eige
 
 Eigen::VectorXd BoundaryIntegral::single_layer(const Eigen::VectorXd& x, const Eigen::VectorXd& sigma,
                                                const Eigen::VectorXd& df_x, const Eigen::VectorXd& df_sigma) const {
-  const int n = N_ + 1;
+  const int n = intervals_ + 1;
   const SourcePoints coarse = source_points(coarse_, x, sigma);
   const SourcePoints fine = source_points(fine_, x, sigma);
   // Force density per unit theta, f ds/dtheta, at the points of each set.
@@ -60,12 +60,12 @@ Eigen::VectorXd BoundaryIntegral::single_layer(const Eigen::VectorXd& x, const E
 #pragma omp parallel for schedule(dynamic, 4)
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector2d x0(x(i), sigma(i));
-    const bool on_axis = (i == 0 || i == N_);
+    const bool on_axis = (i == 0 || i == intervals_);
     const double theta_i = i * element_angle_;
     // Every element by its coarse points; the near ones then trade them for their fine points.
     Eigen::Vector2d sum = ring_single_layer_sum(x0, view(coarse), wg_coarse.col(0).data(), wg_coarse.col(1).data(), 0,
                                                 coarse_.size(), elliptic_);
-    for (int e = 0; e < N_; ++e) {
+    for (int e = 0; e < intervals_; ++e) {
       const Treatment how = treatment(i, e, x, sigma);
       if (how == Treatment::far) continue;
       sum -= ring_single_layer_sum(x0, view(coarse), wg_coarse.col(0).data(), wg_coarse.col(1).data(), e * Q, (e + 1) * Q, elliptic_);
@@ -93,7 +93,7 @@ Eigen::VectorXd BoundaryIntegral::single_layer(const Eigen::VectorXd& x, const E
 }
 
 Eigen::MatrixXd BoundaryIntegral::double_layer_operator(const Eigen::VectorXd& x, const Eigen::VectorXd& sigma) const {
-  const int n = N_ + 1;
+  const int n = intervals_ + 1;
   const SourcePoints coarse = source_points(coarse_, x, sigma);
   const SourcePoints fine = source_points(fine_, x, sigma);
   // Quadrature weight times ds/dtheta at the points.
@@ -116,7 +116,7 @@ Eigen::MatrixXd BoundaryIntegral::double_layer_operator(const Eigen::VectorXd& x
       ring_double_layer_row(x0, view(coarse), w_coarse.data(), 0, P, {&W(i, 0), &W(i, P), &W(n + i, 0), &W(n + i, P)},
                             elliptic_);
       Eigen::Vector2d translation = Eigen::Vector2d::Zero();  // int D_{a x} dl, for the subtraction of u_x(x_i)
-      for (int e = 0; e < N_; ++e) {
+      for (int e = 0; e < intervals_; ++e) {
         if (treatment(i, e, x, sigma) == Treatment::far) continue;
         for (const int row : {i, n + i}) W.row(row).segment(e * Q, Q).setZero(), W.row(row).segment(P + e * Q, Q).setZero();
         ring_double_layer_row(x0, view(fine), w_fine.data(), e * F, (e + 1) * F,

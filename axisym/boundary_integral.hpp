@@ -39,7 +39,7 @@ class BoundaryIntegral {
   enum class Treatment { far, near, holds_target };
   Treatment treatment(int target, int element, const Eigen::VectorXd& x, const Eigen::VectorXd& sigma) const;
 
-  int N_;
+  int intervals_;  // meridian elements from pole to pole
   double element_angle_;
   EllipticIntegrals elliptic_;
   PointSet coarse_, fine_, log_start_, log_end_;

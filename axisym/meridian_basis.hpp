@@ -25,8 +25,8 @@ class MeridianBasis {
   /// N intervals between N+1 markers; filter strength alpha >= 0.
   MeridianBasis(int intervals, double filter_alpha);
 
-  int intervals() const { return N_; }
-  int nodes() const { return N_ + 1; }
+  int intervals() const { return intervals_; }
+  int nodes() const { return intervals_ + 1; }
   /// Marker angle theta_j.
   double theta(int j) const;
 
@@ -49,7 +49,7 @@ class MeridianBasis {
   // [(N+1) x (N+1)]: node values -> filtered coefficients.
   Eigen::MatrixXd analysis(Parity parity) const;
 
-  int N_;
+  int intervals_;
   Eigen::VectorXd filter_;  // filter factor per mode k = 0..N
   Eigen::MatrixXd analysis_even_, analysis_odd_;
 };

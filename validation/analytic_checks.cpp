@@ -43,7 +43,7 @@ std::string fitted_column(const std::string& theory, const RunData& run) {
 
 }  // namespace
 
-void evaluate_rate(const Check& check, const Loaded& runs, CheckResult& result) {
+void evaluate_rate(const Check& check, const LoadedRuns& runs, CheckResult& result) {
   const std::string theory = check.text("theory");
   TextTable table;
   table.caption = "Decay rate, least-squares fit of the log of the column against t; theory " + theory_formula(theory);
@@ -81,7 +81,7 @@ void evaluate_rate(const Check& check, const Loaded& runs, CheckResult& result) 
   result.figures.push_back(fig);
 }
 
-void evaluate_steady(const Check& check, const Loaded& runs, CheckResult& result) {
+void evaluate_steady(const Check& check, const LoadedRuns& runs, CheckResult& result) {
   const std::string theory = check.text("theory");
   const std::string column = check.text("column", "D_xy");
   TextTable table;

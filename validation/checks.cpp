@@ -34,7 +34,7 @@ void set_metric(const Check& check, CheckResult& result, const std::string& name
   }
 }
 
-Panel history_panel(const std::string& quantity, const Loaded& runs, const std::vector<std::string>& labels,
+Panel history_panel(const std::string& quantity, const LoadedRuns& runs, const std::vector<std::string>& labels,
                     const std::string& time_unit) {
   Panel p;
   p.title = quantity + "(t)";
@@ -60,7 +60,7 @@ Panel history_panel(const std::string& quantity, const Loaded& runs, const std::
 namespace {
 
 // Metrics every kind offers: volume conservation and the final D.
-void common_metrics(const Check& check, const Loaded& runs, CheckResult& result) {
+void common_metrics(const Check& check, const LoadedRuns& runs, CheckResult& result) {
   for (size_t i = 0; i < runs.size(); ++i) {
     set_metric(check, result, "max_volume_change", check.runs[i].label, runs[i].max_volume_change);
     const auto& D = runs[i].series.column("D");
@@ -86,7 +86,7 @@ CheckResult evaluate_check(const Check& check, const EvalContext& ctx) {
     m.reason = s.reason;
     result.metrics.push_back(m);
   }
-  Loaded runs;
+  LoadedRuns runs;
   for (const RunSpec& spec : check.runs) {
     const RunOutcome& o = ctx.outcomes->at(spec.key());
     RunRecord rec{spec.label, "", o.command, o.dir.string(), "", o.exit_code, o.wall_seconds, o.cpu_seconds};

@@ -58,20 +58,20 @@ CheckResult evaluate_check(const Check& check, const EvalContext& ctx);
 
 /// Kind implementations: fill result.metrics (value, run; verdicts are set by evaluate_check),
 /// tables, figures. `runs` is parallel to check.runs. They may throw std::runtime_error.
-using Loaded = std::vector<RunData>;
-void evaluate_pair(const Check& check, const Loaded& runs, CheckResult& result);
-void evaluate_rate(const Check& check, const Loaded& runs, CheckResult& result);
-void evaluate_steady(const Check& check, const Loaded& runs, CheckResult& result);
-void evaluate_reference(const Check& check, const Loaded& runs, CheckResult& result);
-void evaluate_golden(const Check& check, const Loaded& runs, const EvalContext& ctx, CheckResult& result);
-void evaluate_family(const Check& check, const Loaded& runs, CheckResult& result);
-void evaluate_profile(const Check& check, const Loaded& runs, CheckResult& result);
+using LoadedRuns = std::vector<RunData>;
+void evaluate_pair(const Check& check, const LoadedRuns& runs, CheckResult& result);
+void evaluate_rate(const Check& check, const LoadedRuns& runs, CheckResult& result);
+void evaluate_steady(const Check& check, const LoadedRuns& runs, CheckResult& result);
+void evaluate_reference(const Check& check, const LoadedRuns& runs, CheckResult& result);
+void evaluate_golden(const Check& check, const LoadedRuns& runs, const EvalContext& ctx, CheckResult& result);
+void evaluate_family(const Check& check, const LoadedRuns& runs, CheckResult& result);
+void evaluate_profile(const Check& check, const LoadedRuns& runs, CheckResult& result);
 
 /// Sets the value of every metric spec named `name` about run `label` (or the default run).
 void set_metric(const Check& check, CheckResult& result, const std::string& name, const std::string& label, double value);
 
 /// The panel of a, b, D against t for the given runs (pair and golden checks).
-Panel history_panel(const std::string& quantity, const Loaded& runs, const std::vector<std::string>& labels,
+Panel history_panel(const std::string& quantity, const LoadedRuns& runs, const std::vector<std::string>& labels,
                     const std::string& time_unit);
 
 }  // namespace bendcap::validation

@@ -82,7 +82,7 @@ std::string symbol_of(const std::string& parameter) {
 
 }  // namespace
 
-void evaluate_family(const Check& check, const Loaded& runs, CheckResult& result) {
+void evaluate_family(const Check& check, const LoadedRuns& runs, CheckResult& result) {
   const std::vector<std::string> columns = check.texts("columns");
   if (columns.empty()) throw std::runtime_error("a family check needs columns = [\"D_xy\", ...]");
   const std::string parameter = check.text("parameter", "kappa_hat");

@@ -80,7 +80,7 @@ void write_golden(const fs::path& file, const Check& check, const RunData& run, 
 
 }  // namespace
 
-void evaluate_golden(const Check& check, const Loaded& runs, const EvalContext& ctx, CheckResult& result) {
+void evaluate_golden(const Check& check, const LoadedRuns& runs, const EvalContext& ctx, CheckResult& result) {
   const RunData& run = runs.front();
   const std::vector<std::string> cols = golden_columns(check);
   const fs::path file = check.data_dir / "golden" / check.text("golden", check.name + ".csv");

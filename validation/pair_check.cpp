@@ -16,7 +16,7 @@ struct Discrepancy {
 double at(const RunData& r, const std::string& q, double t) { return interpolate(r.series.column("t"), r.series.column(q), t); }
 
 // The figure times that every run reaches (a shortened development run drops the later ones).
-std::vector<double> reached_times(const Check& check, const Loaded& runs, CheckResult& result) {
+std::vector<double> reached_times(const Check& check, const LoadedRuns& runs, CheckResult& result) {
   std::vector<double> times = check.numbers("times");
   if (times.empty()) times = {0.25, 0.5, 0.75};
   double t_end = 1e300;
@@ -48,7 +48,7 @@ TextTable detail_table(const RunData& ref, const RunData& run, const std::vector
 
 }  // namespace
 
-void evaluate_pair(const Check& check, const Loaded& runs, CheckResult& result) {
+void evaluate_pair(const Check& check, const LoadedRuns& runs, CheckResult& result) {
   if (runs.size() < 2) throw std::runtime_error("a pair check needs a reference run and at least one more");
   const std::vector<double> times = reached_times(check, runs, result);
   const RunData& ref = runs.front();

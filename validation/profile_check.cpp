@@ -33,7 +33,7 @@ double angular_distance(double a, double b) {
 
 }  // namespace
 
-void evaluate_profile(const Check& check, const Loaded& runs, CheckResult& result) {
+void evaluate_profile(const Check& check, const LoadedRuns& runs, CheckResult& result) {
   const std::vector<std::string> columns = check.texts("columns");
   if (columns.empty()) throw std::runtime_error("a profile check needs columns = [\"tau_xy\", ...]");
   const std::string prefix = check.text("prefix", "loads_z0_t");

@@ -9,7 +9,7 @@
 
 namespace bendcap::validation {
 
-void evaluate_reference(const Check& check, const Loaded& runs, CheckResult& result) {
+void evaluate_reference(const Check& check, const LoadedRuns& runs, CheckResult& result) {
   const std::string file = check.text("reference");
   const std::string column = check.text("column", "D_xy");
   const double x_max = check.number("x_max", 1e300);

@@ -21,15 +21,13 @@
 #include "threed/mirror_symmetry.hpp"
 #include "threed/tank_treading.hpp"
 #include "threed/traction_jump.hpp"
+#include "threed/velocity_solver.hpp"
 
 namespace bendcap::threed {
 
 /// Wall time [s] of the parts of one velocity evaluation (for benchmarks and run summaries).
-struct EvaluationTimings {
-  double loads = 0.0;         ///< geometry, tensions, bending: the traction jump
-  double quadrature = 0.0;    ///< the boundary-integral quadrature of the state (LayerPotentials)
-  double single_layer = 0.0;  ///< the single-layer integral of the traction jump
-  double solve = 0.0;         ///< lambda != 1: the second-kind equation (double layer in every iteration)
+struct EvaluationTimings : SolveTimings {
+  double loads = 0.0;  ///< geometry, tensions, bending: the traction jump
 };
 
 struct CapsuleEvaluation {
@@ -42,7 +40,8 @@ struct CapsuleEvaluation {
 class CapsuleModel {
  public:
   explicit CapsuleModel(const RunParams& params);
-  // The quadrature workspace points into integral_: a model stays where it was built.
+  // The quadrature workspace of solver_ points into its own BoundaryIntegral: a model stays where it
+  // was built.
   CapsuleModel(const CapsuleModel&) = delete;
   CapsuleModel& operator=(const CapsuleModel&) = delete;
 
@@ -82,15 +81,12 @@ class CapsuleModel {
  private:
   RunParams params_;
   TriangleMesh mesh_;
-  BoundaryIntegral integral_;
   TractionJump mechanics_;  // from the node positions to the traction jump (3.9)
   MirrorSymmetry symmetry_;  // the targets of the boundary integrals (discretization.symmetry)
   std::vector<int> trace_nodes_;  // nodes that start on z = 0 (the loads_z0 snapshot, tt_frequency_orbit)
   std::vector<std::array<double, 6>> initial_area_elements_;  // per element and local node, at t = 0
   mutable TankTreadingRecorder tank_treading_;  // fed by timeseries_row, which comes in time order
-  mutable std::optional<LayerPotentials> layers_;  // the quadrature of the last state, rebuilt in place
-  mutable Eigen::VectorXd last_velocity_;   // GMRES initial guess for the next solve
-  mutable SolveReport last_solve_{0, 0.0, true};
+  mutable VelocitySolver solver_;  // eq. (2.2), with its warm start and quadrature between states
   mutable std::string refusal_;  // why the last evaluation was refused, or empty
   /// A refused evaluation: NaN velocities; records why in refusal_.
   CapsuleEvaluation refused(std::string why) const;

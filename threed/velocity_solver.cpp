@@ -1,0 +1,100 @@
+#include "threed/velocity_solver.hpp"
+
+#include <chrono>
+
+#include "common/imposed_flow.hpp"
+#include "threed/successive_substitution.hpp"
+
+namespace bendcap::threed {
+
+VelocitySolver::VelocitySolver(const TriangleMesh& mesh, const RunParams& params)
+    : equation_{params.fluid.viscosity, params.fluid.viscosity_ratio},
+      flow_(params.flow),
+      linear_solver_(params.discretization.linear_solver),
+      integral_(mesh, BoundaryIntegral::kDefaultRegularOrder, params.discretization.quadrature_points) {}
+
+VelocitySolver::Outcome VelocitySolver::solve(const Eigen::Matrix3Xd& nodes, const Eigen::Matrix3Xd& df,
+                                              const MirrorSymmetry& symmetry) {
+  using clock = std::chrono::steady_clock;
+  clock::time_point tick = clock::now();
+  const auto lap = [&tick](double& seconds) {
+    const clock::time_point now = clock::now();
+    seconds = std::chrono::duration<double>(now - tick).count();
+    tick = now;
+  };
+  Outcome out;
+  const std::vector<int>& targets = symmetry.targets();
+  const int T = static_cast<int>(targets.size());
+  Eigen::Matrix3Xd u_inf(3, T);
+  for (int t = 0; t < T; ++t) u_inf.col(t) = imposed_velocity(flow_, nodes.col(targets[t]));
+  if (layers_)
+    layers_->update(nodes);
+  else
+    layers_.emplace(integral_.at(nodes, targets));
+  const LayerPotentials& layers = *layers_;
+  lap(out.timings.quadrature);
+  if (!layers.within_budget()) {
+    out.refusal = "velocity evaluation refused: the state needs more than " +
+                  std::to_string(LayerPotentials::kMaxPointsPerTarget) +
+                  " near-singular quadrature points a node (a distorted mesh)";
+    return out;
+  }
+  const Eigen::Matrix3Xd S = layers.single_layer(df);
+  lap(out.timings.single_layer);
+  if (equation_.explicit_velocity()) {
+    out.at_targets = equation_.single_layer_velocity(u_inf, S);  // eq. (2.2), lambda = 1
+    return out;
+  }
+  // Eq. (2.2), (I - K) u = rhs, with the double layer A of K applied matrix-free to the velocity at
+  // the targets (carried to all nodes), from the last velocity as initial guess.
+  const double c = equation_.double_layer_factor();
+  const auto K = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
+    const Eigen::Matrix3Xd Av = layers.double_layer(symmetry.to_all_nodes(Eigen::Map<const Eigen::Matrix3Xd>(v.data(), 3, T)));
+    return c * Eigen::Map<const Eigen::VectorXd>(Av.data(), Av.size());
+  };
+  const Eigen::Matrix3Xd rhs = equation_.right_hand_side(u_inf, S);
+  const Eigen::Map<const Eigen::VectorXd> b(rhs.data(), rhs.size());
+  Eigen::VectorXd u = last_velocity_.size() == 3 * T ? last_velocity_ : Eigen::VectorXd::Zero(3 * T);
+  if (linear_solver_ == LinearSolverKind::successive_substitution) {
+    out.solve = successive_substitution(K, b, u);
+  } else {
+    out.solve = gmres([&K](const Eigen::VectorXd& v) -> Eigen::VectorXd { return v - K(v); }, b, u);
+  }
+  lap(out.timings.solve);
+  last_velocity_ = u;
+  last_solve_ = out.solve;
+  out.at_targets = Eigen::Map<const Eigen::Matrix3Xd>(u.data(), 3, T);
+  return out;
+}
+
+void VelocitySolver::save(ModelHistory& h) const {
+  h["last_velocity"] = std::vector<double>(last_velocity_.data(), last_velocity_.data() + last_velocity_.size());
+  h["last_solve"] = {double(last_solve_.iterations), last_solve_.residual, last_solve_.converged ? 1.0 : 0.0};
+  // The state the quadrature layout was built for: a restart rebuilds it there (LayerPotentials::update).
+  std::vector<double>& layout = h["quadrature_layout_nodes"];
+  if (layers_) layout.assign(layers_->layout_nodes().data(), layers_->layout_nodes().data() + layers_->layout_nodes().size());
+}
+
+void VelocitySolver::restore(const ModelHistory& history, const TriangleMesh& mesh, const MirrorSymmetry& symmetry) {
+  const auto entry = [&](const std::string& name) -> const std::vector<double>& {
+    const auto it = history.find(name);
+    if (it == history.end()) throw CheckpointError("the checkpoint holds no 3D model history '" + name + "'");
+    return it->second;
+  };
+  const std::vector<double>& u = entry("last_velocity");
+  const std::vector<double>& solve = entry("last_solve");
+  if ((!u.empty() && u.size() != 3 * symmetry.targets().size()) || solve.size() != 3) {
+    throw CheckpointError("the checkpoint's 3D model history does not fit this mesh");
+  }
+  // Checkpoints written before the layout was kept have none: the first evaluation builds one.
+  const auto layout = history.find("quadrature_layout_nodes");
+  if (layout != history.end() && !layout->second.empty()) {
+    if (layout->second.size() != 3 * static_cast<size_t>(mesh.node_count()))
+      throw CheckpointError("the checkpoint's 3D model history does not fit this mesh");
+    layers_.emplace(integral_.at(Eigen::Map<const Eigen::Matrix3Xd>(layout->second.data(), 3, mesh.node_count()), symmetry.targets()));
+  }
+  last_velocity_ = Eigen::Map<const Eigen::VectorXd>(u.data(), static_cast<Eigen::Index>(u.size()));
+  last_solve_ = {static_cast<int>(solve[0]), solve[1], solve[2] != 0.0};
+}
+
+}  // namespace bendcap::threed

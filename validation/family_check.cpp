@@ -80,87 +80,112 @@ std::string symbol_of(const std::string& parameter) {
   return parameter.substr(parameter.find('.') + 1);  // "discretization.level": "level"
 }
 
-}  // namespace
+/// What a family check asks for, read from its suite entry.
+struct FamilyOptions {
+  std::vector<std::string> columns;  ///< the first one is checked, all are tabled and plotted
+  std::string parameter;             ///< what varies across the runs (kappa_hat, G, lambda, section.key)
+  std::string order;                 ///< "decreasing" or "increasing" along the runs
+  double window;                     ///< the drift and final-mean window
+  double window_end;                 ///< NaN: each run's end
+  double order_at;                   ///< NaN: order the final means; else the values at this time
+  std::string time_label;
+  std::vector<double> times;         ///< the trace panels; empty: each run at its end
+};
 
-void evaluate_family(const Check& check, const LoadedRuns& runs, CheckResult& result) {
-  const std::vector<std::string> columns = check.texts("columns");
-  if (columns.empty()) throw std::runtime_error("a family check needs columns = [\"D_xy\", ...]");
-  const std::string parameter = check.text("parameter", "kappa_hat");
-  const std::string order = check.text("order", "decreasing");
-  if (order != "decreasing" && order != "increasing")
-    throw std::runtime_error("family check: order must be \"decreasing\" or \"increasing\" (got \"" + order + "\")");
-  const double window = check.number("drift_window", 1.0);
-  const std::string time_label = check.text("time_unit", "kt");
-  const double window_end = check.number("window_end", std::nan(""));
-  // The end of a run's "final" window: its end, or window_end.
-  const auto final_time = [&](const RunData& r) {
-    if (std::isnan(window_end)) return r.t_end();
-    if (window_end > r.t_end() + 1e-9)
-      throw std::runtime_error("family check: window_end = " + fmt(window_end) + " is past the end of a run (" +
-                               fmt(r.t_end()) + ")");
-    return window_end;
-  };
-  const auto final_mean = [&](const RunData& r, const std::string& c) { return window_mean(r, c, window, final_time(r)); };
+FamilyOptions family_options(const Check& check) {
+  FamilyOptions o;
+  o.columns = check.texts("columns");
+  if (o.columns.empty()) throw std::runtime_error("a family check needs columns = [\"D_xy\", ...]");
+  o.parameter = check.text("parameter", "kappa_hat");
+  o.order = check.text("order", "decreasing");
+  if (o.order != "decreasing" && o.order != "increasing")
+    throw std::runtime_error("family check: order must be \"decreasing\" or \"increasing\" (got \"" + o.order + "\")");
+  o.window = check.number("drift_window", 1.0);
+  o.time_label = check.text("time_unit", "kt");
+  o.window_end = check.number("window_end", std::nan(""));
+  o.order_at = check.number("order_at", std::nan(""));
+  o.times = check.numbers("times");
+  return o;
+}
 
-  std::vector<std::string> legends;
-  std::vector<double> values;
-  for (const RunData& r : runs) {
-    values.push_back(parameter_of(r, parameter));
-    legends.push_back(symbol_of(parameter) + " = " + fmt(values.back(), 4));
-  }
+/// The end of a run's "final" window: its end, or window_end.
+double final_time(const FamilyOptions& o, const RunData& r) {
+  if (std::isnan(o.window_end)) return r.t_end();
+  if (o.window_end > r.t_end() + 1e-9)
+    throw std::runtime_error("family check: window_end = " + fmt(o.window_end) + " is past the end of a run (" +
+                             fmt(r.t_end()) + ")");
+  return o.window_end;
+}
 
-  // Stationarity and the order of the final values (or of the values at order_at).
-  const double order_at = check.number("order_at", std::nan(""));
-  const auto ordered_value = [&](const RunData& r) {
-    if (std::isnan(order_at)) return final_mean(r, columns.front());
-    if (order_at > r.t_end() + 1e-9)
-      throw std::runtime_error("family check: order_at = " + fmt(order_at) + " is past the end of a run (" +
-                               fmt(r.t_end()) + ")");
-    return interpolate(r.series.column("t"), r.series.column(columns.front()), order_at);
-  };
+double final_mean(const FamilyOptions& o, const RunData& r, const std::string& column) {
+  return window_mean(r, column, o.window, final_time(o, r));
+}
+
+/// The value the order is checked on: the final mean, or the value at order_at.
+double ordered_value(const FamilyOptions& o, const RunData& r) {
+  if (std::isnan(o.order_at)) return final_mean(o, r, o.columns.front());
+  if (o.order_at > r.t_end() + 1e-9)
+    throw std::runtime_error("family check: order_at = " + fmt(o.order_at) + " is past the end of a run (" +
+                             fmt(r.t_end()) + ")");
+  return interpolate(r.series.column("t"), r.series.column(o.columns.front()), o.order_at);
+}
+
+/// final_drift of each run, monotone_violation of the order, max_difference of each run from the first.
+void set_family_metrics(const Check& check, const FamilyOptions& o, const LoadedRuns& runs, CheckResult& result) {
   double violation = 0.0;
   for (size_t i = 0; i < runs.size(); ++i) {
     const auto& t = runs[i].series.column("t");
-    const auto& c = runs[i].series.column(columns.front());
-    const double t1 = final_time(runs[i]);
-    set_metric(check, result, "final_drift", check.runs[i].label, std::abs(interpolate(t, c, t1) - interpolate(t, c, t1 - window)));
+    const auto& c = runs[i].series.column(o.columns.front());
+    const double t1 = final_time(o, runs[i]);
+    set_metric(check, result, "final_drift", check.runs[i].label, std::abs(interpolate(t, c, t1) - interpolate(t, c, t1 - o.window)));
     if (i == 0) continue;
-    const double step = ordered_value(runs[i]) - ordered_value(runs[i - 1]);
-    violation = std::max(violation, order == "decreasing" ? step : -step);
+    const double step = ordered_value(o, runs[i]) - ordered_value(o, runs[i - 1]);
+    violation = std::max(violation, o.order == "decreasing" ? step : -step);
   }
   set_metric(check, result, "monotone_violation", check.runs.back().label, violation);
   const auto& t_first = runs[0].series.column("t");
-  const auto& c_first = runs[0].series.column(columns.front());
+  const auto& c_first = runs[0].series.column(o.columns.front());
   for (size_t i = 1; i < runs.size(); ++i) {
     const auto& t = runs[i].series.column("t");
-    const auto& c = runs[i].series.column(columns.front());
+    const auto& c = runs[i].series.column(o.columns.front());
     double difference = 0.0;
     for (size_t k = 0; k < t.size() && t[k] <= t_first.back() + 1e-9; ++k)
       difference = std::max(difference, std::abs(c[k] - interpolate(t_first, c_first, t[k])));
     set_metric(check, result, "max_difference", check.runs[i].label, difference);
   }
+}
 
+/// "over the last W of kt" or "over kt in [a, b]": the final window in words.
+std::string window_words(const FamilyOptions& o) {
+  return std::isnan(o.window_end) ? "over the last " + fmt(o.window, 3) + " of " + o.time_label
+                                  : "over " + o.time_label + " in [" + fmt(o.window_end - o.window, 4) + ", " +
+                                        fmt(o.window_end, 4) + "]";
+}
+
+TextTable finals_table(const Check& check, const FamilyOptions& o, const LoadedRuns& runs, const std::vector<double>& values) {
   TextTable finals;
-  finals.caption = std::isnan(window_end)
-                       ? "Values at the end of each run: means over its last " + fmt(window, 3) + " of " + time_label
-                       : "Values of each run: means over " + time_label + " in [" + fmt(window_end - window, 4) + ", " +
-                             fmt(window_end, 4) + "]";
-  finals.header = {"run", symbol_of(parameter), "t end"};
-  for (const std::string& c : columns) finals.header.push_back(c);
+  finals.caption = std::isnan(o.window_end) ? "Values at the end of each run: means over its last " + fmt(o.window, 3) +
+                                                  " of " + o.time_label
+                                            : "Values of each run: means " + window_words(o);
+  finals.header = {"run", symbol_of(o.parameter), "t end"};
+  for (const std::string& c : o.columns) finals.header.push_back(c);
   for (size_t i = 0; i < runs.size(); ++i) {
     std::vector<std::string> row = {check.runs[i].label, fmt(values[i], 4), fmt(runs[i].t_end(), 4)};
-    for (const std::string& c : columns) row.push_back(fmt(final_mean(runs[i], c), 5));
+    for (const std::string& c : o.columns) row.push_back(fmt(final_mean(o, runs[i], c), 5));
     finals.rows.push_back(row);
   }
-  result.tables.push_back(finals);
+  return finals;
+}
 
+Figure histories_figure(const Check& check, const FamilyOptions& o, const LoadedRuns& runs,
+                        const std::vector<std::string>& legends) {
   Figure histories;
   histories.file = check.name + "_histories.png";
-  histories.caption = "The family's histories (" + time_label + ")";
-  for (const std::string& c : columns) {
+  histories.caption = "The family's histories (" + o.time_label + ")";
+  for (const std::string& c : o.columns) {
     Panel p;
-    p.title = c + "(" + time_label + ")";
-    p.xlabel = time_label;
+    p.title = c + "(" + o.time_label + ")";
+    p.xlabel = o.time_label;
     p.ylabel = axis_label(c);
     for (size_t i = 0; i < runs.size(); ++i) {
       Series s{legends[i], runs[i].series.column("t"), runs[i].series.column(c), "-", static_cast<int>(i)};
@@ -175,50 +200,70 @@ void evaluate_family(const Check& check, const LoadedRuns& runs, CheckResult& re
     }
     histories.panels.push_back(p);
   }
-  result.figures.push_back(histories);
+  return histories;
+}
 
+/// One panel per time of `times`, or (none given) one with each run at its own end; a run without
+/// a snapshot there gets a note.
+Figure traces_figure(const Check& check, const FamilyOptions& o, const LoadedRuns& runs,
+                     const std::vector<std::string>& legends, CheckResult& result) {
   Figure traces;
   traces.file = check.name + "_traces.png";
   traces.caption = "z = 0 traces in the (x, y)-plane";
-  // One panel per time of `times`, or (none given) one with each run at its own end.
-  std::vector<double> times = check.numbers("times");
-  const bool at_ends = times.empty();
-  if (at_ends) times = {0.0};
-  for (double tq : times) {
+  const bool at_ends = o.times.empty();
+  for (double tq : at_ends ? std::vector<double>{0.0} : o.times) {
     Panel p;
-    p.title = at_ends ? "at the end of each run" : time_label + " = " + fmt(tq, 3);
+    p.title = at_ends ? "at the end of each run" : o.time_label + " = " + fmt(tq, 3);
     p.xlabel = "x  [a_eq]";
     p.ylabel = "y  [a_eq]";
     p.equal_aspect = true;
     for (size_t i = 0; i < runs.size(); ++i) {
       const double t = at_ends ? runs[i].t_end() : tq;
-      const auto o = runs[i].outline_at(t);
-      if (!o) {
-        result.notes.push_back(legends[i] + ": no snapshot at " + time_label + " = " + fmt(t, 3) + " (set output.snapshots)");
+      const auto outline = runs[i].outline_at(t);
+      if (!outline) {
+        result.notes.push_back(legends[i] + ": no snapshot at " + o.time_label + " = " + fmt(t, 3) + " (set output.snapshots)");
         continue;
       }
-      p.series.push_back({legends[i] + (at_ends ? ", " + time_label + " = " + fmt(t, 3) : ""), o->x, o->y, "-", static_cast<int>(i)});
+      p.series.push_back({legends[i] + (at_ends ? ", " + o.time_label + " = " + fmt(t, 3) : ""), outline->x, outline->y,
+                          "-", static_cast<int>(i)});
     }
     traces.panels.push_back(p);
   }
-  result.figures.push_back(traces);
+  return traces;
+}
 
+Figure finals_figure(const Check& check, const FamilyOptions& o, const LoadedRuns& runs, const std::vector<double>& values) {
   Figure against;
   against.file = check.name + "_finals.png";
-  against.caption = "Final values against " + symbol_of(parameter);
-  for (const std::string& c : columns) {
+  against.caption = "Final values against " + symbol_of(o.parameter);
+  for (const std::string& c : o.columns) {
     Panel p;
-    p.title = std::isnan(window_end) ? c + " at the end (mean over the last " + fmt(window, 3) + " of " + time_label + ")"
-                                     : c + " (mean over " + time_label + " in [" + fmt(window_end - window, 4) + ", " +
-                                           fmt(window_end, 4) + "])";
-    p.xlabel = symbol_of(parameter);
+    p.title = std::isnan(o.window_end) ? c + " at the end (mean " + window_words(o) + ")" : c + " (mean " + window_words(o) + ")";
+    p.xlabel = symbol_of(o.parameter);
     p.ylabel = axis_label(c);
     Series s{c, values, {}, "o-", 0};
-    for (const RunData& r : runs) s.y.push_back(final_mean(r, c));
+    for (const RunData& r : runs) s.y.push_back(final_mean(o, r, c));
     p.series.push_back(s);
     against.panels.push_back(p);
   }
-  result.figures.push_back(against);
+  return against;
+}
+
+}  // namespace
+
+void evaluate_family(const Check& check, const LoadedRuns& runs, CheckResult& result) {
+  const FamilyOptions o = family_options(check);
+  std::vector<std::string> legends;
+  std::vector<double> values;
+  for (const RunData& r : runs) {
+    values.push_back(parameter_of(r, o.parameter));
+    legends.push_back(symbol_of(o.parameter) + " = " + fmt(values.back(), 4));
+  }
+  set_family_metrics(check, o, runs, result);
+  result.tables.push_back(finals_table(check, o, runs, values));
+  result.figures.push_back(histories_figure(check, o, runs, legends));
+  result.figures.push_back(traces_figure(check, o, runs, legends, result));
+  result.figures.push_back(finals_figure(check, o, runs, values));
 }
 
 }  // namespace bendcap::validation

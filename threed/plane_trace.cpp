@@ -46,6 +46,23 @@ struct SubNodeKeyHash {
   }
 };
 
+/// Where the curve through xa, xm, xb (t = 0, 1/2, 1 of a quadratic, on opposite sides of z = 0
+/// at its ends) crosses z = 0: an end on the plane exactly (so that the point merges with the
+/// other elements' points there), else the root of z(t) by TOMS 748 (Boost.Math).
+Vector3d plane_crossing(const Vector3d& xa, const Vector3d& xm, const Vector3d& xb) {
+  if (xa.z() == 0.0) return xa;
+  if (xb.z() == 0.0) return xb;
+  // Quadratic Lagrange interpolation through t = 0, 1/2, 1.
+  const auto along = [&](double t) -> Vector3d {
+    return (1.0 - t) * (1.0 - 2.0 * t) * xa + 4.0 * t * (1.0 - t) * xm + t * (2.0 * t - 1.0) * xb;
+  };
+  // z(0) = xa.z() and z(1) = xb.z() have opposite signs (neither is 0 here): a bracket.
+  std::uintmax_t iterations = 100;
+  const auto [lo, hi] = boost::math::tools::toms748_solve([&](double t) { return along(t).z(); }, 0.0, 1.0, xa.z(),
+                                                          xb.z(), boost::math::tools::eps_tolerance<double>(), iterations);
+  return along(0.5 * (lo + hi));
+}
+
 /// The intersection segments of the subdivided mesh with z = 0, as a successor map on the
 /// trace points (one point per crossed sub-edge).
 class SectionBuilder {
@@ -125,8 +142,8 @@ class SectionBuilder {
 
   /// The trace point on the sub-edge p-q (whose end nodes lie on opposite sides), computed once
   /// per sub-edge: along a straight line in (xi, eta) the element's position is quadratic in the
-  /// line parameter t, so z(t) = 0 is solved on the curved surface by TOMS 748 (Boost.Math; the
-  /// end values are the shared node values, so every element sees the same sign change).
+  /// line parameter t, so z(t) = 0 is solved on the curved surface (plane_crossing; the end values
+  /// are the shared node values, so every element sees the same sign change).
   int crossing(GridPoint p, GridPoint q) {
     int a = node_id(p);
     int b = node_id(q);
@@ -140,26 +157,8 @@ class SectionBuilder {
 
     const Vector3d xa = node_pos_[static_cast<std::size_t>(a)];
     const Vector3d xb = node_pos_[static_cast<std::size_t>(b)];
-    Vector3d point;
-    if (xa.z() == 0.0) {
-      point = xa;  // the plane passes through the node: keep the point exact so it merges
-    } else if (xb.z() == 0.0) {
-      point = xb;
-    } else {
-      const double xi_m = 0.5 * (p[0] + q[0]) / n_;
-      const double eta_m = 0.5 * (p[1] + q[1]) / n_;
-      const Vector3d xm = element_point(x_, xi_m, eta_m);
-      // Quadratic Lagrange interpolation through t = 0, 1/2, 1.
-      auto along = [&](double t) -> Vector3d {
-        return (1.0 - t) * (1.0 - 2.0 * t) * xa + 4.0 * t * (1.0 - t) * xm + t * (2.0 * t - 1.0) * xb;
-      };
-      // z(0) = xa.z() and z(1) = xb.z() have opposite signs (neither is 0 here): a bracket.
-      std::uintmax_t iterations = 100;
-      const auto [lo, hi] = boost::math::tools::toms748_solve([&](double t) { return along(t).z(); }, 0.0, 1.0, xa.z(),
-                                                              xb.z(), boost::math::tools::eps_tolerance<double>(),
-                                                              iterations);
-      point = along(0.5 * (lo + hi));
-    }
+    const Vector3d xm = element_point(x_, 0.5 * (p[0] + q[0]) / n_, 0.5 * (p[1] + q[1]) / n_);
+    const Vector3d point = plane_crossing(xa, xm, xb);
     points_.emplace_back(point.x(), point.y());
     next_.push_back(-1);
     in_degree_.push_back(0);

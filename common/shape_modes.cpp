@@ -18,13 +18,15 @@ std::vector<double> degree_amplitudes(const SurfaceQuadrature& s, int max_degree
     moment += s.weights(q) * 0.5 * x.cwiseProduct(x).cwiseProduct(n);
   }
   const Eigen::Vector3d centre = moment / volume;
-  const int size = (max_degree + 1) * (max_degree + 1);
-  Eigen::VectorXd integrals = Eigen::VectorXd::Zero(size);  // int r Y_lm dOmega
+  const SurfaceHarmonicSet harmonics(max_degree);
+  Eigen::VectorXd integrals = Eigen::VectorXd::Zero(harmonics.size());  // int r Y_lm dOmega
+  Eigen::VectorXd Y(harmonics.size());
   for (Eigen::Index q = 0; q < s.points.cols(); ++q) {
     const Eigen::Vector3d d = s.points.col(q) - centre;
     const double r = d.norm();
     const double solid_angle = s.weights(q) * d.dot(s.normals.col(q)) / (r * r * r);
-    integrals += (r * solid_angle) * surface_harmonics_at(d, max_degree);
+    harmonics.evaluate(d, Y);
+    integrals += (r * solid_angle) * Y;
   }
   const double mean_radius = integrals(0) / (4.0 * std::numbers::pi);
   std::vector<double> amplitudes(static_cast<std::size_t>(max_degree) + 1, 0.0);

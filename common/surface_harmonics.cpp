@@ -26,28 +26,31 @@ double surface_harmonic(int l, int m, double theta, double phi) {
   return legendre * (m > 0 ? std::cos(am * phi) : std::sin(am * phi));
 }
 
-Eigen::VectorXd surface_harmonics_at(const Eigen::Vector3d& direction, int max_degree) {
-  const double r = direction.norm();
-  const double x = direction(0) / r;
+SurfaceHarmonicSet::SurfaceHarmonicSet(int max_degree)
+    : max_degree_(max_degree), factor_(static_cast<std::size_t>((max_degree + 1) * (max_degree + 1))) {
+  for (int l = 0; l <= max_degree; ++l)
+    for (int m = 0; m <= l; ++m) factor_[static_cast<std::size_t>(l * l + l + m)] = schmidt_factor(l, m);
+}
+
+void SurfaceHarmonicSet::evaluate(const Eigen::Vector3d& direction, Eigen::Ref<Eigen::VectorXd> Y) const {
+  const double x = direction(0) / direction.norm();
   const double phi = std::atan2(direction(2), direction(1));
-  Eigen::VectorXd Y((max_degree + 1) * (max_degree + 1));
-  for (int m = 0; m <= max_degree; ++m) {
-    // P_m^m, then the recurrence in l (Boost's legendre_next) for P_l^m, l = m + 1 .. max_degree.
+  for (int m = 0; m <= max_degree_; ++m) {
+    // P_m^m, then the recurrence in l for P_l^m, l = m + 1 .. max_degree.
     double p_previous = 0.0, p = boost::math::legendre_p(m, m, x);
     const double c = std::cos(m * phi), s = std::sin(m * phi);
-    for (int l = m; l <= max_degree; ++l) {
+    for (int l = m; l <= max_degree_; ++l) {
       if (l > m) {
         const double next = boost::math::legendre_next(static_cast<unsigned>(l - 1), static_cast<unsigned>(m), x, p,
                                                        p_previous);
         p_previous = p;
         p = next;
       }
-      const double v = schmidt_factor(l, m) * p;
+      const double v = factor_[static_cast<std::size_t>(l * l + l + m)] * p;
       Y(l * l + l + m) = m == 0 ? v : v * c;
       if (m > 0) Y(l * l + l - m) = v * s;
     }
   }
-  return Y;
 }
 
 }  // namespace bendcap

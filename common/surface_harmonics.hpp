@@ -11,14 +11,28 @@
 // solvers (m = 0) and in every orientation m.
 
 #include <Eigen/Core>
+#include <vector>
 
 namespace bendcap {
 
 /// Y_lm(theta, phi) as above; 0 <= |m| <= l.
 double surface_harmonic(int l, int m, double theta, double phi);
 
-/// Every Y_lm with l <= max_degree at the direction `direction` (any length > 0), at index
-/// l^2 + l + m: (max_degree + 1)^2 values, by the Legendre recurrence in l for each m.
-Eigen::VectorXd surface_harmonics_at(const Eigen::Vector3d& direction, int max_degree);
+/// Every Y_lm with l <= max_degree at once, at index l^2 + l + m, by the Legendre recurrence in l
+/// for each m (Boost's legendre_next); the normalisation factors are computed once, at
+/// construction, for evaluation at many directions.
+class SurfaceHarmonicSet {
+ public:
+  explicit SurfaceHarmonicSet(int max_degree);
+  int max_degree() const { return max_degree_; }
+  /// (max_degree + 1)^2.
+  int size() const { return static_cast<int>(factor_.size()); }
+  /// The values at `direction` (any length > 0) into `values` [size()].
+  void evaluate(const Eigen::Vector3d& direction, Eigen::Ref<Eigen::VectorXd> values) const;
+
+ private:
+  int max_degree_;
+  std::vector<double> factor_;  // c_lm times the sign that undoes the Condon-Shortley phase, at l^2 + l + m
+};
 
 }  // namespace bendcap

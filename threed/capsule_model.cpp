@@ -89,9 +89,13 @@ Eigen::VectorXd CapsuleModel::velocity(const Eigen::VectorXd& state) const {
 
 ShapeDiagnostics CapsuleModel::diagnostics(const Eigen::VectorXd& state) const {
   const Eigen::Matrix3Xd nodes = as_nodes(state);
+  return diagnostics_of(nodes, sample_surface(mesh_, nodes, triangle_rule(kDiagnosticsOrder)));
+}
+
+ShapeDiagnostics CapsuleModel::diagnostics_of(const Eigen::Matrix3Xd& nodes, const SurfaceSamples& samples) {
   ShapeDiagnostics d;
-  d.volume = enclosed_volume(mesh_, nodes);
-  d.area = surface_area(mesh_, nodes);
+  d.volume = enclosed_volume(samples);
+  d.area = surface_area(samples);
   d.a = 0.5 * (nodes.row(0).maxCoeff() - nodes.row(0).minCoeff());
   d.b = nodes.bottomRows(2).colwise().norm().maxCoeff();
   d.D = taylor_deformation(d.a, d.b);
@@ -107,12 +111,12 @@ std::vector<std::string> CapsuleModel::timeseries_columns() const {
 }
 
 std::vector<double> CapsuleModel::timeseries_row(double t, const Eigen::VectorXd& state) const {
-  const ShapeDiagnostics d = diagnostics(state);
   const Eigen::Matrix3Xd nodes = as_nodes(state);
+  const SurfaceSamples s = sample_surface(mesh_, nodes, triangle_rule(kDiagnosticsOrder));
+  const ShapeDiagnostics d = diagnostics_of(nodes, s);
   const std::vector<Eigen::Vector2d> trace = z0_trace(mesh_, nodes);
   const TraceMeasures m = trace_measures(trace);
   const TankTreading tt = tank_treading_.record(t, nodes, trace_centroid(trace));
-  const SurfaceSamples s = sample_surface(mesh_, nodes, triangle_rule(5));
   std::vector<double> row = shape_row(t, d, {s.x, s.normal, s.weight});
   for (double v : {m.D_xy, m.theta_xy, tt.angle, tt.frequency, tt.orbit_frequency, double(solver_.last_solve().iterations),
                    solver_.last_solve().residual})

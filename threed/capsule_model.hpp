@@ -19,6 +19,7 @@
 #include "threed/membrane_mechanics.hpp"
 #include "threed/mesh.hpp"
 #include "threed/mirror_symmetry.hpp"
+#include "threed/surface_geometry.hpp"
 #include "threed/tank_treading.hpp"
 #include "threed/traction_jump.hpp"
 #include "threed/velocity_solver.hpp"
@@ -65,7 +66,7 @@ class CapsuleModel {
   /// frequency from the turn of every material point of the z = 0 trace since the last row
   /// (threed/orbit_frequency.hpp; exact for a stationary shape as the rows get closer; simple shear
   /// only, 0 otherwise and in the first row); gmres_iterations, gmres_residual of the
-  /// last solve (lambda != 1; 0 otherwise). The mode amplitudes by the degree-5 rule on the curved
+  /// last solve (lambda != 1; 0 otherwise). The mode amplitudes by the diagnostics rule on the curved
   /// elements. Rows must be requested in time order.
   std::vector<std::string> timeseries_columns() const;
   std::vector<double> timeseries_row(double t, const Eigen::VectorXd& state) const;
@@ -87,6 +88,9 @@ class CapsuleModel {
   std::vector<std::array<double, 6>> initial_area_elements_;  // per element and local node, at t = 0
   mutable TankTreadingRecorder tank_treading_;  // fed by timeseries_row, which comes in time order
   mutable VelocitySolver solver_;  // eq. (2.2), with its warm start and quadrature between states
+  /// diagnostics() of the nodes from their samples by the kDiagnosticsOrder rule, which the
+  /// timeseries row shares with the mode amplitudes.
+  static ShapeDiagnostics diagnostics_of(const Eigen::Matrix3Xd& nodes, const SurfaceSamples& samples);
   mutable std::string refusal_;  // why the last evaluation was refused, or empty
   /// A refused evaluation: NaN velocities; records why in refusal_.
   CapsuleEvaluation refused(std::string why) const;

@@ -39,13 +39,18 @@ SurfaceSamples sample_surface(const TriangleMesh& mesh, const Eigen::Matrix3Xd& 
   return s;
 }
 
+double surface_area(const SurfaceSamples& s) { return s.weight.sum(); }
+
 double surface_area(const TriangleMesh& mesh, const Eigen::Matrix3Xd& nodes, int order) {
-  return sample_surface(mesh, nodes, triangle_rule(order)).weight.sum();
+  return surface_area(sample_surface(mesh, nodes, triangle_rule(order)));
+}
+
+double enclosed_volume(const SurfaceSamples& s) {
+  return (s.x.cwiseProduct(s.normal).colwise().sum() * s.weight)(0) / 3.0;
 }
 
 double enclosed_volume(const TriangleMesh& mesh, const Eigen::Matrix3Xd& nodes, int order) {
-  const SurfaceSamples s = sample_surface(mesh, nodes, triangle_rule(order));
-  return (s.x.cwiseProduct(s.normal).colwise().sum() * s.weight)(0) / 3.0;
+  return enclosed_volume(sample_surface(mesh, nodes, triangle_rule(order)));
 }
 
 }  // namespace bendcap::threed

@@ -37,11 +37,16 @@ struct SurfaceSamples {
 /// Samples the elements of `mesh` (connectivity only) with node positions `nodes` [3 x n_nodes].
 SurfaceSamples sample_surface(const TriangleMesh& mesh, const Eigen::Matrix3Xd& nodes, const TriangleRule& rule);
 
-/// Area of the curved-element surface, by a triangle rule of degree >= order.
-double surface_area(const TriangleMesh& mesh, const Eigen::Matrix3Xd& nodes, int order = 5);
+/// The triangle rule of the shape diagnostics (area, volume, shape modes): degree 5.
+inline constexpr int kDiagnosticsOrder = 5;
+
+/// Area of the curved-element surface, by a triangle rule of degree >= order; or from samples.
+double surface_area(const TriangleMesh& mesh, const Eigen::Matrix3Xd& nodes, int order = kDiagnosticsOrder);
+double surface_area(const SurfaceSamples& samples);
 
 /// Volume enclosed by the curved-element surface, V = (1/3) int x . n dS (divergence theorem).
 /// With quadratic elements x . (x_xi x x_eta) is a polynomial of degree 4, so order >= 4 is exact.
-double enclosed_volume(const TriangleMesh& mesh, const Eigen::Matrix3Xd& nodes, int order = 5);
+double enclosed_volume(const TriangleMesh& mesh, const Eigen::Matrix3Xd& nodes, int order = kDiagnosticsOrder);
+double enclosed_volume(const SurfaceSamples& samples);
 
 }  // namespace bendcap::threed

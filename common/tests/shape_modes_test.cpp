@@ -78,8 +78,11 @@ TEST(SurfaceHarmonics, AreOrthogonalWithTheMeanSquareOfTheZonalOnes) {
   const SphereRule rule = sphere_rule(L + 2, 2 * L + 2);
   const int size = (L + 1) * (L + 1);
   Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(size, size);
+  const SurfaceHarmonicSet harmonics(L);
+  ASSERT_EQ(harmonics.size(), size);
+  Eigen::VectorXd Y(size);
   for (size_t q = 0; q < rule.weights.size(); ++q) {
-    const Eigen::VectorXd Y = surface_harmonics_at(rule.directions[q], L);
+    harmonics.evaluate(rule.directions[q], Y);
     EXPECT_LE(Y.cwiseAbs().maxCoeff(), 1.0 + 1e-14);  // Schmidt semi-normalised: |Y_lm| <= 1
     gram += rule.weights[q] * Y * Y.transpose();
   }
@@ -95,9 +98,11 @@ TEST(SurfaceHarmonics, AreOrthogonalWithTheMeanSquareOfTheZonalOnes) {
 TEST(SurfaceHarmonics, TheRecurrenceAgreesWithEachHarmonicAlone) {
   std::mt19937 rng(7);
   std::normal_distribution<double> normal;
+  const SurfaceHarmonicSet harmonics(8);
   for (int trial = 0; trial < 20; ++trial) {
     const Eigen::Vector3d d(normal(rng), normal(rng), normal(rng));
-    const Eigen::VectorXd Y = surface_harmonics_at(3.0 * d, 8);  // any length
+    Eigen::VectorXd Y(81);
+    harmonics.evaluate(3.0 * d, Y);  // any length
     const double theta = std::acos(d.x() / d.norm()), phi = std::atan2(d.z(), d.y());
     for (int l = 0; l <= 8; ++l)
       for (int m = -l; m <= l; ++m) EXPECT_NEAR(Y(l * l + l + m), surface_harmonic(l, m, theta, phi), 1e-13);
@@ -121,12 +126,12 @@ TEST(ShapeModes, OneModeIsFoundAtItsAmplitudeInAnyOrientationAndPlace) {
     };
     const std::vector<double> a = degree_amplitudes(star_surface(rule, radius, {1.0, 2.0, -3.0}), 6);
     for (int k = 1; k <= 6; ++k) {
-      // The mode's own degree at eps; the others at O(eps^2): the centroid moves by O(eps^2),
-      // and the normals and weights come from differences of step 1e-6.
+      // The mode's own degree at eps, the others at 1.6e-11 or below (l = 1: the normals and
+      // weights come from differences of step 1e-6); the rule integrates every product exactly.
       if (k == l) {
-        EXPECT_NEAR(a[static_cast<size_t>(k)] / eps, 1.0, 5e-3) << "l = " << l << ", m = " << m;
+        EXPECT_NEAR(a[static_cast<size_t>(k)] / eps, 1.0, 1e-6) << "l = " << l << ", m = " << m;
       } else {
-        EXPECT_LT(a[static_cast<size_t>(k)], 5.0 * eps * eps) << "degree " << k << " of l = " << l << ", m = " << m;
+        EXPECT_LT(a[static_cast<size_t>(k)], 1e-10) << "degree " << k << " of l = " << l << ", m = " << m;
       }
     }
   }

@@ -4,7 +4,7 @@
 // is x; points of the meridional plane are (x, sigma), sigma = distance from the axis >= 0.
 // Axisymmetric vector fields have components (v_x, v_sigma).
 //
-// With the 3D kernels of stokes_green.hpp, for a ring source at x = (x, sigma) and a target
+// With the 3D kernels of common/stokes_green.hpp, for a ring source at x = (x, sigma) and a target
 // x0 = (x0, sigma0):
 //   int_0^{2 pi} G_ij f_j sigma dphi = M_ab(x0, x) f_b          (single layer, includes sigma)
 //   int_0^{2 pi} T_jik n_k u_j sigma dphi = D_ab(x0, x) u_b      (double layer, includes sigma)

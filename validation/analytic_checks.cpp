@@ -23,11 +23,11 @@ struct Fit {
 // Least squares of ln y = ln y0 - s t over the rows with t in [t0, t1], y the column `column`.
 Fit fit_decay(const RunData& run, const std::string& column, double t0, double t1) {
   const auto& t = run.series.column("t");
-  const auto& D = run.series.column(column);
+  const auto& values = run.series.column(column);
   double n = 0, st = 0, sy = 0, stt = 0, sty = 0;
   for (size_t i = 0; i < t.size(); ++i) {
-    if (t[i] < t0 - 1e-12 || t[i] > t1 + 1e-12 || !(D[i] > 0)) continue;
-    const double y = std::log(D[i]);
+    if (t[i] < t0 - 1e-12 || t[i] > t1 + 1e-12 || !(values[i] > 0)) continue;
+    const double y = std::log(values[i]);
     n += 1, st += t[i], sy += y, stt += t[i] * t[i], sty += t[i] * y;
   }
   if (n < 3) throw std::runtime_error("fewer than 3 rows of timeseries.csv in the fit window");
@@ -52,9 +52,10 @@ void evaluate_rate(const Check& check, const LoadedRuns& runs, CheckResult& resu
   fig.file = check.name + "_decay.png";
   fig.caption = "The fitted column on a log scale with the theory decay y(0) exp(-s t) (" + theory_formula(theory) + ")";
   Panel p;
-  p.title = theory == "bending_mode" ? "shape-mode decay" : "l = 2 mode decay";
+  const bool mode_theory = theory == "bending_mode";  // fits mode_l, not D
+  p.title = mode_theory ? "shape-mode decay" : "l = 2 mode decay";
   p.xlabel = "t  [" + check.text("time_unit", "μ a / γ") + "]";
-  p.ylabel = theory == "bending_mode" ? "mode amplitude A_l" : "D = |a - b| / (a + b)";
+  p.ylabel = mode_theory ? "mode amplitude A_l" : "D = |a - b| / (a + b)";
   p.log_y = true;
   for (size_t i = 0; i < runs.size(); ++i) {
     const RunData& r = runs[i];

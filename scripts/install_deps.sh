@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libgsl-dev libboost-dev
   libgtest-dev libgmock-dev
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
+  liblapack-dev libopenblas0-pthread  # bendcap-bench's spectra: LAPACK dgeev on an optimised BLAS
   python3 python3-matplotlib python3-numpy
   python3-vtk9  # the test that reads the 3D snapshots with VTK's own reader
 )

@@ -9,8 +9,9 @@ target_link_libraries(bendcap-validate PRIVATE bendcap::validation bendcap::warn
 target_compile_definitions(bendcap-validate PRIVATE BENDCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 if(BENDCAP_BUILD_BENCHMARKS AND TARGET bendcap_threed)
-  add_executable(bendcap-bench bench.cpp)
-  target_link_libraries(bendcap-bench PRIVATE bendcap::axisym bendcap::threed bendcap::warnings)
+  find_package(LAPACK REQUIRED)  # dgeev for the spectra (dense_eigenvalues.hpp)
+  add_executable(bendcap-bench bench.cpp dense_eigenvalues.cpp)
+  target_link_libraries(bendcap-bench PRIVATE bendcap::axisym bendcap::threed bendcap::warnings LAPACK::LAPACK)
 endif()
 
 if(BENDCAP_BUILD_TESTS)

@@ -12,7 +12,7 @@
 //   bendcap-bench --help
 
 #include <CLI/CLI.hpp>
-#include <Eigen/Eigenvalues>
+#include <Eigen/Core>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -34,6 +34,7 @@
 #include "common/mode_theory.hpp"
 #include "threed/capsule_model.hpp"
 #include "threed/linear_stability.hpp"
+#include "validation/dense_eigenvalues.hpp"
 
 namespace {
 
@@ -193,6 +194,17 @@ double plain_loop_pairs_per_second(int targets, int sources) {
   return double(targets) * sources / median(seconds);
 }
 
+// One line of the spectrum of the Jacobian J: its largest real part, how many eigenvalues grow
+// (real part above 1e-3), the spectral radius, and what the Jacobian and its eigenvalues cost.
+void print_spectrum(const std::string& what, const Eigen::MatrixXd& J, double jacobian_s) {
+  const auto start = clock_type::now();
+  const Eigen::VectorXcd eig = bendcap::dense_eigenvalues(J);
+  std::printf("%s: largest Re %+.3e, %ld eigenvalues with Re > 1e-3, spectral radius %.4g (Jacobian %.0f s, eigenvalues %.0f s)\n",
+              what.c_str(), eig.real().maxCoeff(), long((eig.real().array() > 1e-3).count()), eig.cwiseAbs().maxCoeff(),
+              jacobian_s, 1e-3 * ms_since(start));
+  std::fflush(stdout);
+}
+
 }  // namespace
 
 // bendcap-bench --spectrum LEVEL: the linearised operators about the sphere at one level
@@ -213,11 +225,9 @@ int spectrum(int level, const std::vector<bendcap::BendingOperator>& operators, 
     const std::string name(bendcap::name_of(op));
     const bendcap::threed::CapsuleModel bending(p);
     if (bending_part) {
+      const auto start = clock_type::now();
       const Eigen::MatrixXd J = bendcap::threed::normal_jacobian(bending);
-      const Eigen::VectorXcd eig = Eigen::EigenSolver<Eigen::MatrixXd>(J, false).eigenvalues();
-      const long growing = (eig.real().array() > 1e-3).count();
-      std::printf("%-8s bending alone [kappa_B/(mu a^3)]: largest Re %+.3e, %ld eigenvalues with Re > 1e-3, spectral radius %.4g\n",
-                  name.c_str(), eig.real().maxCoeff(), growing, eig.cwiseAbs().maxCoeff());
+      print_spectrum(name + " bending alone [kappa_B/(mu a^3)]", J, 1e-3 * ms_since(start));
       const Eigen::Matrix3Xd normals = bending.mesh().nodes.colwise().normalized();
       for (int l = 2; l <= 4; ++l) {
         const Eigen::VectorXd w = bendcap::threed::zonal_harmonic(normals, l);
@@ -229,11 +239,9 @@ int spectrum(int level, const std::vector<bendcap::BendingOperator>& operators, 
     p.membrane.law = bendcap::MembraneLawKind::pozrikidis2001;
     p.membrane.elastic_modulus = 1.0;
     p.bending.modulus = 0.0;
-    const Eigen::VectorXcd elastic =
-        Eigen::EigenSolver<Eigen::MatrixXd>(bendcap::threed::velocity_jacobian(bendcap::threed::CapsuleModel(p)), false)
-            .eigenvalues();
-    std::printf("%-8s law (4.5) alone [E_s/(mu a)]: largest Re %+.3e, %ld eigenvalues with Re > 1e-3\n", name.c_str(),
-                elastic.real().maxCoeff(), long((elastic.real().array() > 1e-3).count()));
+    const auto start = clock_type::now();
+    const Eigen::MatrixXd J = bendcap::threed::velocity_jacobian(bendcap::threed::CapsuleModel(p));
+    print_spectrum(name + " law (4.5) alone [E_s/(mu a)]", J, 1e-3 * ms_since(start));
   }
   return 0;
 }

@@ -15,6 +15,10 @@ option(BENDCAP_NATIVE "Optimize for the build machine's CPU (-march=native)" ON)
 add_library(bendcap_codegen INTERFACE)
 add_library(bendcap::codegen ALIAS bendcap_codegen)
 target_compile_options(bendcap_codegen INTERFACE $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno>)
+# Eigen opens an OpenMP region of its own in every large matrix product; each region's barrier
+# costs a time slice on a loaded machine (docs/performance.md, "Contention"). bendcap's parallel
+# loops are its own, explicit ones.
+target_compile_definitions(bendcap_codegen INTERFACE EIGEN_DONT_PARALLELIZE)
 if(BENDCAP_NATIVE)
   target_compile_options(bendcap_codegen INTERFACE $<$<CXX_COMPILER_ID:GNU,Clang>:-march=native>)
   # GCC 12 reports a false -Wmaybe-uninitialized inside its own avx512fintrin.h for Eigen's

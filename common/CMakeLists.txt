@@ -29,7 +29,7 @@ add_custom_target(bendcap_build_info
 add_dependencies(bendcap_common bendcap_build_info)
 target_include_directories(bendcap_common PRIVATE ${_generated})
 if(OpenMP_CXX_FOUND)
-  target_link_libraries(bendcap_common PRIVATE OpenMP::OpenMP_CXX)  # provenance: the thread count
+  target_link_libraries(bendcap_common PRIVATE OpenMP::OpenMP_CXX)  # provenance, the thread governor
 endif()
 
 if(BENDCAP_BUILD_TESTS)

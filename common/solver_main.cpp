@@ -54,6 +54,9 @@ std::string run_summary_json(const RunParams& params, SolverKind solver, const T
   summary["dt"] = report.dt;
   summary["velocity_evaluations"] = report.evaluations;
   summary["wall_seconds"] = report.wall_seconds;
+  summary["thread_choice"] = {{"threads", report.threads},
+                              {"evaluations_with_one_thread", report.evaluations_with_one_thread},
+                              {"evaluations_with_all_threads", report.evaluations_with_all_threads}};
   summary["initial"] = diagnostics_json(report.initial);
   summary["final"] = diagnostics_json(report.final);
   summary["max_volume_change"] = report.max_volume_change;

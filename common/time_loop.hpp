@@ -30,6 +30,7 @@
 #include "common/output.hpp"
 #include "common/parameters.hpp"
 #include "common/state_checks.hpp"
+#include "common/thread_governor.hpp"
 #include "common/time_integrators.hpp"
 #include "common/time_steps.hpp"
 
@@ -51,6 +52,9 @@ struct TimeLoopReport {
   std::string trouble;                ///< failed: what went wrong, where, and the likely cure
   std::filesystem::path checkpoint;   ///< the checkpoint written last (failed: the last good state)
   int signal = 0;                     ///< interrupted: the signal
+  int threads = 1;                    ///< the OpenMP threads an evaluation may use
+  long evaluations_with_one_thread = 0;  ///< of this invocation's evaluations (ThreadGovernor)
+  long evaluations_with_all_threads = 0;
 };
 
 /// Where a time loop writes, and where it starts from.
@@ -168,6 +172,7 @@ TimeLoopReport run_time_loop(const M& model, const RunParams& params, const Time
   report.last_step = report.first_step;
   ShapeDiagnostics now = report.initial;
   ProgressDisplay progress(!setup.quiet, report.first_step);
+  ThreadGovernor governor;
   for (long step = report.first_step + 1; step <= steps; ++step) {
     // The state before the step: the last good state should this step fail.
     const Eigen::VectorXd good_state = state;
@@ -181,6 +186,7 @@ TimeLoopReport run_time_loop(const M& model, const RunParams& params, const Time
     try {
       stepper.advance(state, t, report.dt, [&](double, const Eigen::VectorXd& y) {
         stop_if_interrupted();
+        governor.begin_evaluation();
         Eigen::VectorXd u = model.velocity(y);
         if (evaluation_trouble.empty()) evaluation_trouble = model.evaluation_trouble();
         return u;
@@ -228,6 +234,9 @@ TimeLoopReport run_time_loop(const M& model, const RunParams& params, const Time
   report.final = model.diagnostics(state);
   report.final_state = std::move(state);
   report.wall_seconds = wall();
+  report.threads = governor.max_threads();
+  report.evaluations_with_one_thread = governor.evaluations_with_one();
+  report.evaluations_with_all_threads = governor.evaluations_with_all();
   return report;
 }
 

@@ -51,9 +51,16 @@ PointSet log_points(const MeridianBasis& basis, int points, bool singular_at_sta
 }
 
 Eigen::VectorXd interpolate(const Eigen::MatrixXd& matrix, const Eigen::VectorXd& values) {
-  // One thread: a product of at most a few 10^5 multiply-adds, which a parallel region, and its
-  // barrier, would cost more than it saves (docs/performance.md, "Contention").
-  return matrix * values;
+  // Blocks of rows, fixed in size, so that the result does not depend on the number of threads.
+  constexpr int kBlock = 256;
+  const int rows = static_cast<int>(matrix.rows()), blocks = (rows + kBlock - 1) / kBlock;
+  Eigen::VectorXd out(rows);
+#pragma omp parallel for schedule(static)
+  for (int b = 0; b < blocks; ++b) {
+    const int first = b * kBlock, count = std::min(kBlock, rows - first);
+    out.segment(first, count).noalias() = matrix.middleRows(first, count) * values;
+  }
+  return out;
 }
 
 SourcePoints source_points(const PointSet& set, const Eigen::VectorXd& x, const Eigen::VectorXd& sigma) {

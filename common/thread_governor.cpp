@@ -26,6 +26,7 @@ int ThreadGovernor::openmp_thread_count() {
 
 int ThreadGovernor::next_threads() const {
   switch (phase_) {
+    case Phase::warmup:
     case Phase::probe_one: return 1;
     case Phase::probe_all: return max_threads_;
     case Phase::run: break;
@@ -37,6 +38,10 @@ void ThreadGovernor::record(double seconds) {
   (next_threads() == 1 ? with_one_ : with_all_) += 1;
   if (max_threads_ == 1) return;
   switch (phase_) {
+    case Phase::warmup:
+      left_in_period_ -= seconds;
+      if (left_in_period_ <= 0.0) phase_ = Phase::probe_one;
+      return;
     case Phase::probe_one:
       one_.seconds += seconds, ++one_.evaluations;
       if (one_.complete()) phase_ = Phase::probe_all;

@@ -8,7 +8,9 @@
 // parallel loop writes disjoint outputs; its reductions are min and logical and), so the count is
 // free to change from one velocity evaluation to the next.
 //
-// The governor runs a block of evaluations with one thread, then a block with all, each at least
+// The governor runs the first kWarmupSeconds of evaluations with one thread (where a run is that
+// short, the threads would gain little and a probe under load could cost a good part of it).
+// Then it runs a block of evaluations with one thread and a block with all, each at least
 // kProbeSeconds of wall time and kProbeEvaluations evaluations, and compares their mean times per
 // evaluation, each evaluation timed from its start to the start of the next so that the time
 // loop's work in between counts too. (Single evaluations are no measure: on a loaded machine most
@@ -26,6 +28,7 @@ namespace bendcap {
 
 class ThreadGovernor {
  public:
+  static constexpr double kWarmupSeconds = 0.25;
   static constexpr double kProbeSeconds = 0.01;
   static constexpr long kProbeEvaluations = 2;
   /// All threads are chosen only if they take less than this fraction of one thread's time: where
@@ -60,7 +63,7 @@ class ThreadGovernor {
   long evaluations_with_all() const { return with_all_; }
 
  private:
-  enum class Phase { probe_one, probe_all, run };
+  enum class Phase { warmup, probe_one, probe_all, run };
   struct Block {
     double seconds = 0.0;
     long evaluations = 0;
@@ -69,12 +72,12 @@ class ThreadGovernor {
   };
 
   int max_threads_;
-  Phase phase_ = Phase::probe_one;
+  Phase phase_ = Phase::warmup;
   Block one_, all_;             // this probe's blocks
   bool decided_ = false;        // a probe has chosen
   bool all_chosen_ = false;
   double ratio_ = kFirstRatio;  // the period over the probe's duration
-  double left_in_period_ = 0.0; // seconds
+  double left_in_period_ = kWarmupSeconds;  // of this phase (warmup, run), in seconds
   long with_one_ = 0, with_all_ = 0;
   std::optional<std::chrono::steady_clock::time_point> last_start_;
 };

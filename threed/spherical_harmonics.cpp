@@ -1,5 +1,6 @@
 #include "threed/spherical_harmonics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -35,6 +36,21 @@ void differentiate_in_phi(int s, int m, Eigen::MatrixXd& A, Eigen::MatrixXd& B) 
   } else if (s == 2) {
     A *= -double(m) * m, B *= -double(m) * m;
   }
+}
+
+// A X in fixed blocks of rows of A, one block a task: the parallel part of the ring transforms'
+// Fourier sums (Eigen's own parallelism is off, see cmake/Warnings.cmake), with the same bits on
+// any number of threads.
+Eigen::MatrixXd rows_times(const Eigen::MatrixXd& A, const Eigen::MatrixXd& X) {
+  constexpr Eigen::Index kBlock = 64;
+  const Eigen::Index rows = A.rows(), blocks = (rows + kBlock - 1) / kBlock;
+  Eigen::MatrixXd P(rows, X.cols());
+#pragma omp parallel for schedule(static)
+  for (Eigen::Index b = 0; b < blocks; ++b) {
+    const Eigen::Index first = b * kBlock, count = std::min(kBlock, rows - first);
+    P.middleRows(first, count).noalias() = A.middleRows(first, count) * X;
+  }
+  return P;
 }
 
 }  // namespace
@@ -86,12 +102,13 @@ SphericalHarmonics::SphericalHarmonics(int degree) : L_(degree) {
       }
     }
   }
-  cos_.resize(L_ + 1, n_phi_), sin_.resize(L_ + 1, n_phi_);
+  trig_.resize(2 * (L_ + 1), n_phi_);
   for (int m = 0; m <= L_; ++m)
     for (int p = 0; p < n_phi_; ++p) {
       const double phi = 2.0 * std::numbers::pi * p / n_phi_;
-      cos_(m, p) = std::cos(m * phi), sin_(m, p) = std::sin(m * phi);
+      trig_(m, p) = std::cos(m * phi), trig_(L_ + 1 + m, p) = std::sin(m * phi);
     }
+  trig_transpose_ = trig_.transpose();
 }
 
 Eigen::Matrix3Xd SphericalHarmonics::grid_points() const {
@@ -104,8 +121,10 @@ Eigen::Matrix3Xd SphericalHarmonics::grid_points() const {
 Eigen::MatrixXd SphericalHarmonics::synthesize(const Eigen::MatrixXd& coefficients, Derivative d) const {
   const auto [t, s] = orders(d);
   const Eigen::Index c = coefficients.cols();
-  // Ring sums: for each m, A = Lambda_m C_m and B = Lambda_m S_m [N_theta x c], stored as column m.
-  Eigen::MatrixXd ring_cos(n_theta_ * c, L_ + 1), ring_sin(n_theta_ * c, L_ + 1);
+  // Ring sums: for each m, A = Lambda_m C_m and B = Lambda_m S_m [N_theta x c], stored as columns
+  // m and L + 1 + m. Each m writes its own columns; its work falls with m, hence the dynamic schedule.
+  Eigen::MatrixXd ring(n_theta_ * c, 2 * (L_ + 1));
+#pragma omp parallel for schedule(dynamic)
   for (int m = 0; m <= L_; ++m) {
     Eigen::MatrixXd C(L_ - m + 1, c), S = Eigen::MatrixXd::Zero(L_ - m + 1, c);
     for (int l = m; l <= L_; ++l) {
@@ -114,11 +133,11 @@ Eigen::MatrixXd SphericalHarmonics::synthesize(const Eigen::MatrixXd& coefficien
     }
     Eigen::MatrixXd A = legendre_[t][m] * C, B = legendre_[t][m] * S;
     differentiate_in_phi(s, m, A, B);
-    ring_cos.col(m) = A.reshaped();
-    ring_sin.col(m) = B.reshaped();
+    ring.col(m) = A.reshaped();
+    ring.col(L_ + 1 + m) = B.reshaped();
   }
   // Fourier sums on every ring: F((j, col), p).
-  const Eigen::MatrixXd F = ring_cos * cos_ + ring_sin * sin_;
+  const Eigen::MatrixXd F = rows_times(ring, trig_);
   Eigen::MatrixXd values(grid_size(), c);
   for (Eigen::Index col = 0; col < c; ++col)
     for (int j = 0; j < n_theta_; ++j) values.col(col).segment(j * n_phi_, n_phi_) = F.row(j + n_theta_ * col).transpose();
@@ -132,10 +151,12 @@ Eigen::MatrixXd SphericalHarmonics::analyze(const Eigen::MatrixXd& values, Deriv
   for (Eigen::Index col = 0; col < c; ++col)
     for (int j = 0; j < n_theta_; ++j)
       F.row(j + n_theta_ * col) = weight_[j] * values.col(col).segment(j * n_phi_, n_phi_).transpose();
-  const Eigen::MatrixXd ring_cos = F * cos_.transpose(), ring_sin = F * sin_.transpose();
+  const Eigen::MatrixXd ring = rows_times(F, trig_transpose_);  // columns m: cos, L + 1 + m: sin
   Eigen::MatrixXd coefficients(size(), c);
+  // Each m writes its own rows (as in synthesize).
+#pragma omp parallel for schedule(dynamic)
   for (int m = 0; m <= L_; ++m) {
-    Eigen::MatrixXd A = ring_cos.col(m).reshaped(n_theta_, c), B = ring_sin.col(m).reshaped(n_theta_, c);
+    Eigen::MatrixXd A = ring.col(m).reshaped(n_theta_, c), B = ring.col(L_ + 1 + m).reshaped(n_theta_, c);
     // The adjoint of d^s/dphi^s is (-1)^s d^s/dphi^s on the trigonometric pair.
     differentiate_in_phi(s, m, A, B);
     if (s == 1) A = -A, B = -B;

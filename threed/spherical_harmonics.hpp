@@ -63,7 +63,8 @@ class SphericalHarmonics {
   /// legendre_[t][m]: [N_theta x (L - m + 1)], the t-th theta-derivative of sqrt(2 - delta_m0)
   /// Pbar_lm(cos theta_j), column l - m.
   std::array<std::vector<Eigen::MatrixXd>, 3> legendre_;
-  Eigen::MatrixXd cos_, sin_;  ///< [(L + 1) x N_phi]: cos(m phi_p), sin(m phi_p)
+  Eigen::MatrixXd trig_;            ///< [2(L + 1) x N_phi]: cos(m phi_p) in row m, sin(m phi_p) in row L + 1 + m
+  Eigen::MatrixXd trig_transpose_;  ///< its transpose, for the analysis
 };
 
 /// Pbar_lm(x) for l = 0..L, m = 0..l at x = cos theta, s = sin theta >= 0, into out[l (l + 1)/2 + m].

@@ -7,6 +7,8 @@
 //   bendcap-bench --level4   also 3D level 4
 //   bendcap-bench --section 3d|throughput|loads|axisym   one part only
 //   bendcap-bench --section level5   the level-5 setup, memory and evaluation (minutes, 3 GB)
+//   bendcap-bench --section contention [--busy-core] [--level4]   whole runs, default thread
+//                            count against one thread (validation/contention_bench.hpp)
 //   bendcap-bench --spectrum LEVEL [--operator nodal|spectral] [--part bending|elastic]
 //                            the linearised operators about the sphere at one 3D level
 //   bendcap-bench --help
@@ -34,6 +36,7 @@
 #include "common/mode_theory.hpp"
 #include "threed/capsule_model.hpp"
 #include "threed/linear_stability.hpp"
+#include "validation/contention_bench.hpp"
 #include "validation/dense_eigenvalues.hpp"
 
 namespace {
@@ -382,9 +385,12 @@ int main(int argc, char** argv) {
   int spectrum_level = -1;
   std::string operator_name = "both", part = "both";
   std::string section = "all";
+  bool busy_core = false;
   app.add_flag("--level4", level4, "also the 3D level 4 (minutes)");
-  app.add_option("--section", section, "only this part: 3d, throughput, loads, axisym, level5 (not in all) or all (default)")
-      ->check(CLI::IsMember({"all", "3d", "throughput", "loads", "axisym", "level5"}));
+  app.add_option("--section", section,
+                 "only this part: 3d, throughput, loads, axisym, level5 or contention (these two not in all), or all (default)")
+      ->check(CLI::IsMember({"all", "3d", "throughput", "loads", "axisym", "level5", "contention"}));
+  app.add_flag("--busy-core", busy_core, "with --section contention: keep one core busy with a process of the bench's own");
   app.add_option("--spectrum", spectrum_level, "print the spectra of the linearised operators at this 3D level instead")
       ->check(CLI::Range(0, 4));
   app.add_option("--operator", operator_name, "with --spectrum: nodal, spectral or both (default)")
@@ -411,5 +417,8 @@ int main(int argc, char** argv) {
   if (section == "all" || section == "loads") membrane_loads(last_level);
   if (section == "all" || section == "axisym") axisym_steps();
   if (section == "level5") level5_evaluation();
+  if (section == "contention")
+    bendcap::contention_bench(std::filesystem::canonical("/proc/self/exe").parent_path(), BENDCAP_SOURCE_DIR, last_level,
+                              busy_core);
   return 0;
 }

@@ -47,24 +47,31 @@ TEST(ThreadGovernor, OneThreadHasNothingToChoose) {
   EXPECT_EQ(governor.evaluations_with_one(), 100);
 }
 
-// Runs short (178 evaluations of 1 ms, the axisym case of docs/performance.md's contention table)
-// and long (2000), on an idle machine (all threads twice as fast) and loaded ones (all threads 2x
-// and 30x slower). Each probe wastes at most the block of the slower count, at least
-// kProbeSeconds and one evaluation: one in 1 + kFirstRatio of the first period's time, less later.
-// Bounds: the 10 % for the short runs, 5 % for the long ones; where one evaluation with
-// all threads costs 30 of one thread, each probe pays for that one evaluation (17 % of the short
-// run, 6 % of the long one: four probes).
+// A run shorter than the warm-up (178 evaluations of 1 ms, the axisym case of docs/performance.md's
+// contention table) runs on one thread throughout, whatever the machine.
+TEST(ThreadGovernor, ShortRunsStayOnOneThread) {
+  for (double all_over_one : {0.5, 2.0}) {
+    ThreadGovernor governor(kAll);
+    simulate(governor, 178, [=](int threads, long, double) { return threads == 1 ? 1e-3 : all_over_one * 1e-3; });
+    EXPECT_EQ(governor.evaluations_with_one(), 178) << all_over_one;
+  }
+}
+
+// Runs of 10 s of 1 ms evaluations on an idle machine (all threads twice as fast) and loaded ones
+// (all threads 2x and 30x slower). Beyond the warm-up on one thread, each probe wastes at most its
+// block with the slower count (at least kProbeSeconds and kProbeEvaluations evaluations), one part
+// in 1 + kFirstRatio of the first period and less later: 3 % of the run at most; the simulation
+// gives 0.50 % (idle), 0.35 % (2x) and 1.45 % (30x: each probe pays for one evaluation 30 times
+// too slow).
 TEST(ThreadGovernor, RunsTheFasterCountWithinAFewPerCent) {
   for (double all_over_one : {0.5, 2.0, 30.0}) {
-    const bool extreme = all_over_one == 30.0;
-    for (auto [evaluations, bound] : {std::pair{178L, extreme ? 1.20 : 1.10}, std::pair{2000L, extreme ? 1.08 : 1.05}}) {
-      ThreadGovernor governor(kAll);
-      const Outcome out =
-          simulate(governor, evaluations, [=](int threads, long, double) { return threads == 1 ? 1e-3 : all_over_one * 1e-3; });
-      EXPECT_LE(out.seconds, bound * out.best_seconds) << "all/one " << all_over_one << ", " << evaluations;
-      const long faster = std::count(out.threads.begin(), out.threads.end(), all_over_one < 1.0 ? kAll : 1);
-      EXPECT_GT(faster, 0.8 * double(evaluations)) << "all/one " << all_over_one << ", " << evaluations;
-    }
+    ThreadGovernor governor(kAll);
+    const Outcome out =
+        simulate(governor, 10000, [=](int threads, long, double) { return threads == 1 ? 1e-3 : all_over_one * 1e-3; });
+    const double warmup_loss = ThreadGovernor::kWarmupSeconds * std::max(0.0, 1.0 - all_over_one);
+    EXPECT_LE(out.seconds - warmup_loss, 1.03 * out.best_seconds) << "all/one " << all_over_one;
+    const long faster = std::count(out.threads.begin(), out.threads.end(), all_over_one < 1.0 ? kAll : 1);
+    EXPECT_GT(faster, 0.8 * 10000) << "all/one " << all_over_one;
   }
 }
 

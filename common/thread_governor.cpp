@@ -8,7 +8,11 @@
 
 namespace bendcap {
 
-ThreadGovernor::ThreadGovernor(int max_threads) : max_threads_(std::max(1, max_threads)) {}
+ThreadGovernor::ThreadGovernor(int max_threads) : max_threads_(std::max(1, max_threads)) {
+#ifdef _OPENMP
+  omp_set_num_threads(next_threads());
+#endif
+}
 
 ThreadGovernor::~ThreadGovernor() {
 #ifdef _OPENMP

@@ -38,7 +38,8 @@ class ThreadGovernor {
   static constexpr double kLongestRatio = 128.0;
 
   /// Chooses between 1 and max_threads (at least 1; 1 means there is nothing to choose); by
-  /// default OpenMP's thread count (OMP_NUM_THREADS, else all cores).
+  /// default OpenMP's thread count (OMP_NUM_THREADS, else all cores). Sets the warm-up's one
+  /// thread for everything that follows, evaluations or not, until the next choice.
   explicit ThreadGovernor(int max_threads = openmp_thread_count());
   /// Gives the program max_threads back.
   ~ThreadGovernor();

@@ -168,11 +168,11 @@ TimeLoopReport run_time_loop(const M& model, const RunParams& params, const Time
   // already changed it.
   std::optional<ModelHistory> history_of_last_step;
 
+  ThreadGovernor governor;  // from here on, every parallel loop of the run uses its choice
   if (!setup.resume) record(0);
   report.last_step = report.first_step;
   ShapeDiagnostics now = report.initial;
   ProgressDisplay progress(!setup.quiet, report.first_step);
-  ThreadGovernor governor;
   for (long step = report.first_step + 1; step <= steps; ++step) {
     // The state before the step: the last good state should this step fail.
     const Eigen::VectorXd good_state = state;

@@ -1,6 +1,7 @@
 #include "common/thread_governor.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -20,6 +21,13 @@ ThreadGovernor::~ThreadGovernor() {
 #endif
 }
 
+ThreadGovernor::ThreadGovernor(int threads, Fixed) : max_threads_(std::max(1, threads)), fixed_(true) {}
+
+ThreadGovernor ThreadGovernor::for_this_run() {
+  if (std::getenv("OMP_NUM_THREADS") != nullptr) return ThreadGovernor(openmp_thread_count(), Fixed{});
+  return ThreadGovernor(openmp_thread_count());
+}
+
 int ThreadGovernor::openmp_thread_count() {
 #ifdef _OPENMP
   return omp_get_max_threads();
@@ -29,6 +37,7 @@ int ThreadGovernor::openmp_thread_count() {
 }
 
 int ThreadGovernor::next_threads() const {
+  if (fixed_) return max_threads_;
   switch (phase_) {
     case Phase::warmup:
     case Phase::probe_one: return 1;
@@ -40,7 +49,7 @@ int ThreadGovernor::next_threads() const {
 
 void ThreadGovernor::record(double seconds) {
   (next_threads() == 1 ? with_one_ : with_all_) += 1;
-  if (max_threads_ == 1) return;
+  if (max_threads_ == 1 || fixed_) return;
   switch (phase_) {
     case Phase::warmup:
       left_in_period_ -= seconds;

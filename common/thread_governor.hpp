@@ -37,10 +37,14 @@ class ThreadGovernor {
   static constexpr double kFirstRatio = 8.0;
   static constexpr double kLongestRatio = 128.0;
 
-  /// Chooses between 1 and max_threads (at least 1; 1 means there is nothing to choose); by
-  /// default OpenMP's thread count (OMP_NUM_THREADS, else all cores). Sets the warm-up's one
-  /// thread for everything that follows, evaluations or not, until the next choice.
-  explicit ThreadGovernor(int max_threads = openmp_thread_count());
+  /// Chooses between 1 and max_threads (at least 1; 1 means there is nothing to choose). Sets the
+  /// warm-up's one thread for everything that follows, evaluations or not, until the next choice.
+  explicit ThreadGovernor(int max_threads);
+
+  /// The governor of a run: OMP_NUM_THREADS, where the user set it, fixes the count (nothing is
+  /// chosen: benchmarks, the tests, the harness's one thread a run); else it chooses between one
+  /// thread and OpenMP's default (all cores).
+  static ThreadGovernor for_this_run();
   /// Gives the program max_threads back.
   ~ThreadGovernor();
   ThreadGovernor(const ThreadGovernor&) = delete;
@@ -72,7 +76,11 @@ class ThreadGovernor {
     bool complete() const { return seconds >= kProbeSeconds && evaluations >= kProbeEvaluations; }
   };
 
+  struct Fixed {};
+  ThreadGovernor(int threads, Fixed);
+
   int max_threads_;
+  bool fixed_ = false;  // max_threads_ always
   Phase phase_ = Phase::warmup;
   Block one_, all_;             // this probe's blocks
   bool decided_ = false;        // a probe has chosen

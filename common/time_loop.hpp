@@ -168,7 +168,7 @@ TimeLoopReport run_time_loop(const M& model, const RunParams& params, const Time
   // already changed it.
   std::optional<ModelHistory> history_of_last_step;
 
-  ThreadGovernor governor;  // from here on, every parallel loop of the run uses its choice
+  ThreadGovernor governor = ThreadGovernor::for_this_run();  // from here on, every parallel loop uses its choice
   if (!setup.resume) record(0);
   report.last_step = report.first_step;
   ShapeDiagnostics now = report.initial;

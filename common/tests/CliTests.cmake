@@ -27,11 +27,22 @@ bendcap_cli_test(AxisymCli.UnstableRunStopsWithDiagnosis unstable_run_test.sh be
                  -- --set time.integrator=euler --set time.dt=1e-2 --set discretization.elements=32)
 bendcap_cli_test(AxisymCli.BadInvocations bad_invocations_test.sh bendcap-axisym ${_axisym_case}
                  -- --set discretization.elements=16)
+# The same outputs bit for bit on 1 and 2 threads (what the thread governor relies on); 64
+# elements, so that the interpolations split into several blocks.
+bendcap_cli_test(AxisymCli.SameOutputsOnOneAndTwoThreads thread_count_test.sh bendcap-axisym ${_axisym_case} 3
+                 -- --set discretization.elements=64)
+bendcap_cli_test(AxisymCli.SameOutputsOnOneAndTwoThreadsLambda5 thread_count_test.sh bendcap-axisym ${_axisym_case} 2
+                 -- --set discretization.elements=32 --set fluid.viscosity_ratio=5)
 # Two runs at once into one directory: the directory lock lets one run (exit 0), refuses the other (2).
 bendcap_cli_test(AxisymCli.ConcurrentRunsIntoOneDirectoryOneIsRefused concurrent_runs_test.sh bendcap-axisym
                  ${_axisym_case} 1024 -- --set discretization.elements=16)
 
 if(TARGET bendcap-3d)
+  # Level 2 with the spectral mechanics (degree 10: the transforms split into several blocks).
+  bendcap_cli_test(ThreedCli.SameOutputsOnOneAndTwoThreads thread_count_test.sh bendcap-3d ${_threed_case} 2
+                   -- --set discretization.level=2)
+  bendcap_cli_test(ThreedCli.SameOutputsOnOneAndTwoThreadsLambda5 thread_count_test.sh bendcap-3d ${_threed_case} 1
+                   -- --set discretization.level=1 --set fluid.viscosity_ratio=5 --set time.integrator=euler)
   # 3D: level 0 or 1 (8 or 32 elements); lambda = 5 so that the GMRES warm start carries over the
   # restart (rkc at level 0: its power iterations make it the costliest, above all under --sanitize).
   bendcap_cli_test(ThreedCli.RestartIsBitForBitRkc restart_test.sh bendcap-3d ${_threed_case} 3

@@ -5,8 +5,9 @@
 // its end for a partner that the scheduler has taken off its core for a time slice (milliseconds),
 // and the default thread count (all cores) can be several times slower than one thread
 // (docs/performance.md, "Contention"). The results do not depend on the thread count (every
-// parallel loop writes disjoint outputs; its reductions are min and logical and), so the count is
-// free to change from one velocity evaluation to the next.
+// parallel loop writes disjoint outputs, in blocks fixed in size where it sums; its reductions are
+// min and logical and; tested by common/tests/thread_count_test.sh), so the count is free to
+// change from one velocity evaluation to the next.
 //
 // The governor runs the first kWarmupSeconds of evaluations with one thread (where a run is that
 // short, the threads would gain little and a probe under load could cost a good part of it).
@@ -50,8 +51,6 @@ class ThreadGovernor {
   ThreadGovernor(const ThreadGovernor&) = delete;
   ThreadGovernor& operator=(const ThreadGovernor&) = delete;
 
-  static int openmp_thread_count();
-
   /// Before each velocity evaluation: records the time since the last call (the evaluation then
   /// and the work of the time loop that followed it, both run with the count chosen for it) and
   /// sets the count for this one (omp_set_num_threads).
@@ -78,6 +77,7 @@ class ThreadGovernor {
 
   struct Fixed {};
   ThreadGovernor(int threads, Fixed);
+  static int openmp_thread_count();  // omp_get_max_threads(), 1 without OpenMP
 
   int max_threads_;
   bool fixed_ = false;  // max_threads_ always

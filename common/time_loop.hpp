@@ -2,7 +2,8 @@
 // The time loop shared by both solvers: fixed steps of an explicit integrator from t = 0 (or from
 // a checkpoint) to t_end, a timeseries row every output.every, shape snapshots at
 // output.snapshots, checks of the state after every step, checkpoints, interruption by
-// SIGINT/SIGTERM, and a progress line on a terminal, for any Model (common/model.hpp).
+// SIGINT/SIGTERM, a progress line on a terminal, and the thread count chosen by measurement
+// (common/thread_governor.hpp), for any Model (common/model.hpp).
 //
 // Checks after every step, in this order (the first that fails stops the run, status failed):
 // a step the integrator refused (rkc: more stages than TimeStepper::kMaxStages); a failed or

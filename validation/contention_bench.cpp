@@ -119,7 +119,7 @@ void contention_bench(const std::filesystem::path& bin_dir, const std::filesyste
                       bool busy_core) {
   const std::filesystem::path cases = source_dir / "data" / "cases";
   std::vector<Case> runs;
-  // Runs of 0.5 to 20 s on one thread, past the governor's warm-up (kWarmupSeconds) on one thread.
+  // Runs of 0.2 to 20 s on one thread; all but the shortest last beyond the governor's warm-up.
   // The near-sphere under bending of the contention issue, rkc dt = 1e-3:
   for (auto [elements, t_end] : {std::pair{32, "0.2"}, {64, "0.1"}, {128, "0.02"}, {256, "0.005"}})
     runs.push_back({"axisym", std::to_string(elements) + " elements",

@@ -1,5 +1,6 @@
 #include "axisym/boundary_integral.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -135,9 +136,17 @@ Eigen::MatrixXd BoundaryIntegral::double_layer_operator(const Eigen::VectorXd& x
       A(n + i, i) -= translation(1);
     }
   }
-  // Columns [0, P) of W act on u_x at the points (even), [P, 2P) on u_sigma (odd).
-  A.leftCols(n).noalias() += W.leftCols(P) * coarse_.even;
-  A.rightCols(n).noalias() += W.rightCols(P) * coarse_.odd;
+  // Columns [0, P) of W act on u_x at the points (even), [P, 2P) on u_sigma (odd). In fixed blocks
+  // of rows, one a task: the largest product of the evaluation, parallel here since Eigen's own
+  // parallelism is off (cmake/Warnings.cmake), with the same bits on any number of threads.
+  constexpr int kBlock = 32;
+  const int blocks = (2 * n + kBlock - 1) / kBlock;
+#pragma omp parallel for schedule(static)
+  for (int b = 0; b < blocks; ++b) {
+    const int first = b * kBlock, rows = std::min(kBlock, 2 * n - first);
+    A.middleRows(first, rows).leftCols(n).noalias() += W.middleRows(first, rows).leftCols(P) * coarse_.even;
+    A.middleRows(first, rows).rightCols(n).noalias() += W.middleRows(first, rows).rightCols(P) * coarse_.odd;
+  }
   return Eigen::MatrixXd(A);
 }
 

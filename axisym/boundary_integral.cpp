@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "axisym/ring_kernels.hpp"
+#include "common/row_block_product.hpp"
 
 namespace bendcap::axisym {
 namespace {
@@ -136,17 +137,10 @@ Eigen::MatrixXd BoundaryIntegral::double_layer_operator(const Eigen::VectorXd& x
       A(n + i, i) -= translation(1);
     }
   }
-  // Columns [0, P) of W act on u_x at the points (even), [P, 2P) on u_sigma (odd). In fixed blocks
-  // of rows, one a task: the largest product of the evaluation, parallel here since Eigen's own
-  // parallelism is off (cmake/Warnings.cmake), with the same bits on any number of threads.
-  constexpr int kBlock = 32;
-  const int blocks = (2 * n + kBlock - 1) / kBlock;
-#pragma omp parallel for schedule(static)
-  for (int b = 0; b < blocks; ++b) {
-    const int first = b * kBlock, rows = std::min(kBlock, 2 * n - first);
-    A.middleRows(first, rows).leftCols(n).noalias() += W.middleRows(first, rows).leftCols(P) * coarse_.even;
-    A.middleRows(first, rows).rightCols(n).noalias() += W.middleRows(first, rows).rightCols(P) * coarse_.odd;
-  }
+  // Columns [0, P) of W act on u_x at the points (even), [P, 2P) on u_sigma (odd): the largest
+  // product of the evaluation.
+  add_row_block_product(A.leftCols(n), W.leftCols(P), coarse_.even, 32);
+  add_row_block_product(A.rightCols(n), W.rightCols(P), coarse_.odd, 32);
   return Eigen::MatrixXd(A);
 }
 

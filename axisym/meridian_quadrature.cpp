@@ -1,8 +1,7 @@
 #include "axisym/meridian_quadrature.hpp"
 
-#include <algorithm>
-
 #include "common/quadrature.hpp"
+#include "common/row_block_product.hpp"
 
 namespace bendcap::axisym {
 namespace {
@@ -51,15 +50,8 @@ PointSet log_points(const MeridianBasis& basis, int points, bool singular_at_sta
 }
 
 Eigen::VectorXd interpolate(const Eigen::MatrixXd& matrix, const Eigen::VectorXd& values) {
-  // Blocks of rows, fixed in size, so that the result does not depend on the number of threads.
-  constexpr int kBlock = 256;
-  const int rows = static_cast<int>(matrix.rows()), blocks = (rows + kBlock - 1) / kBlock;
-  Eigen::VectorXd out(rows);
-#pragma omp parallel for schedule(static)
-  for (int b = 0; b < blocks; ++b) {
-    const int first = b * kBlock, count = std::min(kBlock, rows - first);
-    out.segment(first, count).noalias() = matrix.middleRows(first, count) * values;
-  }
+  Eigen::VectorXd out = Eigen::VectorXd::Zero(matrix.rows());
+  add_row_block_product(out, matrix, values, 256);
   return out;
 }
 

@@ -1,12 +1,12 @@
 #include "threed/spherical_harmonics.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 #include <string>
 
 #include "common/quadrature.hpp"
+#include "common/row_block_product.hpp"
 
 namespace bendcap::threed {
 namespace {
@@ -36,21 +36,6 @@ void differentiate_in_phi(int s, int m, Eigen::MatrixXd& A, Eigen::MatrixXd& B) 
   } else if (s == 2) {
     A *= -double(m) * m, B *= -double(m) * m;
   }
-}
-
-// A X in fixed blocks of rows of A, one block a task: the parallel part of the ring transforms'
-// Fourier sums (Eigen's own parallelism is off, see cmake/Warnings.cmake), with the same bits on
-// any number of threads.
-Eigen::MatrixXd rows_times(const Eigen::MatrixXd& A, const Eigen::MatrixXd& X) {
-  constexpr Eigen::Index kBlock = 64;
-  const Eigen::Index rows = A.rows(), blocks = (rows + kBlock - 1) / kBlock;
-  Eigen::MatrixXd P(rows, X.cols());
-#pragma omp parallel for schedule(static)
-  for (Eigen::Index b = 0; b < blocks; ++b) {
-    const Eigen::Index first = b * kBlock, count = std::min(kBlock, rows - first);
-    P.middleRows(first, count).noalias() = A.middleRows(first, count) * X;
-  }
-  return P;
 }
 
 }  // namespace
@@ -137,7 +122,8 @@ Eigen::MatrixXd SphericalHarmonics::synthesize(const Eigen::MatrixXd& coefficien
     ring.col(L_ + 1 + m) = B.reshaped();
   }
   // Fourier sums on every ring: F((j, col), p).
-  const Eigen::MatrixXd F = rows_times(ring, trig_);
+  Eigen::MatrixXd F = Eigen::MatrixXd::Zero(ring.rows(), n_phi_);
+  add_row_block_product(F, ring, trig_, 64);
   Eigen::MatrixXd values(grid_size(), c);
   for (Eigen::Index col = 0; col < c; ++col)
     for (int j = 0; j < n_theta_; ++j) values.col(col).segment(j * n_phi_, n_phi_) = F.row(j + n_theta_ * col).transpose();
@@ -151,7 +137,8 @@ Eigen::MatrixXd SphericalHarmonics::analyze(const Eigen::MatrixXd& values, Deriv
   for (Eigen::Index col = 0; col < c; ++col)
     for (int j = 0; j < n_theta_; ++j)
       F.row(j + n_theta_ * col) = weight_[j] * values.col(col).segment(j * n_phi_, n_phi_).transpose();
-  const Eigen::MatrixXd ring = rows_times(F, trig_transpose_);  // columns m: cos, L + 1 + m: sin
+  Eigen::MatrixXd ring = Eigen::MatrixXd::Zero(F.rows(), 2 * (L_ + 1));  // columns m: cos, L + 1 + m: sin
+  add_row_block_product(ring, F, trig_transpose_, 64);
   Eigen::MatrixXd coefficients(size(), c);
   // Each m writes its own rows (as in synthesize).
 #pragma omp parallel for schedule(dynamic)

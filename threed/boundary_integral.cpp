@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cmath>
 #include <numbers>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 
@@ -163,6 +164,45 @@ void element_polar_rule(const Eigen::Matrix<double, 3, 6>& X, int k, const Quadr
 
 const Corners kWholeElement = {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(1.0, 0.0), Eigen::Vector2d(0.0, 1.0)};
 
+/// The subdivision of one element for the near-singular targets, its pieces in a list (scratch
+/// kept by the caller): the whole element is piece 0, the four children of a piece consecutive.
+class SubdivisionTree {
+ public:
+  SubdivisionTree(const ElementNodes& X, std::vector<Piece>& pieces) : X_(X), pieces_(pieces) {
+    pieces_.assign(1, make_piece(X_, kWholeElement, 0));
+  }
+  /// Splits piece p in four at its edge midpoints.
+  void split(int p) {
+    const Corners uv = pieces_[p].uv;
+    const Eigen::Vector2d m01 = 0.5 * (uv[0] + uv[1]), m12 = 0.5 * (uv[1] + uv[2]), m20 = 0.5 * (uv[2] + uv[0]);
+    const int depth = pieces_[p].depth + 1;
+    pieces_[p].first_child = static_cast<int>(pieces_.size());
+    for (const Corners& child :
+         {Corners{uv[0], m01, m20}, Corners{m01, uv[1], m12}, Corners{m20, m12, uv[2]}, Corners{m01, m12, m20}})
+      pieces_.push_back(make_piece(X_, child, depth));
+  }
+  /// Pieces 1-4 at depth 1 and 5-20 at depth 2 (kLevelBegin).
+  void complete_to_depth_2() {
+    for (int p = 0; p < kLevelBegin[1]; ++p) split(p);
+  }
+  /// The depth the adaptive subdivision reaches for a target x0 whose element is not far: 1 or 2,
+  /// or 3 for deeper (after complete_to_depth_2).
+  int shallow_depth(const Eigen::Vector3d& x0) const {
+    int depth = 1;
+    for (int p = kLevelBegin[0]; p < kLevelBegin[1]; ++p) {
+      if (is_far(pieces_[p], x0)) continue;
+      depth = 2;
+      for (int k = 0; k < 4; ++k)
+        if (!is_far(pieces_[pieces_[p].first_child + k], x0)) return 3;
+    }
+    return depth;
+  }
+
+ private:
+  const ElementNodes& X_;
+  std::vector<Piece>& pieces_;
+};
+
 }  // namespace
 
 BoundaryIntegral::BoundaryIntegral(const TriangleMesh& mesh, int regular_order, int singular_points)
@@ -294,30 +334,41 @@ void LayerPotentials::move_layout(const Eigen::Matrix3Xd& nodes) {
 }
 
 void LayerPotentials::build_correction(int e, const PointField& positions, ElementCorrection& c, long max_points) const {
-  const TriangleRule& rule = integral_->regular_rule();
-  const TriangleRule& piece_rule = integral_->piece_rule();
-  const int Q = rule.size();
-  const Eigen::Matrix<double, 3, 6> X = element_nodes(*mesh_, nodes_, e);
-  c.points.clear();
-  c.targets.clear();
-  c.groups.clear();
-  c.first_user.assign(1, 0);
-  c.users.clear();
-  c.adaptive_slots.clear();
-  c.first_leaf.assign(1, 0);
-  c.leaves.clear();
-  // Group 0: the regular rule with negated weights, summed by every target of the element.
-  add_rule_points(rule, kWholeElement, c.points);
-  for (int q = 0; q < Q; ++q) c.points.w_uv[q] = -c.points.w_uv[q];
-  c.groups.emplace_back(0, Q);
-  c.first_user.push_back(0);
-  const auto add_group = [&c](int begin, int end, int slot) {
-    c.groups.emplace_back(begin, end);
-    c.users.push_back(slot);
-    c.first_user.push_back(static_cast<int>(c.users.size()));
-  };
-  // Singular: the targets among the element's own nodes, each with its polar points.
+  const ElementNodes X = element_nodes(*mesh_, nodes_, e);
   const std::array<int, 6> own = own_targets(e);
+  c.clear();
+  add_subtracted_regular_rule(c);
+  add_singular_targets(X, own, c);
+  if (!add_near_targets(X, own, positions, c, max_points)) return;  // over the budget: the state is rejected
+  share_subtracted_regular_rule(c);
+}
+
+void LayerPotentials::ElementCorrection::clear() {
+  points.clear();
+  targets.clear();
+  groups.clear();
+  first_user.assign(1, 0);
+  users.clear();
+  adaptive_slots.clear();
+  first_leaf.assign(1, 0);
+  leaves.clear();
+}
+
+void LayerPotentials::ElementCorrection::add_group(int begin, int end, std::span<const int> slots) {
+  groups.emplace_back(begin, end);
+  users.insert(users.end(), slots.begin(), slots.end());
+  first_user.push_back(static_cast<int>(users.size()));
+}
+
+void LayerPotentials::add_subtracted_regular_rule(ElementCorrection& c) const {
+  const TriangleRule& rule = integral_->regular_rule();
+  add_rule_points(rule, kWholeElement, c.points);
+  for (int q = 0; q < rule.size(); ++q) c.points.w_uv[q] = -c.points.w_uv[q];
+  c.add_group(0, rule.size(), {});  // its users, every slot, are known at the end
+}
+
+void LayerPotentials::add_singular_targets(const ElementNodes& X, const std::array<int, 6>& own,
+                                           ElementCorrection& c) const {
   for (int k = 0; k < 6; ++k) {
     const int t = own[k];
     if (t < 0) continue;
@@ -325,49 +376,26 @@ void LayerPotentials::build_correction(int e, const PointField& positions, Eleme
     thread_local TriangleRule polar;
     element_polar_rule(X, k, integral_->polar_gauss_rule(), polar);
     add_rule_points(polar, kWholeElement, c.points);
-    add_group(begin, c.points.size(), static_cast<int>(c.targets.size()));
+    const int slot = static_cast<int>(c.targets.size());
+    c.add_group(begin, c.points.size(), {&slot, 1});
     c.targets.push_back(t);
   }
-  // Near-singular: every other target closer than kFarRatio sizes, by subdivision until every
-  // piece it sums is far from it (is_far), the pieces shared between targets. The tree is complete
-  // to depth 2 (pieces 1-4 at depth 1, 5-20 at depth 2, their points consecutive by depth), and a
-  // target whose subdivision would stop at depth 1 or 2 sums that whole level (finer than it needs
-  // where it would have stopped sooner) as one group of 32 or 128 points with the level's other
-  // targets: long groups that vectorize, where a piece per target does not. The targets nearer
-  // still subdivide adaptively, down to kMaxSplits.
+}
+
+bool LayerPotentials::add_near_targets(const ElementNodes& X, const std::array<int, 6>& own,
+                                       const PointField& positions, ElementCorrection& c, long max_points) const {
+  const TriangleRule& piece_rule = integral_->piece_rule();
   // Scratch kept between elements and states, one set per thread: no allocation per element.
   thread_local std::vector<Piece> pieces;
-  thread_local std::vector<int> stack, all, level_users[2];
-  pieces.assign(1, make_piece(X, kWholeElement, 0));
+  thread_local std::vector<int> stack, near, level_users[2];
+  SubdivisionTree tree(X, pieces);
   for (std::vector<int>& users : level_users) users.clear();
-  const auto split = [&X](int p) {
-    const Corners uv = pieces[p].uv;
-    const Eigen::Vector2d m01 = 0.5 * (uv[0] + uv[1]), m12 = 0.5 * (uv[1] + uv[2]), m20 = 0.5 * (uv[2] + uv[0]);
-    const int depth = pieces[p].depth + 1;
-    pieces[p].first_child = static_cast<int>(pieces.size());
-    for (const Corners& child :
-         {Corners{uv[0], m01, m20}, Corners{m01, uv[1], m12}, Corners{m20, m12, uv[2]}, Corners{m01, m12, m20}})
-      pieces.push_back(make_piece(X, child, depth));
-  };
-  // The depth the adaptive subdivision reaches for a target whose element is not far: 1 or 2, or
-  // 3 for deeper (the complete tree to depth 2 built).
-  const auto shallow_depth = [](const Eigen::Vector3d& x0) {
-    int depth = 1;
-    for (int p = kLevelBegin[0]; p < kLevelBegin[1]; ++p) {
-      if (is_far(pieces[p], x0)) continue;
-      depth = 2;
-      for (int k = 0; k < 4; ++k)
-        if (!is_far(pieces[pieces[p].first_child + k], x0)) return 3;
-    }
-    return depth;
-  };
   int level_first_point[2] = {-1, -1};
-  thread_local std::vector<int> near;
   near_targets(pieces[0], own, positions, kFarRatio, near);
   for (const int t : near) {
     const Eigen::Vector3d x0 = nodes_.col(targets_[t]);
     if (level_first_point[0] < 0) {  // the first near target: the complete tree to depth 2
-      for (int p = 0; p < kLevelBegin[1]; ++p) split(p);
+      tree.complete_to_depth_2();
       for (int level = 0; level < 2; ++level) {
         level_first_point[level] = c.points.size();
         for (int p = kLevelBegin[level]; p < kLevelBegin[level + 1]; ++p) {
@@ -378,23 +406,24 @@ void LayerPotentials::build_correction(int e, const PointField& positions, Eleme
     }
     const int slot = static_cast<int>(c.targets.size());
     c.targets.push_back(t);
-    if (const int depth = shallow_depth(x0); depth <= 2) {
+    if (const int depth = tree.shallow_depth(x0); depth <= 2) {
       level_users[depth - 1].push_back(slot);
       continue;
     }
+    // Adaptive: the leaves of the subdivision until every piece is far from x0.
     stack.assign(1, 0);
     while (!stack.empty()) {
       const int p = stack.back();
       stack.pop_back();
       if (pieces[p].depth < kMaxSplits && !is_far(pieces[p], x0)) {
-        if (pieces[p].first_child < 0) split(p);
+        if (pieces[p].first_child < 0) tree.split(p);
         for (int k = 3; k >= 0; --k) stack.push_back(pieces[p].first_child + k);
         continue;
       }
       if (pieces[p].first_point < 0) {
         pieces[p].first_point = c.points.size();
         add_rule_points(piece_rule, pieces[p].uv, c.points);
-        if (c.points.size() > max_points) return;  // over the budget: the state is rejected
+        if (c.points.size() > max_points) return false;
       }
       for (int o = 0; o < piece_rule.size(); o += kPieceRuleWidth) c.leaves.push_back(pieces[p].first_point + o);
     }
@@ -405,15 +434,16 @@ void LayerPotentials::build_correction(int e, const PointField& positions, Eleme
   for (int level = 0; level < 2; ++level) {
     if (level_users[level].empty()) continue;
     const int points = (kLevelBegin[level + 1] - kLevelBegin[level]) * piece_rule.size();
-    c.groups.emplace_back(level_first_point[level], level_first_point[level] + points);
-    c.users.insert(c.users.end(), level_users[level].begin(), level_users[level].end());
-    c.first_user.push_back(static_cast<int>(c.users.size()));
+    c.add_group(level_first_point[level], level_first_point[level] + points, level_users[level]);
   }
-  // Group 0 (the regular rule subtracted) is summed by every slot.
-  all.resize(c.targets.size());
-  for (size_t j = 0; j < all.size(); ++j) all[j] = static_cast<int>(j);
-  c.users.insert(c.users.begin(), all.begin(), all.end());
-  for (size_t g = 1; g < c.first_user.size(); ++g) c.first_user[g] += static_cast<int>(all.size());
+  return true;
+}
+
+void LayerPotentials::share_subtracted_regular_rule(ElementCorrection& c) {
+  const int slots = static_cast<int>(c.targets.size());
+  c.users.insert(c.users.begin(), slots, 0);
+  std::iota(c.users.begin(), c.users.begin() + slots, 0);
+  for (size_t g = 1; g < c.first_user.size(); ++g) c.first_user[g] += slots;
 }
 
 long LayerPotentials::pair_count() const {

@@ -34,6 +34,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -110,6 +111,10 @@ class LayerPotentials {
     std::vector<int> first_leaf;              ///< [adaptive_slots + 1] CSR offsets into leaves
     std::vector<int> leaves;                  ///< their leaf pieces: first point of each block of kPieceRuleWidth
     int first_slot = 0;                       ///< offset of this element's slots in the slot array
+    /// Empties it (first_slot kept).
+    void clear();
+    /// A group of the points [begin, end), summed by `slots`.
+    void add_group(int begin, int end, std::span<const int> slots);
   };
   void build_layout(const Eigen::Matrix3Xd& nodes);
   /// Whether the layout fits the state `nodes` (see update).
@@ -123,6 +128,23 @@ class LayerPotentials {
   /// points placed (in their elements, not yet on the surface); stops, unfinished, once it holds
   /// more than max_points points.
   void build_correction(int e, const PointField& positions, ElementCorrection& c, long max_points) const;
+  // The parts of build_correction, in the order they fill c:
+  /// Group 0: the regular rule with negated weights (its users are set last).
+  void add_subtracted_regular_rule(ElementCorrection& c) const;
+  /// Singular: each of the element's own nodes that is a target, with its polar points.
+  void add_singular_targets(const ElementNodes& X, const std::array<int, 6>& own, ElementCorrection& c) const;
+  /// Near-singular: every other target closer than kFarRatio sizes, by subdivision until every
+  /// piece it sums is far from it (is_far), the pieces shared between targets. The tree is complete
+  /// to depth 2 (pieces 1-4 at depth 1, 5-20 at depth 2, their points consecutive by depth), and a
+  /// target whose subdivision would stop at depth 1 or 2 sums that whole level (finer than it needs
+  /// where it would have stopped sooner) as one group of 32 or 128 points with the level's other
+  /// targets: long groups that vectorize, where a piece per target does not. The targets nearer
+  /// still subdivide adaptively, down to kMaxSplits. False, c unfinished, once c holds more than
+  /// max_points points.
+  bool add_near_targets(const ElementNodes& X, const std::array<int, 6>& own, const PointField& positions,
+                        ElementCorrection& c, long max_points) const;
+  /// Group 0 is summed by every slot.
+  static void share_subtracted_regular_rule(ElementCorrection& c);
 
   /// out_t = sum over all regular points + sum_e (accurate - regular points of e), for the field
   /// `nodal` [3 x n] interpolated to the points; with subtract_target_value the kernel acts on

@@ -56,12 +56,15 @@ inline void shape_function_values(double xi, double eta, double N[6], double N_x
 constexpr std::array<std::array<double, 2>, 6> kLocalNodeCoordinates = {
     {{0.0, 0.0}, {1.0, 0.0}, {0.0, 1.0}, {0.5, 0.0}, {0.5, 0.5}, {0.0, 0.5}}};
 
+/// The positions of an element's six nodes, one a column.
+using ElementNodes = Eigen::Matrix<double, 3, 6>;
+
 /// The [3 x 6] node positions of element e.
-Eigen::Matrix<double, 3, 6> element_nodes(const TriangleMesh& mesh, int e);
+ElementNodes element_nodes(const TriangleMesh& mesh, int e);
 
 /// The [3 x 6] positions of the nodes of element e in the state `nodes` [3 x n_nodes] (same
 /// connectivity, other positions: a deformed capsule).
-Eigen::Matrix<double, 3, 6> element_nodes(const TriangleMesh& mesh, const Eigen::Matrix3Xd& nodes, int e);
+ElementNodes element_nodes(const TriangleMesh& mesh, const Eigen::Matrix3Xd& nodes, int e);
 
 /// For a mesh symmetric about the plane z = 0: the index of each node's mirror image
 /// (x, y, -z); nodes on the plane are their own mirror. Throws std::invalid_argument naming a node

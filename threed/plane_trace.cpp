@@ -18,7 +18,6 @@ namespace {
 
 using Eigen::Vector2d;
 using Eigen::Vector3d;
-using ElementNodes = Eigen::Matrix<double, 3, 6>;
 
 /// Position on a six-node element (node positions x) at local coordinates (xi, eta): the shape
 /// functions of mesh.hpp.
@@ -63,50 +62,39 @@ Vector3d plane_crossing(const Vector3d& xa, const Vector3d& xm, const Vector3d& 
   return along(0.5 * (lo + hi));
 }
 
-/// The intersection segments of the subdivided mesh with z = 0, as a successor map on the
-/// trace points (one point per crossed sub-edge).
-class SectionBuilder {
+/// The nodes of the elements' n x n sub-grids, one index and one position per node of the
+/// subdivided mesh: a sub-grid node on an edge or at a vertex is shared by the elements that meet
+/// there, so that they see the same node values.
+class SubGridNodes {
  public:
-  SectionBuilder(const TriangleMesh& mesh, const Eigen::Matrix3Xd& nodes, int n)
-      : mesh_(mesh), nodes_(nodes), n_(n) {}
+  using GridPoint = std::array<int, 2>;  ///< (i, j): the sub-grid point (xi, eta) = (i, j) / n
 
-  void add_element(int e) {
-    x_ = element_nodes(mesh_, nodes_, e);
-    if (!may_cross(x_.row(2))) return;
+  SubGridNodes(const TriangleMesh& mesh, int n) : mesh_(mesh), n_(n) {}
+
+  /// Makes element e, whose node positions are x, the current one.
+  void set_element(int e, const ElementNodes& x) {
     e_ = e;
-    const int n = n_;
-    ids_.assign(static_cast<std::size_t>((n + 1) * (n + 2) / 2), -1);
-    for (int j = 0; j < n; ++j) {
-      for (int i = 0; i + j < n; ++i) {
-        // "Up" sub-triangle, counterclockwise in (xi, eta) like the element itself.
-        add_sub_triangle({i, j}, {i + 1, j}, {i, j + 1});
-        // "Down" sub-triangle, also counterclockwise.
-        if (i + j + 2 <= n) add_sub_triangle({i + 1, j}, {i + 1, j + 1}, {i, j + 1});
-      }
-    }
+    x_ = &x;
+    ids_.assign(static_cast<std::size_t>((n_ + 1) * (n_ + 2) / 2), -1);
   }
 
-  /// The trace points and, for each, the index of the next one along the oriented section
-  /// (-1 where none: an open trace).
-  const std::vector<Vector2d>& points() const { return points_; }
-  const std::vector<int>& next() const { return next_; }
-  const std::vector<int>& in_degree() const { return in_degree_; }
+  /// The global index of a sub-grid node of the current element, its position computed on
+  /// first use (by whichever element reaches it first).
+  int id(GridPoint p) {
+    const auto [i, j] = p;
+    const std::size_t local = static_cast<std::size_t>(j * (n_ + 1) - j * (j - 1) / 2 + i);
+    if (ids_[local] >= 0) return ids_[local];
+    const auto [it, inserted] = node_ids_.try_emplace(key_of(p), static_cast<int>(positions_.size()));
+    if (inserted) {
+      positions_.push_back(element_point(*x_, static_cast<double>(i) / n_, static_cast<double>(j) / n_));
+    }
+    ids_[local] = it->second;
+    return it->second;
+  }
+
+  const Vector3d& position(int id) const { return positions_[static_cast<std::size_t>(id)]; }
 
  private:
-  using GridPoint = std::array<int, 2>;
-
-  /// False when z stays on one side of the plane over the whole element: the Bezier control
-  /// values of a quadratic triangle (the vertex values and 2 z_mid - (z_a + z_b)/2 per edge)
-  /// bound it. A margin of round-off keeps elements whose bound touches 0.
-  static bool may_cross(const Eigen::Matrix<double, 1, 6>& z) {
-    const std::array<double, 6> control = {z(0), z(1), z(2), 2.0 * z(3) - 0.5 * (z(0) + z(1)),
-                                           2.0 * z(4) - 0.5 * (z(1) + z(2)),
-                                           2.0 * z(5) - 0.5 * (z(2) + z(0))};
-    const auto [lo, hi] = std::minmax_element(control.begin(), control.end());
-    const double margin = 1e-12 * std::max(std::abs(*lo), std::abs(*hi));
-    return *lo <= margin && *hi >= -margin;
-  }
-
   SubNodeKey key_of(GridPoint p) const {
     const std::array<int, 6>& element = mesh_.elements[static_cast<std::size_t>(e_)];
     const int n = n_;
@@ -124,29 +112,68 @@ class SectionBuilder {
     return {2, e_, i, j};
   }
 
-  /// The global index of a sub-grid node of the current element, its position computed on
-  /// first use (by whichever element reaches it first).
-  int node_id(GridPoint p) {
-    const auto [i, j] = p;
-    const std::size_t local = static_cast<std::size_t>(j * (n_ + 1) - j * (j - 1) / 2 + i);
-    if (ids_[local] >= 0) return ids_[local];
-    const auto [it, inserted] = node_ids_.try_emplace(key_of(p), static_cast<int>(node_pos_.size()));
-    if (inserted) {
-      node_pos_.push_back(element_point(x_, static_cast<double>(i) / n_, static_cast<double>(j) / n_));
+  const TriangleMesh& mesh_;
+  int n_;
+  int e_ = -1;                      // the current element
+  const ElementNodes* x_ = nullptr;  // its node positions
+  std::vector<int> ids_;            // its sub-grid nodes' global indices (-1: not looked up yet)
+  std::unordered_map<SubNodeKey, int, SubNodeKeyHash> node_ids_;
+  std::vector<Vector3d> positions_;
+};
+
+/// The intersection segments of the subdivided mesh with z = 0, as a successor map on the
+/// trace points (one point per crossed sub-edge).
+class SectionBuilder {
+ public:
+  SectionBuilder(const TriangleMesh& mesh, const Eigen::Matrix3Xd& nodes, int n)
+      : mesh_(mesh), nodes_(nodes), n_(n), grid_(mesh, n) {}
+
+  void add_element(int e) {
+    x_ = element_nodes(mesh_, nodes_, e);
+    if (!may_cross(x_.row(2))) return;
+    e_ = e;
+    grid_.set_element(e, x_);
+    const int n = n_;
+    for (int j = 0; j < n; ++j) {
+      for (int i = 0; i + j < n; ++i) {
+        // "Up" sub-triangle, counterclockwise in (xi, eta) like the element itself.
+        add_sub_triangle({i, j}, {i + 1, j}, {i, j + 1});
+        // "Down" sub-triangle, also counterclockwise.
+        if (i + j + 2 <= n) add_sub_triangle({i + 1, j}, {i + 1, j + 1}, {i, j + 1});
+      }
     }
-    ids_[local] = it->second;
-    return it->second;
   }
 
-  bool above(int id) const { return node_pos_[static_cast<std::size_t>(id)].z() >= 0.0; }
+  /// The trace points and, for each, the index of the next one along the oriented section
+  /// (-1 where none: an open trace).
+  const std::vector<Vector2d>& points() const { return points_; }
+  const std::vector<int>& next() const { return next_; }
+  const std::vector<int>& in_degree() const { return in_degree_; }
+
+ private:
+  using GridPoint = SubGridNodes::GridPoint;
+
+  /// False when z stays on one side of the plane over the whole element: the Bezier control
+  /// values of a quadratic triangle (the vertex values and 2 z_mid - (z_a + z_b)/2 per edge)
+  /// bound it. A margin of round-off keeps elements whose bound touches 0.
+  static bool may_cross(const Eigen::Matrix<double, 1, 6>& z) {
+    const std::array<double, 6> control = {z(0), z(1), z(2), 2.0 * z(3) - 0.5 * (z(0) + z(1)),
+                                           2.0 * z(4) - 0.5 * (z(1) + z(2)),
+                                           2.0 * z(5) - 0.5 * (z(2) + z(0))};
+    const auto [lo, hi] = std::minmax_element(control.begin(), control.end());
+    const double margin = 1e-12 * std::max(std::abs(*lo), std::abs(*hi));
+    return *lo <= margin && *hi >= -margin;
+  }
+
+  bool above(int id) const { return grid_.position(id).z() >= 0.0; }
 
   /// The trace point on the sub-edge p-q (whose end nodes lie on opposite sides), computed once
   /// per sub-edge: along a straight line in (xi, eta) the element's position is quadratic in the
   /// line parameter t, so z(t) = 0 is solved on the curved surface (plane_crossing; the end values
   /// are the shared node values, so every element sees the same sign change).
   int crossing(GridPoint p, GridPoint q) {
-    int a = node_id(p);
-    int b = node_id(q);
+    int a = grid_.id(p);
+    int b = grid_.id(q);
     if (a > b) {
       std::swap(a, b);
       std::swap(p, q);
@@ -155,10 +182,8 @@ class SectionBuilder {
     const auto [it, inserted] = crossing_ids_.try_emplace(key, static_cast<int>(points_.size()));
     if (!inserted) return it->second;
 
-    const Vector3d xa = node_pos_[static_cast<std::size_t>(a)];
-    const Vector3d xb = node_pos_[static_cast<std::size_t>(b)];
     const Vector3d xm = element_point(x_, 0.5 * (p[0] + q[0]) / n_, 0.5 * (p[1] + q[1]) / n_);
-    const Vector3d point = plane_crossing(xa, xm, xb);
+    const Vector3d point = plane_crossing(grid_.position(a), xm, grid_.position(b));
     points_.emplace_back(point.x(), point.y());
     next_.push_back(-1);
     in_degree_.push_back(0);
@@ -172,7 +197,7 @@ class SectionBuilder {
   void add_sub_triangle(GridPoint p0, GridPoint p1, GridPoint p2) {
     const std::array<GridPoint, 3> p = {p0, p1, p2};
     std::array<bool, 3> up{};
-    for (std::size_t k = 0; k < 3; ++k) up[k] = above(node_id(p[k]));
+    for (std::size_t k = 0; k < 3; ++k) up[k] = above(grid_.id(p[k]));
     if (up[0] == up[1] && up[1] == up[2]) return;
     int start = -1;
     int end = -1;
@@ -193,11 +218,9 @@ class SectionBuilder {
   const TriangleMesh& mesh_;
   const Eigen::Matrix3Xd& nodes_;
   int n_;
-  int e_ = -1;        // current element
-  ElementNodes x_;    // its node positions
-  std::vector<int> ids_;  // its sub-grid nodes' global indices (-1: not looked up yet)
-  std::unordered_map<SubNodeKey, int, SubNodeKeyHash> node_ids_;
-  std::vector<Vector3d> node_pos_;
+  int e_ = -1;      // current element
+  ElementNodes x_;  // its node positions
+  SubGridNodes grid_;
   std::unordered_map<std::uint64_t, int> crossing_ids_;
   std::vector<Vector2d> points_;
   std::vector<int> next_;

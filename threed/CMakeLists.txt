@@ -17,8 +17,7 @@ if(BENDCAP_BUILD_TESTS)
   file(GLOB BENDCAP_THREED_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*_test.cpp)
   if(BENDCAP_THREED_TESTS)
     add_executable(bendcap_threed_tests ${BENDCAP_THREED_TESTS})
-    # bendcap::axisym: the cross-solver tests compare the two solvers.
-    target_link_libraries(bendcap_threed_tests PRIVATE bendcap::threed bendcap::axisym bendcap::warnings Boost::headers
+    target_link_libraries(bendcap_threed_tests PRIVATE bendcap::threed bendcap::warnings Boost::headers
                           GTest::gtest_main)
     target_compile_definitions(bendcap_threed_tests PRIVATE BENDCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     # Test suites whose name ends in "Slow" carry the ctest label "slow" (excluded by scripts/test.sh).

@@ -21,6 +21,15 @@ if(BENDCAP_BUILD_TESTS)
   target_compile_definitions(bendcap_validation_tests PRIVATE BENDCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(bendcap_validation_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
+  # The two solvers in one process (the harness compares them through their binaries).
+  if(TARGET bendcap_threed AND TARGET bendcap_axisym)
+    add_executable(bendcap_cross_solver_tests tests/cross_solver_test.cpp)
+    target_link_libraries(bendcap_cross_solver_tests PRIVATE bendcap::axisym bendcap::threed bendcap::warnings
+                          GTest::gtest_main)
+    gtest_discover_tests(bendcap_cross_solver_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "*Slow.*"
+                         PROPERTIES LABELS slow ENVIRONMENT OMP_NUM_THREADS=1)
+  endif()
+
   # The quick suite (~2-3 min on one thread): label validation, in the default run.
   add_test(NAME Validation.QuickSuite
            COMMAND bendcap-validate --suite quick --out ${PROJECT_BINARY_DIR}/validation/quick --quiet)

@@ -1,5 +1,6 @@
-// The 3D capsule model against identities, linear theory, published curves and the
-// axisymmetric solver (validation ladder, rungs 1-5). Runs at level 3 are labelled slow.
+// The 3D capsule model against identities, linear theory and published curves (validation
+// ladder, rungs 1-4; rung 5, against the axisymmetric solver, is in validation/tests). Runs at
+// level 3 are labelled slow.
 
 #include "threed/capsule_model.hpp"
 
@@ -14,25 +15,18 @@
 
 #include <Eigen/Geometry>
 
-#include "axisym/capsule_model.hpp"
 #include "common/time_integrators.hpp"
 #include "threed/load_smoothing.hpp"
 #include "threed/net_load.hpp"
 #include "threed/plane_trace.hpp"
+#include "threed/tests/capsule_runs.hpp"
 
 namespace bendcap::threed {
 namespace {
 
-RunParams drop_params(double lambda, int level) {
-  RunParams p;
-  p.shape.kind = ShapeKind::spheroid;
-  p.shape.axes = {1.02, 1.0, 1.0};  // eps = 0.02: well above the level-3 discretisation noise
-  p.membrane.law = MembraneLawKind::none;
-  p.membrane.surface_tension = 1.0;
-  p.fluid.viscosity_ratio = lambda;
-  p.discretization.level = level;
-  return p;
-}
+using test::decay_rate;
+using test::drop_params;
+using test::shear_history;
 
 // node_motion = normal: each node moves with (n . u) n of the fluid velocity u of evaluate().
 TEST(ThreedNodeMotion, NormalMotionKeepsTheNormalPartOfTheFluidVelocity) {
@@ -51,17 +45,6 @@ TEST(ThreedNodeMotion, NormalMotionKeepsTheNormalPartOfTheFluidVelocity) {
   EXPECT_GT(scale, 0.1);  // the oblate drop does move
   EXPECT_LT(tangential, 1e-12 * scale);
   EXPECT_LT(normal_gap, 1e-12 * scale);
-}
-
-// Decay rate of D between t = 0 and t_end.
-template <class Model>
-double decay_rate(const Model& model, IntegratorKind integrator, double t_end, int steps) {
-  Eigen::VectorXd y = model.initial_state();
-  const double D0 = model.diagnostics(y).D;
-  TimeStepper stepper(integrator);
-  const double dt = t_end / steps;
-  for (int s = 0; s < steps; ++s) stepper.advance(y, s * dt, dt, [&](double, const Eigen::VectorXd& v) { return model.velocity(v); });
-  return -std::log(model.diagnostics(y).D / D0) / t_end;
 }
 
 // tt_frequency of a capsule turned rigidly about z at angular velocity omega: its tracked point
@@ -235,26 +218,6 @@ TEST(ThreedRelaxationSlow, BendingL2RateWithinTwoPercentAtLevel3) {
   EXPECT_NEAR(rate / (72.0 / 35.0), 1.0, 0.02);
 }
 
-// D_xy(kt) of a spherical capsule in simple shear (law 4.5, no bending, lambda = 1).
-std::vector<std::pair<double, double>> shear_history(double G, int level, double t_end, double dt) {
-  RunParams p;
-  p.shape.kind = ShapeKind::sphere;
-  p.membrane.law = MembraneLawKind::pozrikidis2001;
-  p.membrane.elastic_modulus = 1.0 / G;
-  p.flow.kind = FlowKind::simple_shear;
-  p.discretization.level = level;
-  const CapsuleModel model(p);
-  Eigen::VectorXd y = model.initial_state();
-  TimeStepper stepper(IntegratorKind::rkc);
-  std::vector<std::pair<double, double>> history{{0.0, 0.0}};
-  const int steps = static_cast<int>(std::lround(t_end / dt));
-  for (int s = 0; s < steps; ++s) {
-    stepper.advance(y, s * dt, dt, [&](double, const Eigen::VectorXd& v) { return model.velocity(v); });
-    history.emplace_back((s + 1) * dt, trace_measures(z0_trace(model.mesh(), CapsuleModel::as_nodes(y))).D_xy);
-  }
-  return history;
-}
-
 double interpolate(const std::vector<std::pair<double, double>>& h, double t) {
   auto it = std::lower_bound(h.begin(), h.end(), std::make_pair(t, -1e300));
   if (it == h.begin()) return it->second;
@@ -308,27 +271,6 @@ TEST(ThreedShearSlow, SmallDeformationMatchesBarthesBiesel) {
   D /= count;
   std::printf("    G = %g: steady D_xy = %.5f, theory %.5f (%+.2f %%)\n", G, D, 6.25 * G, 100 * (D / (6.25 * G) - 1));
   EXPECT_NEAR(D / (6.25 * G), 1.0, 0.03);
-}
-
-// Mesh convergence from level 2 to 4 (issue acceptance), for one relaxation and one shear case:
-// the drop rate against the axisymmetric solver at the same eps = 0.02 (the nonlinear reference,
-// spectrally accurate), and D_xy(kt = 0.5) at G = 0.1 against the level-4 value. Measured: rate
-// errors 2.2e-3, 8.0e-5, 1.4e-5 at levels 2, 3, 4 (the node-wise scheme: 0.15, 1.9e-2, 2.7e-3);
-// D_xy 0.20233, 0.20262, 0.20264.
-TEST(ThreedConvergenceSlow, RelaxationAndShearConvergeFromLevel2To4) {
-  RunParams axi = drop_params(1.0, 0);
-  axi.discretization.elements = 32;
-  const double reference = decay_rate(axisym::CapsuleModel(axi), IntegratorKind::rk4, 1.0, 10);
-  std::vector<double> rate_error, shear;
-  for (int level = 2; level <= 4; ++level) {
-    rate_error.push_back(std::abs(decay_rate(CapsuleModel(drop_params(1.0, level)), IntegratorKind::rk4, 1.0, 10) / reference - 1.0));
-    shear.push_back(shear_history(0.1, level, 0.5, 0.01).back().second);
-    std::printf("    level %d: drop-rate error vs axisym %.3e, D_xy(kt = 0.5, G = 0.1) = %.5f\n", level, rate_error.back(),
-                shear.back());
-  }
-  EXPECT_LT(rate_error[2], rate_error[1]);
-  EXPECT_LT(rate_error[1], rate_error[0]);
-  EXPECT_LT(std::abs(shear[1] - shear[2]), std::abs(shear[0] - shear[2]));
 }
 
 }  // namespace

@@ -168,8 +168,7 @@ class LayerPotentials {
   int slot_count_ = 0;
   bool within_budget_ = true;
   // Workspaces of apply(), kept between applications: new memory every time would be new pages,
-  // a page fault per 4 kB on first touch (~16 us each on the project's VM; a lambda = 5 run made
-  // 45 000 of them in 4.5 s).
+  // a page fault per 4 kB on first touch, tens of thousands in a lambda = 5 run (common/heap_tuning.hpp).
   mutable PointField at_regular_;   // the field at the regular points
   mutable Eigen::Matrix3Xd slots_;  // the corrections per (element, target) slot
 };

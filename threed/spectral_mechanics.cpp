@@ -84,7 +84,7 @@ SpectralMechanics::SpectralMechanics(const Eigen::Matrix3Xd& material, const Eig
                                 std::to_string(harmonics_.size()) + " coefficients, more than the " +
                                 std::to_string(material.cols()) + " nodes");
   // The Gram matrix basis^T basis, its lower half only (what LLT reads): half the work of a product.
-  // In blocks of nodes, with a safe point between them: at level 5 this is most of the setup's 30 s.
+  // In blocks of nodes, with a safe point between them: at level 5 this is most of the setup.
   Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(harmonics_.size(), harmonics_.size());
   constexpr Eigen::Index kBlock = 512;
   for (Eigen::Index first = 0; first < basis_.rows(); first += kBlock) {

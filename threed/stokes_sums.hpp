@@ -17,7 +17,7 @@ namespace bendcap::threed {
 
 /// The allocator of the per-state point arrays: resize() leaves the new doubles uninitialized
 /// instead of zeroing them (the arrays are rebuilt for every new layout, and every entry is written
-/// before it is read; zeroing them was 5 % of a level-3 evaluation).
+/// before it is read, so zeroing them would be a pass over memory for nothing).
 template <class T>
 struct UninitializedAllocator : std::allocator<T> {
   template <class U>

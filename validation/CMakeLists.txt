@@ -64,6 +64,10 @@ if(BENDCAP_BUILD_TESTS)
   add_test(NAME Validation.FigureStepTakesAnyPathAndReportsFailure
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/figure_step_test.sh $<TARGET_FILE:bendcap-validate>
                    ${CMAKE_CURRENT_SOURCE_DIR}/tests/two_runs.toml)
+  # validation.md, the page of docs/validation.md: every check, nothing of the machine or the run.
+  add_test(NAME Validation.DocsPageHasEveryCheckAndNothingOfTheMachine
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/docs_page_test.sh $<TARGET_FILE:bendcap-validate>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/tests/two_runs.toml)
   # --pair CASE: a user's own case compared without a suite file.
   add_test(NAME Validation.PairOfAUsersCase
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/pair_case_test.sh $<TARGET_FILE:bendcap-validate>
@@ -78,5 +82,6 @@ if(BENDCAP_BUILD_TESTS)
                        Validation.PairOfAUsersCase
                        Validation.BadSuitesAreRefusedBeforeAnyRun Validation.ConcurrentUseOneRunPerDirectory
                        Validation.FigureStepTakesAnyPathAndReportsFailure
+                       Validation.DocsPageHasEveryCheckAndNothingOfTheMachine
                        PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1)
 endif()

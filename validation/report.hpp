@@ -2,7 +2,7 @@
 // The harness's outputs in OUT/: results.json (every metric with value, tolerance and verdict,
 // runs with commands and wall times, versions), figures/figures.json (the figure data, drawn by
 // validation/scripts/plot_figures.py into figures/*.png), report.md and report.html (the PNGs
-// embedded as base64, so the file is self-contained).
+// embedded as base64, so the file is self-contained), and validation.md (the docs page).
 
 #include <filesystem>
 #include <string>
@@ -39,6 +39,9 @@ std::string render_figures(const std::string& python, const std::filesystem::pat
 /// report.md (figures linked as files) and report.html (figures embedded).
 void write_markdown(const std::filesystem::path& file, const ReportInfo& info, const std::vector<CheckResult>& results,
                     const std::string& figure_problem);
+/// validation.md: the summary and the checks' tables without what depends on the machine (wall
+/// times, paths, figures), for docs/validation.md (scripts/validation_docs.sh copies it there).
+void write_docs_page(const std::filesystem::path& file, const ReportInfo& info, const std::vector<CheckResult>& results);
 void write_html(const std::filesystem::path& file, const ReportInfo& info, const std::vector<CheckResult>& results,
                 const std::filesystem::path& figure_dir, const std::string& figure_problem);
 

@@ -1,5 +1,6 @@
 // report.md and report.html: the summary table of every metric, then one section per check
-// with its tables, figures, notes and the runs (resolution, wall time, command).
+// with its tables, figures, notes and the runs (resolution, wall time, command); validation.md,
+// the same without the figures and runs.
 
 #include <cctype>
 #include <fstream>
@@ -114,6 +115,29 @@ const std::vector<std::string> kRunHeader = {"run", "resolution", "exit", "wall 
 
 }  // namespace
 
+namespace {
+
+/// The checks as markdown sections: description, error, tables; with_runs adds the figures (as
+/// links into figures/), the notes and the runs (resolution, wall time, command).
+void md_checks(std::ostream& os, const std::vector<CheckResult>& results, bool with_runs) {
+  for (const CheckResult& c : results) {
+    os << "## " << c.name << ": " << c.title << " — " << (c.failed() ? "FAIL" : "pass") << "\n\n";
+    if (!c.description.empty()) os << c.description << "\n\n";
+    if (!c.error.empty()) os << "```\n" << c.error << "\n```\n\n";
+    for (const TextTable& t : c.tables) {
+      os << "*" << t.caption << "*\n\n";
+      md_table(os, t.header, t.rows);
+    }
+    if (with_runs)
+      for (const Figure& f : c.figures) os << "![" << f.caption << "](figures/" << f.file << ")\n\n*" << f.caption << "*\n\n";
+    for (const std::string& n : c.notes) os << "- note: " << n << "\n";
+    if (!c.notes.empty()) os << "\n";
+    if (with_runs) md_table(os, kRunHeader, run_rows(c));
+  }
+}
+
+}  // namespace
+
 void write_markdown(const fs::path& file, const ReportInfo& info, const std::vector<CheckResult>& results,
                     const std::string& figure_problem) {
   std::ostringstream os;
@@ -123,19 +147,25 @@ void write_markdown(const fs::path& file, const ReportInfo& info, const std::vec
   if (!figure_problem.empty()) os << "> " << md_cell(figure_problem) << "\n\n";
   os << "## Summary\n\n";
   md_table(os, kSummaryHeader, summary_rows(results, true));
-  for (const CheckResult& c : results) {
-    os << "## " << c.name << ": " << c.title << " — " << (c.failed() ? "FAIL" : "pass") << "\n\n";
-    if (!c.description.empty()) os << c.description << "\n\n";
-    if (!c.error.empty()) os << "```\n" << c.error << "\n```\n\n";
-    for (const TextTable& t : c.tables) {
-      os << "*" << t.caption << "*\n\n";
-      md_table(os, t.header, t.rows);
-    }
-    for (const Figure& f : c.figures) os << "![" << f.caption << "](figures/" << f.file << ")\n\n*" << f.caption << "*\n\n";
-    for (const std::string& n : c.notes) os << "- note: " << n << "\n";
-    if (!c.notes.empty()) os << "\n";
-    md_table(os, kRunHeader, run_rows(c));
-  }
+  md_checks(os, results, true);
+  write_file_atomic(file, os.str());
+}
+
+void write_docs_page(const fs::path& file, const ReportInfo& info, const std::vector<CheckResult>& results) {
+  std::string suites;
+  for (const std::string& s : info.selectors) suites += (suites.empty() ? "" : " ") + s;
+  const int failed = failed_count(results);
+  std::ostringstream os;
+  os << "# Validation results\n\n"
+     << "Written by the harness (`bendcap-validate`, suites: " << suites << "; commit "
+     << info.provenance.git_commit.substr(0, 12) << (info.provenance.git_dirty ? ", modified" : "")
+     << "); regenerate it with `scripts/validation_docs.sh " << suites
+     << "` rather than editing it. Every metric carries the reason for its tolerance; "
+        "[harness.md](harness.md) says how the checks work, and a run's own report.html has the figures.\n\n"
+     << "**" << (failed ? "FAIL" : "PASS") << ": " << results.size() - failed << " of " << results.size()
+     << " checks pass.**\n\n## Summary\n\n";
+  md_table(os, kSummaryHeader, summary_rows(results, true));
+  md_checks(os, results, false);
   write_file_atomic(file, os.str());
 }
 

@@ -1,5 +1,5 @@
 // bendcap-validate: runs validation suites (data/suites/*.toml) through the solver binaries and
-// writes OUT/report.html, OUT/report.md, OUT/results.json, OUT/figures/ and OUT/runs/ (raw outputs).
+// writes OUT/report.html, OUT/report.md, OUT/validation.md, OUT/results.json, OUT/figures/ and OUT/runs/ (raw outputs).
 // Exit codes: 0 every check passes, 1 a check fails (or a run fails, or the figures cannot be
 // drawn), 2 bad usage.
 
@@ -201,6 +201,7 @@ int main(int argc, char** argv) {
     write_figure_data(out / "figures" / "figures.json", results);
     figure_problem = render_figures(python, script, out / "figures" / "figures.json");
     write_markdown(out / "report.md", info, results, figure_problem);
+    write_docs_page(out / "validation.md", info, results);
     write_html(out / "report.html", info, results, out / "figures", figure_problem);
   } catch (const std::exception& e) {
     std::cerr << "error: writing the report: " << e.what() << '\n';

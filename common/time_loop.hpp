@@ -105,34 +105,110 @@ std::string step_trouble(const M& model, const TimeStepper& stepper, const std::
   return model.state_trouble(state);
 }
 
+/// The outputs of whole steps: a timeseries row every output.every and at the end, the shape
+/// snapshots at output.snapshots.
+template <Model M>
+class StepOutputs {
+ public:
+  /// A new timeseries.csv, or (resume) the one of the checkpoint continued.
+  StepOutputs(const M& model, const RunParams& params, long steps, double dt, const std::filesystem::path& out_dir,
+              const RunCheckpoint* resume)
+      : model_(model), output_(params.output), t_end_(params.time.t_end), steps_(steps), dt_(dt),
+        every_(steps_between(params.output.every, dt)), snapshot_dir_(out_dir / "snapshots") {
+    std::filesystem::create_directories(snapshot_dir_);
+    const std::filesystem::path path = out_dir / "timeseries.csv";
+    if (resume)
+      series_.emplace(path, model.timeseries_columns(), resume->timeseries);
+    else
+      series_.emplace(path, model.timeseries_columns());
+  }
+  /// The outputs of the state after `step` steps, written whole.
+  void record(long step, const Eigen::VectorXd& state) {
+    const InterruptsDeferred deferred;
+    const double t = step * dt_;
+    if (step % every_ == 0 || step == steps_) series_->row(model_.timeseries_row(t, state));
+    if (is_snapshot_step(step)) model_.write_snapshot(snapshot_dir_, t, state);
+  }
+  /// The timeseries written so far, header included, as a checkpoint carries it.
+  const std::string& rows() const { return series_->contents(); }
+
+ private:
+  bool is_snapshot_step(long step) const {
+    for (double ts : output_.snapshots)  // 1e-12: a snapshot time written as t_end counts as t_end
+      if (ts <= t_end_ + 1e-12 && snapshot_step(ts, dt_) == step) return true;
+    return false;
+  }
+  const M& model_;
+  const OutputParams& output_;
+  double t_end_;
+  long steps_;
+  double dt_;
+  long every_;
+  std::filesystem::path snapshot_dir_;
+  std::optional<CsvWriter> series_;
+};
+
+/// Everything a step changes, as it was before the step: where a failed or interrupted step goes
+/// back to.
+struct StepStart {
+  Eigen::VectorXd state;
+  TimeStepper::State stepper;
+  ModelHistory history;
+  std::size_t rows;  ///< the length of the timeseries text
+  double max_volume_change;
+};
+
+/// One step of the integrator from t, every velocity evaluation behind an interruption point and
+/// counted by the governor. Returns the first failed evaluation's trouble, or ""; throws
+/// Interrupted.
+template <Model M>
+std::string take_step(const M& model, TimeStepper& stepper, ThreadGovernor& governor, Eigen::VectorXd& state,
+                      double t, double dt) {
+  std::string evaluation_trouble;
+  stepper.advance(state, t, dt, [&](double, const Eigen::VectorXd& y) {
+    stop_if_interrupted();
+    governor.begin_evaluation();
+    Eigen::VectorXd u = model.velocity(y);
+    if (evaluation_trouble.empty()) evaluation_trouble = model.evaluation_trouble();
+    return u;
+  });
+  return evaluation_trouble;
+}
+
+/// After a failed step: the last good state (the checkpoint `good`) as DIR/last_good_checkpoint.bin
+/// and its shape in DIR/last_good/; the report says what failed, where, and the cure.
+template <Model M>
+void keep_last_good(const M& model, const RunCheckpoint& good, const std::filesystem::path& out_dir,
+                    const std::string& trouble, TimeLoopReport& report) {
+  report.status = RunStatus::failed;
+  report.checkpoint = out_dir / "last_good_checkpoint.bin";
+  const std::filesystem::path shape_dir = out_dir / "last_good";
+  write_checkpoint(report.checkpoint, good);
+  std::filesystem::create_directories(shape_dir);
+  const InterruptsDeferred deferred;
+  model.write_snapshot(shape_dir, good.step * report.dt, good.state);
+  const long step = good.step + 1;
+  report.trouble = trouble_message(step, step * report.dt, trouble, good.step, report.dt, report.checkpoint, shape_dir);
+}
+
 template <Model M>
 TimeLoopReport run_time_loop(const M& model, const RunParams& params, const TimeLoopSetup& setup) {
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
   const TimeParams& time = params.time;
-  const OutputParams& output = params.output;
   const std::filesystem::path& out_dir = setup.out_dir;
   TimeLoopReport report;
   report.steps = step_count(time.t_end, time.dt);
   report.dt = step_length(time);
   const long steps = time.t_end > 0.0 ? report.steps : 0;
-  const long every = steps_between(output.every, report.dt);
-  const long checkpoint_every = output.checkpoint_every > 0.0 ? steps_between(output.checkpoint_every, report.dt) : 0;
-  auto is_snapshot_step = [&](long step) {
-    for (double ts : output.snapshots)  // 1e-12: a snapshot time written as t_end counts as t_end
-      if (ts <= time.t_end + 1e-12 && snapshot_step(ts, report.dt) == step) return true;
-    return false;
-  };
+  const long checkpoint_every =
+      params.output.checkpoint_every > 0.0 ? steps_between(params.output.checkpoint_every, report.dt) : 0;
 
-  const std::filesystem::path series_path = out_dir / "timeseries.csv";
-  const std::filesystem::path snapshot_dir = out_dir / "snapshots";
-  std::filesystem::create_directories(snapshot_dir);
-  std::optional<CsvWriter> series;
+  StepOutputs<M> outputs(model, params, steps, report.dt, out_dir, setup.resume);
   TimeStepper stepper(time.integrator);
   Eigen::VectorXd state;
   double wall_before = 0.0;  // wall time of earlier invocations
   if (setup.resume) {
-    series.emplace(series_path, model.timeseries_columns(), setup.resume->timeseries);
     state = setup.resume->state;
     stepper.restore(setup.resume->stepper);
     report.initial = setup.resume->initial;
@@ -140,87 +216,59 @@ TimeLoopReport run_time_loop(const M& model, const RunParams& params, const Time
     report.first_step = setup.resume->step;
     wall_before = setup.resume->wall_seconds;
   } else {
-    series.emplace(series_path, model.timeseries_columns());
     state = model.initial_state();
     report.initial = model.diagnostics(state);
   }
-
-  auto record = [&](long step) {  // the outputs of a whole step: written whole
-    const InterruptsDeferred deferred;
-    const double t = step * report.dt;
-    if (step % every == 0 || step == steps) series->row(model.timeseries_row(t, state));
-    if (is_snapshot_step(step)) model.write_snapshot(snapshot_dir, t, state);
-  };
   auto wall = [&] { return wall_before + std::chrono::duration<double>(clock::now() - start).count(); };
   // A checkpoint of the state after `step` steps.
-  auto checkpoint = [&](long step, const Eigen::VectorXd& s, TimeStepper::State st, ModelHistory history,
-                        std::string rows, double max_change) {
+  auto checkpoint = [&](long step, const StepStart& s) {
     return RunCheckpoint{.solver = setup.solver, .config_toml = setup.config_toml, .step = step, .dt = report.dt,
-                         .state = s, .stepper = std::move(st), .history = std::move(history),
-                         .initial = report.initial, .max_volume_change = max_change, .timeseries = std::move(rows),
-                         .wall_seconds = wall()};
+                         .state = s.state, .stepper = s.stepper, .history = s.history,
+                         .initial = report.initial, .max_volume_change = s.max_volume_change,
+                         .timeseries = outputs.rows().substr(0, s.rows), .wall_seconds = wall()};
+  };
+  auto now_as_start = [&](ModelHistory history) {
+    return StepStart{state, stepper.state(), std::move(history), outputs.rows().size(), report.max_volume_change};
   };
   auto write_final_checkpoint = [&](long step, ModelHistory history) {
     report.checkpoint = out_dir / "checkpoint.bin";
-    write_checkpoint(report.checkpoint, checkpoint(step, state, stepper.state(), std::move(history),
-                                                   series->contents(), report.max_volume_change));
+    write_checkpoint(report.checkpoint, checkpoint(step, now_as_start(std::move(history))));
   };
   // The model's history after the last whole step, where an interruption abandoned a step that had
   // already changed it.
   std::optional<ModelHistory> history_of_last_step;
 
   ThreadGovernor governor = ThreadGovernor::for_this_run();  // from here on, every parallel loop uses its choice
-  if (!setup.resume) record(0);
+  if (!setup.resume) outputs.record(0, state);
   report.last_step = report.first_step;
   ShapeDiagnostics now = report.initial;
   ProgressDisplay progress(!setup.quiet, report.first_step);
   for (long step = report.first_step + 1; step <= steps; ++step) {
-    // The state before the step: the last good state should this step fail.
-    const Eigen::VectorXd good_state = state;
-    const TimeStepper::State good_stepper = stepper.state();
-    const ModelHistory good_history = model.save_history();
-    const std::size_t good_rows = series->contents().size();
-    const double good_max_change = report.max_volume_change;
-
-    std::string evaluation_trouble;  // the first failed evaluation of the step
-    const double t = (step - 1) * report.dt;
+    const StepStart good = now_as_start(model.save_history());  // the last good state should this step fail
+    std::string trouble;
     try {
-      stepper.advance(state, t, report.dt, [&](double, const Eigen::VectorXd& y) {
-        stop_if_interrupted();
-        governor.begin_evaluation();
-        Eigen::VectorXd u = model.velocity(y);
-        if (evaluation_trouble.empty()) evaluation_trouble = model.evaluation_trouble();
-        return u;
-      });
+      trouble = take_step(model, stepper, governor, state, (step - 1) * report.dt, report.dt);
     } catch (const Interrupted&) {  // inside the step: back to the state before it
       report.status = RunStatus::interrupted;
       report.signal = interrupt_signal();
-      state = good_state;
-      stepper.restore(good_stepper);
-      history_of_last_step = good_history;
+      state = good.state;
+      stepper.restore(good.stepper);
+      history_of_last_step = good.history;
       break;
     }
-    std::string trouble = step_trouble(model, stepper, evaluation_trouble, state);
+    trouble = step_trouble(model, stepper, trouble, state);
     if (trouble.empty()) {
       now = model.diagnostics(state);
       report.max_volume_change = std::max(report.max_volume_change, std::abs(now.volume / report.initial.volume - 1.0));
       trouble = volume_trouble(now.volume, report.initial.volume, time.volume_change_limit);
     }
     if (!trouble.empty()) {
-      report.status = RunStatus::failed;
-      report.checkpoint = out_dir / "last_good_checkpoint.bin";
-      const std::filesystem::path shape_dir = out_dir / "last_good";
-      write_checkpoint(report.checkpoint, checkpoint(step - 1, good_state, good_stepper, good_history,
-                                                     series->contents().substr(0, good_rows), good_max_change));
-      std::filesystem::create_directories(shape_dir);
-      const InterruptsDeferred deferred;
-      model.write_snapshot(shape_dir, (step - 1) * report.dt, good_state);
-      report.trouble = trouble_message(step, step * report.dt, trouble, step - 1, report.dt, report.checkpoint, shape_dir);
-      state = good_state;
+      keep_last_good(model, checkpoint(step - 1, good), out_dir, trouble, report);
+      state = good.state;
       break;
     }
     report.last_step = step;
-    record(step);
+    outputs.record(step, state);
     if (checkpoint_every > 0 && step % checkpoint_every == 0 && step < steps) write_final_checkpoint(step, model.save_history());
     progress.update(step * report.dt, time.t_end, step, steps, report.dt, stepper.last_stages(), now.D);
     if ((report.signal = interrupt_signal()) != 0 && step < steps) {

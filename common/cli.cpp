@@ -31,7 +31,16 @@ std::optional<CommandLine> parse_command_line(int argc, const char* const* argv,
                  "Continue the run saved in CHECKPOINT (DIR/checkpoint.bin or DIR/last_good_checkpoint.bin); "
                  "--set may change time.t_end, time.volume_change_limit and output.* only")
       ->type_name("CHECKPOINT");
-  app.add_flag("--overwrite", cl.overwrite, "Allow writing into a non-empty output directory");
+  auto* overwrite = app.add_flag("--overwrite", cl.overwrite, "Allow writing into a non-empty output directory");
+  app.add_flag("--resume", cl.resume,
+               "Continue the unfinished run in --out (its checkpoint.bin) if it is this configuration's, start it "
+               "if --out is empty, exit 0 if it is complete; the same command line requeued continues a run")
+      ->excludes(overwrite)
+      ->excludes("--restart");
+  app.add_option("--progress-every", cl.progress_every,
+                 "Without a terminal: a progress line to stderr every SECONDS (default 30; 0: none)")
+      ->type_name("SECONDS")
+      ->check(CLI::Range(0.0, 1e6));
   app.add_flag("--quiet", cl.quiet, "Print no progress, only errors");
   app.add_flag("--dry-run", cl.dry_run,
                "Check the configuration, print it resolved, and exit without running");
@@ -42,6 +51,9 @@ std::optional<CommandLine> parse_command_line(int argc, const char* const* argv,
     app.parse(argc, argv);
     if (cl.config.empty() && cl.restart.empty()) {
       throw CLI::RequiredError("CONFIG is required (unless --restart)", CLI::ExitCodes::RequiredError);
+    }
+    if (cl.resume && (cl.config.empty() || cl.dry_run)) {
+      throw CLI::ValidationError("--resume", "needs CONFIG (the run's own configuration) and no --dry-run");
     }
     if (!cl.dry_run && cl.out.empty()) {
       throw CLI::RequiredError("--out DIR is required (unless --dry-run)", CLI::ExitCodes::RequiredError);

@@ -2,6 +2,8 @@
 // The command line shared by the solver binaries:
 //   PROGRAM CONFIG [--set section.key=value]... --out DIR [--overwrite] [--quiet] [--dry-run]
 //   PROGRAM [CONFIG] --restart CHECKPOINT [--set section.key=value]... --out DIR [--quiet]
+//   PROGRAM CONFIG [--set section.key=value]... --out DIR --resume [--quiet]   (common/resume.hpp)
+// and on any run --progress-every SECONDS (the progress line's period when stderr is no terminal).
 
 #include <filesystem>
 #include <optional>
@@ -20,11 +22,15 @@ struct CommandLine {
   bool overwrite = false;               ///< write into a non-empty output directory
   bool quiet = false;                   ///< no progress output
   bool dry_run = false;                 ///< check and print the configuration, run nothing
+  bool resume = false;                  ///< continue DIR's own unfinished run, or start it (common/resume.hpp)
+  /// Without a terminal, a progress line to stderr this often [s] (0: none); on a terminal the
+  /// line is rewritten in place every second.
+  double progress_every = 30.0;
 };
 
 /// Parses argv for a solver binary: positional CONFIG (required unless --restart), repeated
 /// --set key=value, --out DIR (required unless --dry-run), --restart CHECKPOINT, --overwrite,
-/// --quiet, --dry-run, --version, --help (CLI11).
+/// --quiet, --dry-run, --resume, --progress-every, --version, --help (CLI11).
 /// `program` and `description` appear in --help, which lists every option and points to the
 /// README configuration reference.
 /// Returns std::nullopt when the program should exit at once with *exit_code: 0 after --help or

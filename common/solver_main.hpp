@@ -6,6 +6,8 @@
 //   3 numerical trouble, 130 interrupted by SIGINT/SIGTERM (after writing a checkpoint),
 //   1 anything else. Messages go to stderr without a stack trace.
 //
+// --resume (common/resume.hpp) turns into one of these before anything is written.
+//
 // summary.json says how the run stands: "status" is "running" from the start, then
 // "complete", "interrupted" or "failed"; a file still saying "running" is a run that is going
 // on or was killed without a chance to write (SIGKILL, power loss).
@@ -21,6 +23,7 @@
 #include "common/heap_tuning.hpp"
 #include "common/interrupt.hpp"
 #include "common/output.hpp"
+#include "common/resume.hpp"
 #include "common/time_loop.hpp"
 
 namespace bendcap {
@@ -66,11 +69,30 @@ int solver_main(int argc, const char* const* argv, SolverKind solver, std::strin
                 std::string_view description, MakeModel&& make_model) {
   keep_freed_memory();
   int exit_code = 0;
-  const auto cli = parse_command_line(argc, argv, program, description, &exit_code);
+  auto cli = parse_command_line(argc, argv, program, description, &exit_code);
   if (!cli) return exit_code;
   std::optional<RunParams> running;  // set once summary.json says "running"
   std::optional<OutputDirLock> lock;  // the output directory is this run's until it returns
   try {
+    if (cli->resume) {  // becomes a plain start, a start over it, or a --restart in place
+      const ResumePlan plan = plan_resume(cli->out, load_config(cli->config, cli->overrides, solver), solver);
+      switch (plan.action) {
+        case ResumePlan::Action::complete:
+          if (!cli->quiet) std::printf("%s: %s; nothing to do\n", std::string(program).c_str(), plan.why.c_str());
+          return 0;
+        case ResumePlan::Action::failed:
+          std::fprintf(stderr, "%s: %s; not rerun\n", std::string(program).c_str(), plan.why.c_str());
+          return 3;
+        case ResumePlan::Action::continue_checkpoint:
+          cli->restart = plan.checkpoint;
+          break;
+        case ResumePlan::Action::start_over:
+          cli->overwrite = true;
+          break;
+        case ResumePlan::Action::start:
+          break;
+      }
+    }
     std::optional<RunCheckpoint> resume;
     if (!cli->restart.empty()) resume = read_checkpoint(cli->restart);
     const RunParams params =
@@ -96,7 +118,8 @@ int solver_main(int argc, const char* const* argv, SolverKind solver, std::strin
     write_file_atomic(cli->out / "config.toml", to_toml(params));
     write_file_atomic(cli->out / "summary.json", provisional_summary_json(params, solver, "running"));
     running = params;
-    const TimeLoopSetup setup{cli->out, cli->quiet, solver, to_toml(params), resume ? &*resume : nullptr};
+    const TimeLoopSetup setup{cli->out, cli->quiet, solver, to_toml(params), resume ? &*resume : nullptr,
+                              cli->progress_every};
     const TimeLoopReport report = run_time_loop(model, params, setup);
     write_file_atomic(cli->out / "summary.json", run_summary_json(params, solver, report));
     return report_outcome(report, program, cli->out, cli->quiet);

@@ -44,23 +44,30 @@ std::string progress_line(double t, double t_end, long step, long steps, double 
   return buf;
 }
 
-ProgressDisplay::ProgressDisplay(bool shown, long first_step)
-    : shown_(shown && isatty(fileno(stderr))),
+ProgressDisplay::ProgressDisplay(bool shown, long first_step, double every)
+    : terminal_(isatty(fileno(stderr)) != 0),
+      every_(!shown ? 0.0 : terminal_ ? 1.0 : every),
       first_step_(first_step),
       start_(std::chrono::steady_clock::now()),
       last_(start_) {}
 
 ProgressDisplay::~ProgressDisplay() {
-  if (shown_) std::fprintf(stderr, "\r%100s\r", "");
+  if (terminal_ && every_.count() > 0) std::fprintf(stderr, "\r%100s\r", "");
 }
 
 void ProgressDisplay::update(double t, double t_end, long step, long steps, double dt, int stages, double D) {
   const auto now = std::chrono::steady_clock::now();
-  if (!shown_ || now - last_ <= std::chrono::seconds(1)) return;
+  if (every_.count() <= 0 || now - last_ <= every_) return;
   last_ = now;
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   const double eta = elapsed * double(steps - step) / double(step - first_step_);
-  std::fprintf(stderr, "\r%s", progress_line(t, t_end, step, steps, dt, stages, D, eta).c_str());
+  std::string line = progress_line(t, t_end, step, steps, dt, stages, D, eta);
+  if (terminal_) {
+    std::fprintf(stderr, "\r%s", line.c_str());
+  } else {  // a line of a log: without the padding that overwrites a terminal's last line
+    line.erase(line.find_last_not_of(' ') + 1);
+    std::fprintf(stderr, "%s\n", line.c_str());
+  }
 }
 
 }  // namespace bendcap

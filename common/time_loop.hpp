@@ -1,8 +1,9 @@
 #pragma once
 // The time loop shared by both solvers: fixed steps of an explicit integrator from t = 0 (or from
 // a checkpoint) to t_end, a timeseries row every output.every, shape snapshots at
-// output.snapshots, checks of the state after every step, checkpoints, interruption by
-// SIGINT/SIGTERM, a progress line on a terminal, and the thread count chosen by measurement
+// output.snapshots, checks of the state after every step, checkpoints (every
+// output.checkpoint_every, and every TimeLoopSetup::checkpoint_wall_seconds of wall time),
+// interruption by SIGINT/SIGTERM, a progress line, and the thread count chosen by measurement
 // (common/thread_governor.hpp), for any Model (common/model.hpp).
 //
 // Checks after every step, in this order (the first that fails stops the run, status failed):
@@ -65,6 +66,11 @@ struct TimeLoopSetup {
   SolverKind solver = SolverKind::axisym;
   std::string config_toml;                    ///< to_toml of the parameters, stored in checkpoints
   const RunCheckpoint* resume = nullptr;      ///< continue this checkpoint instead of starting at t = 0
+  double progress_every = 30.0;               ///< ProgressDisplay: the period of its lines off a terminal [s]
+  /// Wall time [s] after which a checkpoint is written at the next whole step, whatever
+  /// output.checkpoint_every says: a run killed without warning (SIGKILL, a lost node) loses at
+  /// most this much. Ten minutes: at level 5 a checkpoint takes well under a second to write.
+  double checkpoint_wall_seconds = 600.0;
 };
 
 /// The message of a failed step: the step, the time, the check, the last good state, the cure.
@@ -75,19 +81,21 @@ std::string trouble_message(long step, double t, const std::string& check, long 
 std::string progress_line(double t, double t_end, long step, long steps, double dt, int stages, double D,
                           double eta_seconds);
 
-/// The progress line on a terminal's stderr, rewritten at most once a second and cleared at the end.
+/// The progress line on stderr: on a terminal rewritten in place at most once a second and cleared
+/// at the end; otherwise (a batch job's log) a line of its own every `every` seconds (0: none).
 class ProgressDisplay {
  public:
-  /// Shown only when `shown` (not --quiet) and stderr is a terminal; `first_step` is where this
-  /// invocation starts, for the estimate of the time left.
-  ProgressDisplay(bool shown, long first_step);
+  /// Shown only when `shown` (not --quiet); `first_step` is where this invocation starts, for the
+  /// estimate of the time left.
+  ProgressDisplay(bool shown, long first_step, double every);
   ~ProgressDisplay();
   ProgressDisplay(const ProgressDisplay&) = delete;
   ProgressDisplay& operator=(const ProgressDisplay&) = delete;
   void update(double t, double t_end, long step, long steps, double dt, int stages, double D);
 
  private:
-  bool shown_;
+  bool terminal_;
+  std::chrono::duration<double> every_;  // between lines; zero: no line
   long first_step_;
   std::chrono::steady_clock::time_point start_, last_;
 };
@@ -242,7 +250,8 @@ TimeLoopReport run_time_loop(const M& model, const RunParams& params, const Time
   if (!setup.resume) outputs.record(0, state);
   report.last_step = report.first_step;
   ShapeDiagnostics now = report.initial;
-  ProgressDisplay progress(!setup.quiet, report.first_step);
+  ProgressDisplay progress(!setup.quiet, report.first_step, setup.progress_every);
+  auto last_checkpoint = clock::now();
   for (long step = report.first_step + 1; step <= steps; ++step) {
     const StepStart good = now_as_start(model.save_history());  // the last good state should this step fail
     std::string trouble;
@@ -269,7 +278,11 @@ TimeLoopReport run_time_loop(const M& model, const RunParams& params, const Time
     }
     report.last_step = step;
     outputs.record(step, state);
-    if (checkpoint_every > 0 && step % checkpoint_every == 0 && step < steps) write_final_checkpoint(step, model.save_history());
+    const bool wall_due = std::chrono::duration<double>(clock::now() - last_checkpoint).count() >= setup.checkpoint_wall_seconds;
+    if (((checkpoint_every > 0 && step % checkpoint_every == 0) || wall_due) && step < steps) {
+      write_final_checkpoint(step, model.save_history());
+      last_checkpoint = clock::now();
+    }
     progress.update(step * report.dt, time.t_end, step, steps, report.dt, stepper.last_stages(), now.D);
     if ((report.signal = interrupt_signal()) != 0 && step < steps) {
       report.status = RunStatus::interrupted;

@@ -33,6 +33,12 @@ bendcap_cli_test(AxisymCli.SameOutputsOnOneAndTwoThreads thread_count_test.sh be
                  -- --set discretization.elements=64)
 bendcap_cli_test(AxisymCli.SameOutputsOnOneAndTwoThreadsLambda5 thread_count_test.sh bendcap-axisym ${_axisym_case} 2
                  -- --set discretization.elements=32 --set fluid.viscosity_ratio=5)
+# --resume: the same command line again continues, starts over or leaves a run alone.
+bendcap_cli_test(AxisymCli.ResumeContinuesStartsOverOrRefuses resume_test.sh bendcap-axisym ${_axisym_case}
+                 -- --set discretization.elements=16)
+# Progress lines in a log (stderr not a terminal).
+bendcap_cli_test(AxisymCli.ProgressLinesInALog progress_lines_test.sh bendcap-axisym ${_axisym_case}
+                 -- --set discretization.elements=16)
 # Two runs at once into one directory: the directory lock lets one run (exit 0), refuses the other (2).
 bendcap_cli_test(AxisymCli.ConcurrentRunsIntoOneDirectoryOneIsRefused concurrent_runs_test.sh bendcap-axisym
                  ${_axisym_case} 1024 -- --set discretization.elements=16)

@@ -238,5 +238,44 @@ TEST(ProgressLine, ShowsTheStepSizeDAndTheTimeLeft) {
   EXPECT_NE(line.find("ETA 1 h 2 min"), std::string::npos) << line;
 }
 
+// TimeLoopSetup::checkpoint_wall_seconds: a checkpoint at the first whole step after that much
+// wall time, whatever output.checkpoint_every says (0 here: otherwise only at the end). With 0 s
+// every step writes one; the run and its outputs are the same as without.
+TEST(TimeLoopCheckpoints, AWallClockIntervalWritesCheckpointsDuringTheRun) {
+  const fs::path dir = scratch_dir();
+  const RunParams p = toy_params(IntegratorKind::rk2, 20);
+  /// Records, at each evaluation, the step of the checkpoint on disk (-1: none).
+  class Watching : public ToyModel {
+   public:
+    explicit Watching(fs::path file) : file_(std::move(file)) {}
+    Eigen::VectorXd velocity(const Eigen::VectorXd& y) const {
+      seen.push_back(fs::exists(file_) ? read_checkpoint(file_).step : -1);
+      return ToyModel::velocity(y);
+    }
+    mutable std::vector<long> seen;
+
+   private:
+    fs::path file_;
+  };
+  const auto run_with = [&](const fs::path& out, double wall_seconds) {
+    install_interrupt_handlers();
+    fs::create_directories(out);
+    Watching model(out / "checkpoint.bin");
+    TimeLoopSetup setup{out, true, SolverKind::axisym, to_toml(p), nullptr};
+    setup.checkpoint_wall_seconds = wall_seconds;
+    const TimeLoopReport report = run_time_loop(model, p, setup);
+    return std::pair{report, model.seen};
+  };
+  const auto [often, seen_often] = run_with(dir / "often", 0.0);
+  const auto [never, seen_never] = run_with(dir / "never", 1e9);
+  // rk2: two evaluations a step; during step s (from 1) the checkpoint of step s - 1 is on disk.
+  ASSERT_EQ(seen_often.size(), 40u);
+  for (std::size_t e = 2; e < seen_often.size(); ++e) EXPECT_EQ(seen_often[e], long(e / 2)) << "evaluation " << e;
+  EXPECT_EQ(*std::max_element(seen_never.begin(), seen_never.end()), -1);
+  EXPECT_EQ(often.final_state, never.final_state);
+  EXPECT_EQ(read_all(dir / "often" / "timeseries.csv"), read_all(dir / "never" / "timeseries.csv"));
+  EXPECT_EQ(read_checkpoint(dir / "often" / "checkpoint.bin").step, 20);
+}
+
 }  // namespace
 }  // namespace bendcap

@@ -30,7 +30,8 @@ std::vector<std::string> keyed_lines(const std::string& toml) {
   return out;
 }
 
-/// The first setting in which two to_toml texts differ, as "key = A (here) against key = B (in DIR)".
+/// The first setting in which two to_toml texts differ: "section.key = A in this configuration,
+/// section.key = B in the directory's".
 std::string first_difference(const std::string& here, const std::string& there) {
   const std::vector<std::string> a = keyed_lines(here), b = keyed_lines(there);
   const auto [ia, ib] = std::mismatch(a.begin(), a.end(), b.begin(), b.end());
@@ -55,7 +56,8 @@ bool is_empty_dir(const fs::path& dir) {
 
 ResumePlan plan_resume(const fs::path& out, const RunParams& params, SolverKind solver) {
   std::error_code ec;
-  if (!fs::exists(out, ec) || (fs::is_directory(out, ec) && is_empty_dir(out))) return {};
+  // No directory, or not a directory (the output checks then say so): a plain start.
+  if (!fs::is_directory(out, ec) || is_empty_dir(out)) return {};
   const std::string config = to_toml(params);
   if (fs::exists(out / "last_good_checkpoint.bin", ec)) {
     return {ResumePlan::Action::failed, {},

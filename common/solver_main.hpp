@@ -6,7 +6,8 @@
 //   3 numerical trouble, 130 interrupted by SIGINT/SIGTERM (after writing a checkpoint),
 //   1 anything else. Messages go to stderr without a stack trace.
 //
-// --resume (common/resume.hpp) turns into one of these before anything is written.
+// --resume (common/resume.hpp) is decided before anything is written: a plain start, a start
+// over an earlier attempt, a restart in place, or an exit (complete: 0, failed: 3, another run: 2).
 //
 // summary.json says how the run stands: "status" is "running" from the start, then
 // "complete", "interrupted" or "failed"; a file still saying "running" is a run that is going

@@ -118,21 +118,6 @@ struct PayloadReader {
 
 constexpr std::string_view kHistoryPrefix = "history.";
 
-/// resolved key -> value text, from to_toml's "key = value" lines under "[section]" headers.
-std::map<std::string, std::string> toml_values(const std::string& toml) {
-  std::map<std::string, std::string> values;
-  std::istringstream in(toml);
-  std::string section;
-  for (std::string line; std::getline(in, line);) {
-    if (line.starts_with("[")) {
-      section = line.substr(1, line.find(']') - 1);
-    } else if (const std::size_t eq = line.find(" = "); eq != std::string::npos) {
-      values[section + "." + line.substr(0, eq)] = line.substr(eq + 3);
-    }
-  }
-  return values;
-}
-
 /// The readable header of checkpoint `c` with this payload, ending in the "payload:" line.
 std::string header_of(const RunCheckpoint& c, std::string_view payload) {
   char t[64];
@@ -335,13 +320,9 @@ bool may_change_on_restart(const std::string& key) {
 }
 
 std::vector<std::string> restart_conflicts(const RunParams& checkpoint, const RunParams& now) {
-  const std::map<std::string, std::string> before = toml_values(to_toml(checkpoint)), after = toml_values(to_toml(now));
   std::vector<std::string> conflicts;
-  for (const auto& [key, value] : before) {
-    const auto it = after.find(key);
-    if (may_change_on_restart(key) || (it != after.end() && it->second == value)) continue;
-    conflicts.push_back(key + " (checkpoint " + value + ", now " + (it == after.end() ? "unset" : it->second) + ")");
-  }
+  for (const ConfigDifference& d : config_differences(checkpoint, now))
+    if (!may_change_on_restart(d.key)) conflicts.push_back(d.key + " (checkpoint " + d.before + ", now " + d.after + ")");
   return conflicts;
 }
 

@@ -548,6 +548,15 @@ Json to_json(const RunParams& p) {
   return root;
 }
 
+std::vector<ConfigDifference> config_differences(const RunParams& before, const RunParams& after) {
+  std::vector<ConfigDifference> out;
+  for (const Field& f : fields) {  // schema order
+    std::string a = f.toml(before), b = f.toml(after);
+    if (a != b) out.push_back({f.path(), std::move(a), std::move(b)});
+  }
+  return out;
+}
+
 std::string_view name_of(ShapeKind v) { return spelling_of(v); }
 std::string_view name_of(MembraneLawKind v) { return spelling_of(v); }
 std::string_view name_of(BendingLawKind v) { return spelling_of(v); }

@@ -46,6 +46,14 @@ void validate(const RunParams& p, SolverKind solver);
 
 /// The resolved configuration as TOML text (every key, the same schema; reads back exactly).
 std::string to_toml(const RunParams& p);
+
+/// One key whose resolved value differs between two configurations, the values as to_toml writes them.
+struct ConfigDifference {
+  std::string key;  ///< "section.key"
+  std::string before, after;
+};
+/// Every key in which `after` differs from `before`, in key order.
+std::vector<ConfigDifference> config_differences(const RunParams& before, const RunParams& after);
 /// The resolved configuration as a JSON object, {"fluid": {"viscosity": ...}, ...}.
 Json to_json(const RunParams& p);
 

@@ -8,7 +8,7 @@
 //   * DIR/config.toml of this configuration and no checkpoint (killed before its first one):
 //     start at t = 0 over it;
 //   * anything else (another configuration, files that are no bendcap run): refused.
-// "This configuration" is the resolved configuration, compared as to_toml text.
+// "This configuration" is the resolved configuration, compared key by key (config_differences).
 
 #include <filesystem>
 #include <string>

@@ -473,5 +473,20 @@ TEST(DerivedGroups, VanishingDenominatorGivesInfinity) {
   EXPECT_EQ(g.bending_time, std::numeric_limits<double>::infinity());
 }
 
+// config_differences: nothing for equal configurations; each changed key once, in schema order,
+// with both values as to_toml writes them.
+TEST(ConfigDifferences, NamesEachChangedKeyWithBothValues) {
+  const RunParams a = parse_config("[bending]\nmodulus = 1.0\n", "a.toml", {}, SolverKind::threed);
+  EXPECT_TRUE(config_differences(a, a).empty());
+  const RunParams b = parse_config("[bending]\nmodulus = 1.0\n", "b.toml", {"time.dt=0.01", "fluid.viscosity_ratio=5"}, SolverKind::threed);
+  const std::vector<ConfigDifference> d = config_differences(a, b);
+  ASSERT_EQ(d.size(), 2u);
+  EXPECT_EQ(d[0].key, "fluid.viscosity_ratio");
+  EXPECT_EQ(d[0].before, "1.0");
+  EXPECT_EQ(d[0].after, "5.0");
+  EXPECT_EQ(d[1].key, "time.dt");
+  EXPECT_EQ(d[1].after, "0.01");
+}
+
 }  // namespace
 }  // namespace bendcap

@@ -49,7 +49,7 @@ grep -q "holds the complete run" "$work/out" || fail "no word that the run is co
 "${run[@]}" --set bending.modulus=0.5 --resume --out "$work/a" 2> "$work/err"
 rc=$?
 [ $rc -eq 2 ] || fail "another configuration: exit $rc, expected 2"
-grep -q "another configuration (bending.modulus = 0.5 in this configuration, bending.modulus = " "$work/err" ||
+grep -q "another configuration (bending.modulus = 1.0 there, 0.5 here)" "$work/err" ||
   fail "the message does not name the key: $(cat "$work/err")"
 
 mkdir -p "$work/foreign" && echo data > "$work/foreign/notes.txt"

@@ -1,7 +1,7 @@
 # validation/ — the harness bendcap-validate (suites in data/suites/) and the benchmark binary.
 add_library(bendcap_validation STATIC
   suite.cpp pair_case.cpp run_pool.cpp run_data.cpp checks.cpp pair_check.cpp family_check.cpp profile_check.cpp analytic_checks.cpp
-  reference_check.cpp golden_check.cpp report_json.cpp report_text.cpp)
+  reference_check.cpp golden_check.cpp report_json.cpp report_text.cpp study.cpp study_table.cpp)
 add_library(bendcap::validation ALIAS bendcap_validation)
 target_link_libraries(bendcap_validation PUBLIC bendcap::common PRIVATE bendcap::warnings)
 add_executable(bendcap-validate validate_main.cpp)
@@ -68,6 +68,10 @@ if(BENDCAP_BUILD_TESTS)
   add_test(NAME Validation.DocsPageHasEveryCheckAndNothingOfTheMachine
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/docs_page_test.sh $<TARGET_FILE:bendcap-validate>
                    ${CMAKE_CURRENT_SOURCE_DIR}/tests/two_runs.toml)
+  # --study FILE: a grid of runs tabled; interrupted and continued, it equals an uninterrupted study.
+  add_test(NAME Validation.StudyTablesResumesAndSkipsCompleteRuns
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/study_test.sh $<TARGET_FILE:bendcap-validate>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/tests/small_study.toml)
   # --pair CASE: a user's own case compared without a suite file.
   add_test(NAME Validation.PairOfAUsersCase
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/pair_case_test.sh $<TARGET_FILE:bendcap-validate>
@@ -82,6 +86,6 @@ if(BENDCAP_BUILD_TESTS)
                        Validation.PairOfAUsersCase
                        Validation.BadSuitesAreRefusedBeforeAnyRun Validation.ConcurrentUseOneRunPerDirectory
                        Validation.FigureStepTakesAnyPathAndReportsFailure
-                       Validation.DocsPageHasEveryCheckAndNothingOfTheMachine
+                       Validation.DocsPageHasEveryCheckAndNothingOfTheMachine Validation.StudyTablesResumesAndSkipsCompleteRuns
                        PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1)
 endif()

@@ -51,22 +51,6 @@ void keep_points(Series& s, Keep keep) {
   s = std::move(kept);
 }
 
-/// The mean of column c over t in [t1 - window, t1] (trapezoidal in t).
-double window_mean(const RunData& r, const std::string& c, double window, double t1) {
-  const auto& t = r.series.column("t");
-  const auto& y = r.series.column(c);
-  const double t0 = t1 - window;
-  double integral = 0.0, length = 0.0;
-  for (size_t k = 1; k < t.size(); ++k) {
-    if (t[k] <= t0) continue;
-    const double a = std::max(t[k - 1], t0), b = std::min(t[k], t1);
-    if (b <= a) break;
-    integral += 0.5 * (interpolate(t, y, a) + interpolate(t, y, b)) * (b - a);
-    length += b - a;
-  }
-  return length > 0.0 ? integral / length : interpolate(t, y, t1);
-}
-
 std::string axis_label(const std::string& column) {
   if (column == "D_xy") return "D_xy = (A - B)/(A + B)";
   if (column == "theta_xy") return "theta_xy  [degrees]";

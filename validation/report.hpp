@@ -5,6 +5,7 @@
 // embedded as base64, so the file is self-contained), and validation.md (the docs page).
 
 #include <filesystem>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,7 @@ void write_results_json(const std::filesystem::path& file, const ReportInfo& inf
 /// figures/figures.json: [{file, caption, panels: [{title, xlabel, ylabel, log_y, equal_aspect, integer_x,
 /// series: [{label, x, y, style, color}]}]}].
 void write_figure_data(const std::filesystem::path& file, const std::vector<CheckResult>& results);
+void write_figure_data(const std::filesystem::path& file, const std::vector<Figure>& figures);
 
 /// Runs `python script figures.json` (validation/run_pool.hpp run_logged: no shell) to draw the
 /// PNGs next to it. Returns "" on success, else the reason (the report is then written without
@@ -44,6 +46,13 @@ void write_markdown(const std::filesystem::path& file, const ReportInfo& info, c
 void write_docs_page(const std::filesystem::path& file, const ReportInfo& info, const std::vector<CheckResult>& results);
 void write_html(const std::filesystem::path& file, const ReportInfo& info, const std::vector<CheckResult>& results,
                 const std::filesystem::path& figure_dir, const std::string& figure_problem);
+
+/// A markdown table cell: '|' escaped, line breaks as spaces.
+std::string md_cell(std::string s);
+/// A markdown table.
+void md_table(std::ostream& os, const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows);
+/// "commit 1a2b3c4d5e6f (modified), GNU 12.2.0 Release -O3 ..., Intel(R) ... (2 CPUs)".
+std::string build_line(const Provenance& p);
 
 /// Base64 of a file's bytes ("" if it cannot be read).
 std::string base64_file(const std::filesystem::path& file);

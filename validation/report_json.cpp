@@ -62,16 +62,21 @@ void write_results_json(const fs::path& file, const ReportInfo& info, const std:
   write_file_atomic(file, json_text(j) + "\n");
 }
 
-void write_figure_data(const fs::path& file, const std::vector<CheckResult>& results) {
-  Json figures = Json::array();
-  for (const CheckResult& c : results)
-    for (const Figure& f : c.figures) {
-      Json panels = Json::array();
-      for (const Panel& p : f.panels) panels.push_back(panel_json(p));
-      figures.push_back({{"file", f.file}, {"caption", f.caption}, {"panels", std::move(panels)}});
-    }
+void write_figure_data(const fs::path& file, const std::vector<Figure>& figures) {
+  Json list = Json::array();
+  for (const Figure& f : figures) {
+    Json panels = Json::array();
+    for (const Panel& p : f.panels) panels.push_back(panel_json(p));
+    list.push_back({{"file", f.file}, {"caption", f.caption}, {"panels", std::move(panels)}});
+  }
   fs::create_directories(file.parent_path());
-  write_file_atomic(file, json_text(figures, -1) + "\n");  // one line: the series are long
+  write_file_atomic(file, json_text(list, -1) + "\n");  // one line: the series are long
+}
+
+void write_figure_data(const fs::path& file, const std::vector<CheckResult>& results) {
+  std::vector<Figure> figures;
+  for (const CheckResult& c : results) figures.insert(figures.end(), c.figures.begin(), c.figures.end());
+  write_figure_data(file, figures);
 }
 
 std::string render_figures(const std::string& python, const fs::path& script, const fs::path& figure_data) {

@@ -11,8 +11,6 @@
 
 namespace bendcap::validation {
 namespace fs = std::filesystem;
-namespace {
-
 
 std::string md_cell(std::string s) {
   for (size_t i = 0; (i = s.find('|', i)) != std::string::npos; i += 2) s.replace(i, 1, "\\|");
@@ -20,24 +18,9 @@ std::string md_cell(std::string s) {
   return s;
 }
 
-int failed_count(const std::vector<CheckResult>& results) {
-  int n = 0;
-  for (const CheckResult& c : results) n += c.failed() ? 1 : 0;
-  return n;
-}
-
-/// "commit 1a2b3c4d5e6f (modified), GNU 12.2.0 Release -O3 ..., Intel(R) ... (2 CPUs)".
 std::string build_line(const Provenance& p) {
   return "commit " + p.git_commit.substr(0, 12) + (p.git_dirty ? " (modified)" : "") + ", " + p.compiler + " " +
          p.build_type + " " + p.flags + ", " + p.cpu + " (" + std::to_string(p.cpus) + " CPUs)";
-}
-
-std::string headline(const ReportInfo& info, const std::vector<CheckResult>& results) {
-  const int failed = failed_count(results);
-  std::ostringstream os;
-  os << (failed ? "FAIL" : "PASS") << ": " << results.size() - failed << " of " << results.size()
-     << " checks pass; wall time " << fmt(info.wall_seconds, 4) << " s with " << info.jobs << " job(s)";
-  return os.str();
 }
 
 void md_table(std::ostream& os, const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows) {
@@ -52,6 +35,22 @@ void md_table(std::ostream& os, const std::vector<std::string>& header, const st
     os << "\n";
   }
   os << "\n";
+}
+
+namespace {
+
+int failed_count(const std::vector<CheckResult>& results) {
+  int n = 0;
+  for (const CheckResult& c : results) n += c.failed() ? 1 : 0;
+  return n;
+}
+
+std::string headline(const ReportInfo& info, const std::vector<CheckResult>& results) {
+  const int failed = failed_count(results);
+  std::ostringstream os;
+  os << (failed ? "FAIL" : "PASS") << ": " << results.size() - failed << " of " << results.size()
+     << " checks pass; wall time " << fmt(info.wall_seconds, 4) << " s with " << info.jobs << " job(s)";
+  return os.str();
 }
 
 void html_table(std::ostream& os, const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows,

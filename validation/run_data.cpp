@@ -123,6 +123,21 @@ double number_at(const Json& object, const char* key) {
 
 }  // namespace
 
+double window_mean(const RunData& r, const std::string& c, double window, double t1) {
+  const auto& t = r.series.column("t");
+  const auto& y = r.series.column(c);
+  const double t0 = t1 - window;
+  double integral = 0.0, length = 0.0;
+  for (size_t k = 1; k < t.size(); ++k) {
+    if (t[k] <= t0) continue;
+    const double a = std::max(t[k - 1], t0), b = std::min(t[k], t1);
+    if (b <= a) break;
+    integral += 0.5 * (interpolate(t, y, a) + interpolate(t, y, b)) * (b - a);
+    length += b - a;
+  }
+  return length > 0.0 ? integral / length : interpolate(t, y, t1);
+}
+
 RunData load_run(const fs::path& dir, const std::string& solver) {
   RunData r;
   r.dir = dir;
@@ -147,6 +162,7 @@ RunData load_run(const fs::path& dir, const std::string& solver) {
   }
   if (!summary.is_object()) throw std::runtime_error(summary_file.string() + ": not a JSON object");
   r.version = summary.value("version", "");
+  r.status = summary.value("status", "");
   r.solver_wall_seconds = number_at(summary, "wall_seconds");
   r.max_volume_change = number_at(summary, "max_volume_change");
   return r;

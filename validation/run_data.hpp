@@ -44,6 +44,7 @@ struct RunData {
   toml::table config;                   ///< config.toml, the resolved configuration, as a table
   RunParams params;                     ///< the same, read by the solvers' own parser (parse_config)
   std::string version;                  ///< from summary.json
+  std::string status;                   ///< from summary.json: complete, failed, interrupted, running
   double solver_wall_seconds = 0;       ///< from summary.json
   double max_volume_change = 0;         ///< from summary.json
 
@@ -61,6 +62,9 @@ struct RunData {
 
 /// Loads a run directory. Throws std::runtime_error naming the missing or malformed file.
 RunData load_run(const std::filesystem::path& dir, const std::string& solver);
+
+/// The mean of column c of r's timeseries over t in [t1 - window, t1] (trapezoidal in t).
+double window_mean(const RunData& r, const std::string& c, double window, double t1);
 
 /// Linear interpolation of column y against column x at xq (clamped to the ends).
 double interpolate(const std::vector<double>& x, const std::vector<double>& y, double xq);

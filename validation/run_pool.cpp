@@ -24,10 +24,10 @@ namespace {
 
 std::string binary_name(const std::string& solver) { return solver == "axisym" ? "bendcap-axisym" : "bendcap-3d"; }
 
-std::vector<std::string> argv_of(const RunSpec& run, const fs::path& bin_dir, const fs::path& out) {
+std::vector<std::string> argv_of(const RunSpec& run, const fs::path& bin_dir, const fs::path& out, bool resume) {
   std::vector<std::string> a{(bin_dir / binary_name(run.solver)).string(), run.case_file.string()};
   for (const std::string& s : run.sets) a.insert(a.end(), {"--set", s});
-  a.insert(a.end(), {"--out", out.string(), "--quiet", "--overwrite"});
+  a.insert(a.end(), {"--out", out.string(), "--quiet", resume ? "--resume" : "--overwrite"});
   return a;
 }
 
@@ -53,14 +53,15 @@ std::string tail_of(const fs::path& file, size_t lines) {
 using Clock = std::chrono::steady_clock;
 
 /// Starts args[0] (searched in PATH when it has no '/') with the arguments args, stdout and stderr
-/// to `log`, no shell in between. The child's pid, or -1 when it could not be started.
-pid_t spawn_logged(const std::vector<std::string>& args, const fs::path& log) {
+/// to `log` (appended to, or replaced), no shell in between. The child's pid, or -1 when it could
+/// not be started.
+pid_t spawn_logged(const std::vector<std::string>& args, const fs::path& log, bool append = false) {
   std::vector<char*> argv;
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | (append ? O_APPEND : O_TRUNC), 0644);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   pid_t pid = 0;
   const int rc = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
@@ -86,9 +87,9 @@ LoggedRun run_logged(const std::vector<std::string>& args, const fs::path& log) 
   return {code, code == 0 ? "" : tail_of(log, 8)};
 }
 
-std::string command_line(const RunSpec& run, const fs::path& bin_dir, const fs::path& out) {
+std::string command_line(const RunSpec& run, const fs::path& bin_dir, const fs::path& out, bool resume) {
   std::string cmd;
-  for (const std::string& a : argv_of(run, bin_dir, out)) cmd += (cmd.empty() ? "" : " ") + shell_quote(a);
+  for (const std::string& a : argv_of(run, bin_dir, out, resume)) cmd += (cmd.empty() ? "" : " ") + shell_quote(a);
   return cmd;
 }
 
@@ -110,10 +111,12 @@ std::map<std::string, RunOutcome> run_all(const std::vector<std::pair<RunSpec, s
   const auto start_one = [&](const RunSpec& spec, const std::string& dir_name) {
     RunOutcome& o = outcomes[spec.key()];
     o.dir = opt.runs_dir / dir_name;
-    o.command = command_line(spec, opt.bin_dir, o.dir);
-    fs::create_directories(o.dir);
-    const std::vector<std::string> args = argv_of(spec, opt.bin_dir, o.dir);
-    const pid_t pid = spawn_logged(args, o.dir / "solver.log");
+    o.command = command_line(spec, opt.bin_dir, o.dir, opt.resume);
+    // --resume takes only an empty folder or a bendcap run's: the log of every attempt goes beside it.
+    o.log = opt.resume ? opt.runs_dir / (dir_name + ".log") : o.dir / "solver.log";
+    if (!opt.resume) fs::create_directories(o.dir);
+    const std::vector<std::string> args = argv_of(spec, opt.bin_dir, o.dir, opt.resume);
+    const pid_t pid = spawn_logged(args, o.log, opt.resume);
     if (pid < 0) {
       o.exit_code = -1;
       o.log_tail = "could not start " + args[0];
@@ -139,7 +142,7 @@ std::map<std::string, RunOutcome> run_all(const std::vector<std::pair<RunSpec, s
     o.wall_seconds = std::chrono::duration<double>(Clock::now() - it->second.start).count();
     o.cpu_seconds = usage.ru_utime.tv_sec + 1e-6 * usage.ru_utime.tv_usec + usage.ru_stime.tv_sec + 1e-6 * usage.ru_stime.tv_usec;
     o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    if (o.exit_code != 0) o.log_tail = tail_of(o.dir / "solver.log", 8);
+    if (o.exit_code != 0) o.log_tail = tail_of(o.log, 8);
     if (opt.verbose)
       std::printf("  [%s] %s (%.1f s wall, %.1f s CPU)\n", o.exit_code == 0 ? "done" : "FAIL",
                   o.dir.filename().string().c_str(), o.wall_seconds, o.cpu_seconds),

@@ -1,8 +1,9 @@
 #pragma once
 // Runs the solver binaries as subprocesses through their documented command line
-//   bendcap-axisym|bendcap-3d CASE [--set k=v]... --out DIR --quiet --overwrite
+//   bendcap-axisym|bendcap-3d CASE [--set k=v]... --out DIR --quiet --overwrite (or --resume)
 // with at most `jobs` at a time. Identical runs (same solver, case and overrides) requested by
-// several checks are run once. stdout and stderr of each run go to DIR/solver.log.
+// several checks are run once. stdout and stderr of each run go to DIR/solver.log (with --resume
+// appended to DIR.log beside it, which keeps every attempt's).
 
 #include <filesystem>
 #include <map>
@@ -20,7 +21,8 @@ struct RunOutcome {
   int exit_code = -1;                 ///< the solver's exit status (-1: could not start, killed)
   double wall_seconds = 0;            ///< measured by the harness
   double cpu_seconds = 0;             ///< user + system time of the process (wait4)
-  std::string log_tail;               ///< the last lines of solver.log (for failures)
+  std::string log_tail;               ///< the last lines of its log (for failures)
+  std::filesystem::path log;          ///< its stdout and stderr
 };
 
 /// Where the binaries are and how they run.
@@ -29,6 +31,9 @@ struct RunnerOptions {
   std::filesystem::path runs_dir;     ///< OUT/runs: one subdirectory per run
   int jobs = 1;                       ///< concurrent solver processes
   bool verbose = true;                ///< print one line per run started and finished
+  /// Start each run with --resume instead of --overwrite: a complete run is left as it is, an
+  /// unfinished one continues from its checkpoint (studies).
+  bool resume = false;
 };
 
 /// The distinct runs of the checks, each with the directory name it will get
@@ -52,6 +57,7 @@ struct LoggedRun {
 LoggedRun run_logged(const std::vector<std::string>& args, const std::filesystem::path& log);
 
 /// The command line of one run (for the report and golden headers).
-std::string command_line(const RunSpec& run, const std::filesystem::path& bin_dir, const std::filesystem::path& out);
+std::string command_line(const RunSpec& run, const std::filesystem::path& bin_dir, const std::filesystem::path& out,
+                         bool resume = false);
 
 }  // namespace bendcap::validation

@@ -39,14 +39,6 @@ std::vector<std::string> Check::texts(const std::string& key) const {
   return out;
 }
 
-namespace {
-
-[[noreturn]] void fail(const fs::path& file, const std::string& what) {
-  throw UsageError(file.string() + ": " + what);
-}
-
-// Check names and run labels name folders and files under the harness's --out
-// (OUT/runs/CHECK-LABEL, OUT/figures/CHECK_*.png): plain names only, so that none can leave it.
 bool is_plain_name(const std::string& s) {
   const auto plain = [](char ch) {
     return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '-' || ch == '_' ||
@@ -55,7 +47,11 @@ bool is_plain_name(const std::string& s) {
   return !s.empty() && s.front() != '.' && std::all_of(s.begin(), s.end(), plain);
 }
 
-const char* const kPlainName = "letters, digits, '-', '_' and '.', not starting with '.'";
+namespace {
+
+[[noreturn]] void fail(const fs::path& file, const std::string& what) {
+  throw UsageError(file.string() + ": " + what);
+}
 
 // True when p, resolved canonically (symbolic links, "..", an absolute path), lies inside root.
 bool resolves_inside(const fs::path& p, const fs::path& root) {

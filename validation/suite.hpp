@@ -81,6 +81,11 @@ struct SuiteContext {
   bool regenerate_golden = false;                   ///< --regenerate-golden: golden files may be missing
 };
 
+/// Whether s can name a folder or file under the harness's --out (check names, run labels, study
+/// runs): letters, digits, '-', '_' and '.', not starting with '.', so that none can leave it.
+bool is_plain_name(const std::string& s);
+inline constexpr const char* kPlainName = "letters, digits, '-', '_' and '.', not starting with '.'";
+
 /// The suite names available in data/suites/ (file stems), sorted.
 std::vector<std::string> list_suites(const SuiteContext& ctx);
 

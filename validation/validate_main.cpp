@@ -2,6 +2,9 @@
 // writes OUT/report.html, OUT/report.md, OUT/validation.md, OUT/results.json, OUT/figures/ and OUT/runs/ (raw outputs).
 // Exit codes: 0 every check passes, 1 a check fails (or a run fails, or the figures cannot be
 // drawn), 2 bad usage.
+// With --study FILE (validation/study.hpp) it runs a parameter study instead and writes
+// OUT/study.csv, OUT/study.json, OUT/report.md and OUT/figures/; exit 0 when every run is complete,
+// 1 when one is not (failed, interrupted) or the figures cannot be drawn, 2 bad usage.
 
 #include <algorithm>
 #include <chrono>
@@ -17,6 +20,7 @@
 #include "validation/checks.hpp"
 #include "validation/pair_case.hpp"
 #include "validation/report.hpp"
+#include "validation/study_table.hpp"
 
 namespace fs = std::filesystem;
 using namespace bendcap::validation;
@@ -71,6 +75,60 @@ void print_summary(const std::vector<CheckResult>& results) {
   }
 }
 
+/// The harness's output directory, locked for this invocation's whole life (beside the lock of
+/// each run directory under runs/): a second harness with the same --out exits 2 naming the holder.
+std::optional<bendcap::OutputDirLock> prepare_out(const fs::path& out) {
+  try {
+    fs::create_directories(out);
+    std::optional<bendcap::OutputDirLock> lock;
+    lock.emplace(out);
+    fs::create_directories(out / "runs");
+    fs::remove_all(out / "figures");
+    fs::create_directories(out / "figures");
+    return lock;
+  } catch (const bendcap::OutputError& e) {
+    std::cerr << "error: " << e.what() << '\n';
+  } catch (const fs::filesystem_error& e) {
+    std::cerr << "error: cannot prepare output directory " << out << ": " << e.what() << '\n';
+  }
+  return std::nullopt;
+}
+
+/// --study: expands, runs (resumably) and tabulates a study.
+int run_study(const Study& study, const fs::path& out, const RunnerOptions& runner, ReportInfo info,
+              const std::string& python, const fs::path& script) {
+  const auto lock = prepare_out(out);
+  if (!lock) return 2;
+  std::vector<std::pair<RunSpec, std::string>> runs;
+  for (const StudyRun& r : study.runs) runs.emplace_back(r.spec, r.name);
+  if (runner.verbose)
+    std::printf("bendcap-validate: study %s, %zu runs, %d at a time, into %s\n", study.name.c_str(), runs.size(),
+                runner.jobs, out.c_str());
+  const auto t0 = std::chrono::steady_clock::now();
+  run_all(runs, runner);
+  info.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const std::vector<StudyRow> rows = collect_study(study, runner.runs_dir);
+  const std::vector<Figure> figures = study_figures(study, rows);
+  std::string figure_problem;
+  try {
+    write_study_csv(out / "study.csv", study, rows);
+    write_study_json(out / "study.json", study, rows, info);
+    write_figure_data(out / "figures" / "figures.json", figures);
+    figure_problem = render_figures(python, script, out / "figures" / "figures.json");
+    write_study_markdown(out / "report.md", study, rows, info, figures, figure_problem);
+  } catch (const std::exception& e) {
+    std::cerr << "error: writing the study's table: " << e.what() << '\n';
+    return 1;
+  }
+  const auto complete = std::count_if(rows.begin(), rows.end(), [](const StudyRow& r) { return r.status == "complete"; });
+  std::printf("study %s: %ld of %zu runs complete (%.1f s). Table: %s\n", study.name.c_str(), long(complete), rows.size(),
+              info.wall_seconds, (out / "study.csv").c_str());
+  for (const StudyRow& r : rows)
+    if (r.status != "complete") std::printf("  %s: %s%s\n", r.name.c_str(), r.status.c_str(), r.problem.empty() ? "" : (" (" + r.problem + ")").c_str());
+  if (!figure_problem.empty()) std::fprintf(stderr, "error: %s\n  the report has no figures\n", figure_problem.c_str());
+  return complete == long(rows.size()) && figure_problem.empty() ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -100,6 +158,14 @@ int main(int argc, char** argv) {
                                      "axisymmetric run is the reference (default --out runs/pair-NAME)")
                           ->type_name("CASE")
                           ->excludes(suite_option);
+  fs::path study_file;
+  app.add_option("--study", study_file,
+                                      "Run the parameter study in FILE (e.g. data/studies/paper-fig3.toml) instead of suites: "
+                                      "a table of every run (default --out runs/study-NAME); complete runs are kept, "
+                                      "unfinished ones continued")
+                           ->type_name("FILE")
+                           ->excludes(suite_option)
+                           ->excludes(pair_option);
   app.add_option("--set", pair.sets, "With --pair: an override for both runs (repeatable)")
       ->type_name("SECTION.KEY=VALUE")
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
@@ -133,7 +199,8 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   const bool pairing = !pair.case_file.empty();
-  if (selectors.empty() && !pairing) selectors = {"quick"};
+  const bool studying = !study_file.empty();
+  if (selectors.empty() && !pairing && !studying) selectors = {"quick"};
   if (pairing && app.count("--out") == 0) out = fs::path("runs") / ("pair-" + pair.case_file.stem().string());
 
   SuiteContext ctx;
@@ -148,44 +215,38 @@ int main(int argc, char** argv) {
     }
     ctx.var_overrides[v.substr(0, eq)] = v.substr(eq + 1);
   }
-  std::vector<Check> checks;
-  try {
-    if (list) {
-      print_list(ctx);
-      return 0;
-    }
-    checks = pairing ? std::vector<Check>{pair_check_for_case(pair, data_dir)} : select_checks(ctx, selectors);
-    for (const char* bin : {"bendcap-axisym", "bendcap-3d"})
-      if (!fs::exists(bin_dir / bin)) throw UsageError("no solver binary " + (bin_dir / bin).string() + " (use --bin-dir)");
-  } catch (const UsageError& e) {
-    std::cerr << "error: " << e.what() << '\n';
-    return 2;
-  }
-
   ReportInfo info;
   info.provenance = bendcap::provenance();
   for (int i = 0; i < argc; ++i) info.command += (i ? " " : "") + std::string(argv[i]);
   info.selectors = selectors;
   info.started_utc = utc_now();
   info.jobs = jobs;
-  const auto t0 = std::chrono::steady_clock::now();
 
-  // The harness output is this invocation's for its whole life (its own lock, beside the lock of
-  // each run directory under runs/): a second harness with the same --out exits 2 naming the holder.
-  std::optional<bendcap::OutputDirLock> lock;
+  std::vector<Check> checks;
+  std::optional<Study> study;
   try {
-    fs::create_directories(out);
-    lock.emplace(out);
-    fs::create_directories(out / "runs");
-    fs::remove_all(out / "figures");
-    fs::create_directories(out / "figures");
-  } catch (const bendcap::OutputError& e) {
+    if (list) {
+      print_list(ctx);
+      return 0;
+    }
+    if (studying)
+      study = load_study(study_file, set_all);
+    else
+      checks = pairing ? std::vector<Check>{pair_check_for_case(pair, data_dir)} : select_checks(ctx, selectors);
+    for (const char* bin : {"bendcap-axisym", "bendcap-3d"})
+      if (!fs::exists(bin_dir / bin)) throw UsageError("no solver binary " + (bin_dir / bin).string() + " (use --bin-dir)");
+  } catch (const UsageError& e) {
     std::cerr << "error: " << e.what() << '\n';
     return 2;
-  } catch (const fs::filesystem_error& e) {
-    std::cerr << "error: cannot prepare output directory " << out << ": " << e.what() << '\n';
-    return 2;
   }
+  if (study) {
+    if (app.count("--out") == 0) out = fs::path("runs") / ("study-" + study->name);
+    return run_study(*study, out, {bin_dir, out / "runs", jobs, !quiet, true}, info, python, script);
+  }
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto lock = prepare_out(out);
+  if (!lock) return 2;
   const auto runs = distinct_runs(checks);
   if (!quiet) std::printf("bendcap-validate: %zu checks, %zu solver runs, %d at a time, into %s\n", checks.size(), runs.size(), jobs, out.c_str());
   const auto outcomes = run_all(runs, {bin_dir, out / "runs", jobs, !quiet});

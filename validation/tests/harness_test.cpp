@@ -1,6 +1,6 @@
 // The harness's own pieces: suite files (variables, includes, errors), CSV reading and time
 // interpolation, metric verdicts, the theory formulas, the decay-rate fit on a synthetic run,
-// base64 for the embedded figures.
+// base64 for the embedded figures, study files.
 
 #include <gtest/gtest.h>
 
@@ -13,6 +13,7 @@
 #include "common/tests/scratch_files.hpp"
 #include "validation/checks.hpp"
 #include "validation/report.hpp"
+#include "validation/study.hpp"
 #include "validation/theory.hpp"
 
 namespace bendcap::validation {
@@ -34,7 +35,7 @@ void write_run(const fs::path& dir, const std::string& timeseries, const std::st
   write(dir / "summary.json", "{\"version\": \"test\", \"wall_seconds\": 0.0, \"max_volume_change\": 0.0}\n");
 }
 
-RunOutcome finished(const fs::path& dir) { return RunOutcome{dir, "cmd", 0, 0.0, 0.0, ""}; }
+RunOutcome finished(const fs::path& dir) { return RunOutcome{dir, "cmd", 0, 0.0, 0.0, "", dir / "solver.log"}; }
 
 // A check of the given kind over synthetic runs under dir; `columns` as its option of that name.
 Check synthetic_check(const std::string& kind, const fs::path& dir, std::initializer_list<const char*> columns = {}) {
@@ -415,6 +416,96 @@ TEST(HarnessProfile, ExtremesNearTheTipsAndMagnitudeRatio) {
   EXPECT_NEAR(r.metrics.at(0).value, -0.5, 1e-12);           // tau_xy = 0.5 - cos(2 (theta - 30)) at the tips
   EXPECT_NEAR(r.metrics.at(1).value, std::log10(2.0 / 1.5), 1e-12);  // max |q_s| = 2, max |tau_xy| = 1.5
   EXPECT_FALSE(r.failed());
+}
+
+// A study file in dir over `case_name` (a case of data/cases/) with the given body.
+fs::path write_study(const fs::path& dir, const std::string& solver, const std::string& case_name, const std::string& body) {
+  const fs::path file = dir / "study.toml";
+  write(file, "solver = \"" + solver + "\"\ncase = \"" + (fs::path(BENDCAP_SOURCE_DIR) / "data" / "cases" / case_name).string() +
+                  "\"\n" + body);
+  return file;
+}
+
+/// The value that run's overrides give `key`, NaN if none.
+double set_value(const StudyRun& run, const std::string& key) {
+  double value = std::nan("");
+  for (const std::string& s : run.spec.sets)
+    if (s.starts_with(key + "=")) value = std::stod(s.substr(key.size() + 1));
+  return value;
+}
+
+TEST(HarnessStudy, AGridRunsEveryCombinationWithTheGroupsAsConfigurationKeys) {
+  const fs::path dir = temp_dir("study_grid");
+  const Study study = load_study(write_study(dir, "3d", "paper/fig3_sphere_G0.05.toml",
+                                            "set = [\"discretization.level=1\"]\n"
+                                            "[[parameter]]\nname = \"G\"\nvalues = [0.05, 0.2]\n"
+                                            "[[parameter]]\nname = \"kappa_hat\"\nvalues = [0.0, 0.01, 0.04]\n"
+                                            "[[parameter]]\nname = \"lambda\"\nvalues = [5]\n"),
+                                 {"time.t_end=0.5"});
+  ASSERT_EQ(study.runs.size(), 6u);
+  EXPECT_EQ(study.runs[0].name, "G0.05-kappa_hat0.0-lambda5");  // the first parameter slowest
+  EXPECT_EQ(study.runs[1].name, "G0.05-kappa_hat0.01-lambda5");
+  EXPECT_EQ(study.runs[3].name, "G0.2-kappa_hat0.0-lambda5");
+  const StudyRun& run = study.runs[5];  // G = 0.2, kappa_hat = 0.04: mu = k = a = 1 in the case
+  EXPECT_EQ(run.values, (std::vector<std::string>{"0.2", "0.04", "5"}));
+  EXPECT_DOUBLE_EQ(set_value(run, "membrane.elastic_modulus"), 5.0);  // E_s = mu k a / G
+  EXPECT_NEAR(set_value(run, "bending.modulus"), 0.2, 1e-15);           // kappa_B = kappa_hat a^2 E_s
+  EXPECT_EQ(set_value(run, "fluid.viscosity_ratio"), 5.0);
+  EXPECT_EQ(set_value(run, "discretization.level"), 1.0);
+  EXPECT_EQ(run.spec.sets.back().substr(0, 16), "bending.modulus=");  // after --set-all: the groups win
+  EXPECT_EQ(study.columns, (std::vector<std::string>{"D_xy", "theta_xy", "tt_frequency"}));
+}
+
+TEST(HarnessStudy, ZipTakesTheIthValuesTogetherAndKeysAreSetAsWritten) {
+  const fs::path dir = temp_dir("study_zip");
+  const Study study = load_study(write_study(dir, "3d", "paper/fig3_sphere_G0.05.toml",
+                                            "combine = \"zip\"\n[[parameter]]\nname = \"discretization.level\"\nvalues = [1, 2]\n"
+                                            "[[parameter]]\nname = \"discretization.bending_operator\"\n"
+                                            "values = [\"nodal\", \"spectral\"]\n"),
+                                 {});
+  ASSERT_EQ(study.runs.size(), 2u);
+  EXPECT_EQ(study.runs[1].name, "level2-bending_operatorspectral");
+  EXPECT_EQ(study.runs[1].spec.sets, (std::vector<std::string>{"discretization.level=2",
+                                                               "discretization.bending_operator=\"spectral\""}));
+}
+
+TEST(HarnessStudy, ShippedStudiesExpand) {
+  const fs::path studies = fs::path(BENDCAP_SOURCE_DIR) / "data" / "studies";
+  EXPECT_EQ(load_study(studies / "capillary-G-kappa.toml", {}).runs.size(), 20u);
+  const Study fig3 = load_study(studies / "paper-fig3.toml", {});
+  ASSERT_EQ(fig3.runs.size(), 8u);
+  EXPECT_EQ(fig3.runs[7].name, "G0.2-kappa_hat0.15");
+  EXPECT_NEAR(set_value(fig3.runs[7], "bending.modulus"), 0.75, 1e-15);  // kappa_hat E_s, E_s = 5: the paper-fig3 suite's
+}
+
+TEST(HarnessStudy, BadStudiesAreUsageErrorsNamingTheProblem) {
+  const fs::path dir = temp_dir("study_bad");
+  const std::string G = "[[parameter]]\nname = \"G\"\nvalues = [0.05]\n";
+  const std::vector<std::tuple<std::string, std::string, std::string, std::string>> cases = {
+      {"3d", "paper/fig3_sphere_G0.05.toml", "colums = [\"D_xy\"]\n" + G, "unknown key \"colums\""},
+      {"3d", "paper/fig3_sphere_G0.05.toml", "", "no [[parameter]] tables"},
+      {"3d", "paper/fig3_sphere_G0.05.toml", "[[parameter]]\nname = \"viscosity\"\nvalues = [1]\n", "give G, kappa_hat"},
+      {"3d", "paper/fig3_sphere_G0.05.toml", "[[parameter]]\nname = \"fluid.viscosty\"\nvalues = [1]\n",
+       "unknown key"},
+      {"3d", "paper/fig3_sphere_G0.05.toml", "[[parameter]]\nname = \"G\"\nvalues = [0.0]\n", "G must be a finite number > 0"},
+      {"3d", "paper/fig3_sphere_G0.05.toml", "[[parameter]]\nname = \"G\"\nvalues = [0.1, 0.1]\n", "two runs would be named"},
+      {"3d", "paper/fig3_sphere_G0.05.toml",
+       "combine = \"zip\"\n" + G + "[[parameter]]\nname = \"lambda\"\nvalues = [1, 5]\n", "equal numbers of values"},
+      {"3d", "paper/fig3_sphere_G0.05.toml", "[[parameter]]\nname = \"shape.kind\"\nvalues = [\"../x\"]\n",
+       "cannot name a folder"},
+      {"axisym", "axisym/fig2_spheroid.toml", G, "needs a flow with rate k > 0"},
+      {"axisym", "axisym/fig2_spheroid.toml", "[[parameter]]\nname = \"kappa_hat\"\nvalues = [0.01]\n",
+       "needs membrane.elastic_modulus > 0"},
+      {"3d", "no_such_case.toml", G, "does not exist"},
+  };
+  for (const auto& [solver, case_name, body, expected] : cases) {
+    try {
+      load_study(write_study(dir, solver, case_name, body), {});
+      ADD_FAILURE() << "accepted: " << body;
+    } catch (const UsageError& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(HarnessReport, Base64OfKnownBytes) {

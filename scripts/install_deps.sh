@@ -11,6 +11,7 @@ packages=(
   liblapack-dev libopenblas0-pthread  # bendcap-bench's spectra: LAPACK dgeev on an optimised BLAS
   python3 python3-matplotlib python3-numpy
   python3-vtk9  # the test that reads the 3D snapshots with VTK's own reader
+  slurmctld slurmd slurm-client munge  # the test of --engine slurm starts a one-node cluster
 )
 # EXTRA_PACKAGES: what one script needs beyond these (scripts/fuzz.sh: clang).
 read -r -a extra <<< "${EXTRA_PACKAGES:-}"

@@ -1,7 +1,7 @@
 # validation/ — the harness bendcap-validate (suites in data/suites/) and the benchmark binary.
 add_library(bendcap_validation STATIC
   suite.cpp pair_case.cpp run_pool.cpp run_data.cpp checks.cpp pair_check.cpp family_check.cpp profile_check.cpp analytic_checks.cpp
-  reference_check.cpp golden_check.cpp report_json.cpp report_text.cpp study.cpp study_table.cpp)
+  reference_check.cpp golden_check.cpp report_json.cpp report_text.cpp study.cpp study_table.cpp slurm_engine.cpp)
 add_library(bendcap::validation ALIAS bendcap_validation)
 target_link_libraries(bendcap_validation PUBLIC bendcap::common PRIVATE bendcap::warnings)
 add_executable(bendcap-validate validate_main.cpp)
@@ -72,6 +72,12 @@ if(BENDCAP_BUILD_TESTS)
   add_test(NAME Validation.StudyTablesResumesAndSkipsCompleteRuns
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/study_test.sh $<TARGET_FILE:bendcap-validate>
                    ${CMAKE_CURRENT_SOURCE_DIR}/tests/small_study.toml)
+  # --engine slurm on a one-node cluster the test starts (exit 77, skipped, where it cannot).
+  add_test(NAME Validation.SlurmEngineEqualsLocal
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/slurm_test.sh $<TARGET_FILE:bendcap-validate>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/tests/small_study.toml)
+  set_tests_properties(Validation.SlurmEngineEqualsLocal PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 600
+                       ENVIRONMENT OMP_NUM_THREADS=1)
   # --pair CASE: a user's own case compared without a suite file.
   add_test(NAME Validation.PairOfAUsersCase
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/pair_case_test.sh $<TARGET_FILE:bendcap-validate>

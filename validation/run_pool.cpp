@@ -15,6 +15,10 @@
 #include <set>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
+#include "common/json.hpp"
+
 extern char** environ;
 
 namespace bendcap::validation {
@@ -29,13 +33,6 @@ std::vector<std::string> argv_of(const RunSpec& run, const fs::path& bin_dir, co
   for (const std::string& s : run.sets) a.insert(a.end(), {"--set", s});
   a.insert(a.end(), {"--out", out.string(), "--quiet", resume ? "--resume" : "--overwrite"});
   return a;
-}
-
-std::string shell_quote(const std::string& s) {
-  if (s.find_first_of(" \"'[]$*?;&|<>(){}\\") == std::string::npos && !s.empty()) return s;
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
 }
 
 std::string tail_of(const fs::path& file, size_t lines) {
@@ -85,6 +82,37 @@ LoggedRun run_logged(const std::vector<std::string>& args, const fs::path& log) 
   }
   const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return {code, code == 0 ? "" : tail_of(log, 8)};
+}
+
+std::string shell_quote(const std::string& s) {
+  if (s.find_first_of(" \"'[]$*?;&|<>(){}\\") == std::string::npos && !s.empty()) return s;
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::string run_status(const fs::path& dir) {
+  std::ifstream in(dir / "summary.json");
+  if (!in) return "";
+  try {
+    const Json summary = Json::parse(in);
+    return summary.is_object() ? summary.value("status", "") : "";
+  } catch (const Json::exception&) {
+    return "";
+  }
+}
+
+RunOutcome outcome_of_folder(const RunSpec& spec, const std::string& dir_name, const RunnerOptions& opt) {
+  RunOutcome o;
+  o.dir = opt.runs_dir / dir_name;
+  o.command = command_line(spec, opt.bin_dir, o.dir, opt.resume);
+  o.log = opt.resume ? opt.runs_dir / (dir_name + ".log") : o.dir / "solver.log";
+  const std::string status = run_status(o.dir);
+  o.exit_code = status == "complete" ? 0 : status == "failed" ? 3 : status == "interrupted" ? 130 : -1;
+  if (o.exit_code != 0)
+    o.log_tail = "summary.json says " + (status.empty() ? std::string("nothing (no run)") : "\"" + status + "\"") + "\n" +
+                 tail_of(o.log, 8);
+  return o;
 }
 
 std::string command_line(const RunSpec& run, const fs::path& bin_dir, const fs::path& out, bool resume) {

@@ -56,6 +56,17 @@ struct LoggedRun {
 /// waits for it. The one way the harness starts a child, as run_all does for the solvers.
 LoggedRun run_logged(const std::vector<std::string>& args, const std::filesystem::path& log);
 
+/// What a run folder's summary.json says of the run ("complete", "failed", "interrupted",
+/// "running"), "" when there is none.
+std::string run_status(const std::filesystem::path& dir);
+
+/// The outcome of a run that something else ran into opt.runs_dir / dir_name (--collect): its exit
+/// code from its summary.json's status (complete 0, failed 3, interrupted 130, else -1), no times.
+RunOutcome outcome_of_folder(const RunSpec& spec, const std::string& dir_name, const RunnerOptions& opt);
+
+/// s quoted for a POSIX shell where it needs it.
+std::string shell_quote(const std::string& s);
+
 /// The command line of one run (for the report and golden headers).
 std::string command_line(const RunSpec& run, const std::filesystem::path& bin_dir, const std::filesystem::path& out,
                          bool resume = false);

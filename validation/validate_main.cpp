@@ -5,6 +5,9 @@
 // With --study FILE (validation/study.hpp) it runs a parameter study instead and writes
 // OUT/study.csv, OUT/study.json, OUT/report.md and OUT/figures/; exit 0 when every run is complete,
 // 1 when one is not (failed, interrupted) or the figures cannot be drawn, 2 bad usage.
+// With --engine slurm (validation/slurm_engine.hpp) it submits the runs of the suites or the study
+// and a job that collects them (--collect: the same report or table from the run folders), and
+// exits: 0 submitted, 1 sbatch failed, 2 bad usage.
 
 #include <algorithm>
 #include <chrono>
@@ -20,6 +23,7 @@
 #include "validation/checks.hpp"
 #include "validation/pair_case.hpp"
 #include "validation/report.hpp"
+#include "validation/slurm_engine.hpp"
 #include "validation/study_table.hpp"
 
 namespace fs = std::filesystem;
@@ -94,18 +98,44 @@ std::optional<bendcap::OutputDirLock> prepare_out(const fs::path& out) {
   return std::nullopt;
 }
 
-/// --study: expands, runs (resumably) and tabulates a study.
-int run_study(const Study& study, const fs::path& out, const RunnerOptions& runner, ReportInfo info,
-              const std::string& python, const fs::path& script) {
-  const auto lock = prepare_out(out);
-  if (!lock) return 2;
+/// A study's runs with their folder names.
+std::vector<std::pair<RunSpec, std::string>> study_runs(const Study& study) {
   std::vector<std::pair<RunSpec, std::string>> runs;
   for (const StudyRun& r : study.runs) runs.emplace_back(r.spec, r.name);
+  return runs;
+}
+
+/// --engine slurm: submits the runs and the collecting job (the harness's own command line with
+/// --collect), and says how to follow them. The output directory is checked, not held: the
+/// collecting job takes it.
+int submit(const std::vector<std::pair<RunSpec, std::string>>& runs, const RunnerOptions& runner, const SlurmOptions& slurm,
+           const std::vector<std::string>& collect_command, const fs::path& out) {
+  if (!prepare_out(out)) return 2;
+  try {
+    const SlurmSubmission s = submit_to_slurm(runs, runner, slurm, collect_command, out);
+    std::printf("bendcap-validate: %zu of %zu runs submitted to Slurm%s; collecting job %s writes the report into %s\n",
+                s.submitted.size(), runs.size(), s.array_job.empty() ? "" : (" as job array " + s.array_job).c_str(),
+                s.collect_job.c_str(), out.c_str());
+    std::printf("  follow with: squeue -j %s%s; submit the same command again to continue runs that did not complete\n",
+                s.array_job.empty() ? "" : (s.array_job + ",").c_str(), s.collect_job.c_str());
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return 1;
+  }
+}
+
+/// --study: expands, runs (resumably; not with --collect) and tabulates a study.
+int run_study(const Study& study, const fs::path& out, const RunnerOptions& runner, ReportInfo info,
+              const std::string& python, const fs::path& script, bool collect_only) {
+  const auto lock = prepare_out(out);
+  if (!lock) return 2;
+  const auto runs = study_runs(study);
   if (runner.verbose)
     std::printf("bendcap-validate: study %s, %zu runs, %d at a time, into %s\n", study.name.c_str(), runs.size(),
                 runner.jobs, out.c_str());
   const auto t0 = std::chrono::steady_clock::now();
-  run_all(runs, runner);
+  if (!collect_only) run_all(runs, runner);
   info.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const std::vector<StudyRow> rows = collect_study(study, runner.runs_dir);
   const std::vector<Figure> figures = study_figures(study, rows);
@@ -166,6 +196,18 @@ int main(int argc, char** argv) {
                            ->type_name("FILE")
                            ->excludes(suite_option)
                            ->excludes(pair_option);
+  std::string engine = "local";
+  SlurmOptions slurm;
+  bool collect_only = false;
+  app.add_option("--engine", engine, "local (default): run here, --jobs at a time; slurm: submit the runs as a job array "
+                                     "and a job that collects the report when they end, then exit")
+      ->check(CLI::IsMember({"local", "slurm"}));
+  app.add_option("--partition", slurm.partition, "With --engine slurm: sbatch --partition");
+  app.add_option("--time", slurm.time, "With --engine slurm: sbatch --time of each run and of the collecting job");
+  app.add_option("--cpus-per-task", slurm.cpus_per_task, "With --engine slurm: sbatch --cpus-per-task of each run (its threads)")
+      ->check(CLI::Range(1, 256));
+  app.add_flag("--collect", collect_only, "Run nothing: read the run folders under OUT/runs (as Slurm's jobs left them) "
+                                          "and write the report or study table");
   app.add_option("--set", pair.sets, "With --pair: an override for both runs (repeatable)")
       ->type_name("SECTION.KEY=VALUE")
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
@@ -239,17 +281,39 @@ int main(int argc, char** argv) {
     std::cerr << "error: " << e.what() << '\n';
     return 2;
   }
-  if (study) {
-    if (app.count("--out") == 0) out = fs::path("runs") / ("study-" + study->name);
-    return run_study(*study, out, {bin_dir, out / "runs", jobs, !quiet, true}, info, python, script);
+  if (study && app.count("--out") == 0) out = fs::path("runs") / ("study-" + study->name);
+  // Slurm runs and what collects them start every run with --resume (a requeued task continues).
+  const bool slurm_engine = engine == "slurm";
+  const RunnerOptions runner{slurm_engine ? fs::absolute(bin_dir) : bin_dir, (slurm_engine ? fs::absolute(out) : out) / "runs",
+                             jobs, !quiet, study || slurm_engine || collect_only};
+  if (slurm_engine) {
+    if (pairing) {
+      std::cerr << "error: --engine slurm runs suites and studies; run --pair here\n";
+      return 2;
+    }
+    std::vector<std::string> collect{fs::canonical("/proc/self/exe").string()};
+    if (study) collect.insert(collect.end(), {"--study", fs::absolute(study_file).string()});
+    for (const std::string& sel : selectors)
+      collect.insert(collect.end(), {"--suite", sel.ends_with(".toml") ? fs::absolute(sel).string() : sel});
+    for (const std::string& v : vars) collect.insert(collect.end(), {"--var", v});
+    for (const std::string& v : set_all) collect.insert(collect.end(), {"--set-all", v});
+    collect.insert(collect.end(), {"--collect", "--quiet", "--out", fs::absolute(out).string(), "--bin-dir",
+                                   fs::absolute(bin_dir).string(), "--data-dir", fs::absolute(data_dir).string(),
+                                   "--python", python});
+    return submit(study ? study_runs(*study) : distinct_runs(checks), runner, slurm, collect, fs::absolute(out));
   }
+  if (study) return run_study(*study, out, runner, info, python, script, collect_only);
 
   const auto t0 = std::chrono::steady_clock::now();
   const auto lock = prepare_out(out);
   if (!lock) return 2;
   const auto runs = distinct_runs(checks);
   if (!quiet) std::printf("bendcap-validate: %zu checks, %zu solver runs, %d at a time, into %s\n", checks.size(), runs.size(), jobs, out.c_str());
-  const auto outcomes = run_all(runs, {bin_dir, out / "runs", jobs, !quiet});
+  std::map<std::string, RunOutcome> outcomes;
+  if (collect_only)
+    for (const auto& [spec, name] : runs) outcomes[spec.key()] = outcome_of_folder(spec, name, runner);
+  else
+    outcomes = run_all(runs, runner);
 
   EvalContext ectx{&outcomes, regenerate, info.command};
   std::vector<CheckResult> results;

@@ -24,6 +24,7 @@ stop() {
 }
 trap stop EXIT
 fail() { echo "FAIL: $*"; for f in "$work"/log/*; do echo "--- $f"; tail -5 "$f"; done; exit 1; }
+ms() { echo $(( $(date +%s%N) / 1000000 )); }
 table() { sed 's/,[^,]*$//' "$1/study.csv"; }  # study.csv without wall_seconds
 mkdir -p "$work"/{munge,run,log,state,spool}
 chmod 700 "$work/munge"
@@ -81,7 +82,16 @@ wait_for_jobs() {
 }
 jobs_of() { tail -1 "$work/s/slurm/jobs.txt" | sed -E 's/.*array ([0-9-]+) tasks.*collect ([0-9]+)$/\1 \2/'; }
 
-"$validate" --study "$study" --out "$work/local" --quiet > "$work/local.out" 2>&1 || fail "local study: $(cat "$work/local.out")"
+start=$(ms)
+"$validate" --study "$study" --out "$work/local" --jobs "$(nproc)" --quiet > "$work/local.out" 2>&1 || fail "local study: $(cat "$work/local.out")"
+local_ms=$(( $(ms) - start ))
+
+"$validate" --study "$study" --engine slurm --time 00:10:00 --out "$work/u" > "$work/u.out" 2>&1 ||
+  fail "submission: $(cat "$work/u.out")"
+start=$(ms)
+wait_for_jobs "$(tail -1 "$work/u/slurm/jobs.txt" | sed -E 's/.*array ([0-9]+) tasks.*collect ([0-9]+)$/\1,\2/')"
+slurm_ms=$(( $(ms) - start ))
+[ "$(table "$work/local")" = "$(table "$work/u")" ] || fail "the Slurm study's table differs from the local one"
 
 "$validate" --study "$study" --engine slurm --time 00:10:00 --out "$work/s" > "$work/s1.out" 2>&1 ||
   fail "submission: $(cat "$work/s1.out")"
@@ -107,4 +117,5 @@ read -r array collect <<< "$(jobs_of)"
 wait_for_jobs "$array,$collect"
 [ "$(table "$work/local")" = "$(table "$work/s")" ] || fail "the Slurm study's table differs from the local one:
 $(diff <(table "$work/local") <(table "$work/s"))"
-echo "slurm: 4 runs as a job array, one cancelled and resubmitted alone; the collected table equals the local one"
+printf "slurm: 4 runs as a job array, one cancelled and resubmitted alone; the collected table equals the local one\n"
+echo "  wall time of the study: local --jobs $(nproc) $local_ms ms; Slurm, from submission to the collected table, $slurm_ms ms"

@@ -72,6 +72,12 @@ if(BENDCAP_BUILD_TESTS)
   add_test(NAME Validation.StudyTablesResumesAndSkipsCompleteRuns
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/study_test.sh $<TARGET_FILE:bendcap-validate>
                    ${CMAKE_CURRENT_SOURCE_DIR}/tests/small_study.toml)
+  # The shipped G x kappa_hat study at level 2 (20 runs, about 2 min on 2 cores): label validation.
+  add_test(NAME Validation.CapillaryStudyAtLevel2
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/capillary_study_test.sh $<TARGET_FILE:bendcap-validate>
+                   ${PROJECT_SOURCE_DIR}/data/studies/capillary-G-kappa.toml)
+  set_tests_properties(Validation.CapillaryStudyAtLevel2 PROPERTIES LABELS validation TIMEOUT 900
+                       ENVIRONMENT OMP_NUM_THREADS=1)
   # --engine slurm on a one-node cluster the test starts (exit 77, skipped, where it cannot).
   add_test(NAME Validation.SlurmEngineEqualsLocal
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/slurm_test.sh $<TARGET_FILE:bendcap-validate>

@@ -162,7 +162,7 @@ Study load_study(const fs::path& file, const std::vector<std::string>& set_all) 
   base.insert(base.end(), set_all.begin(), set_all.end());
   if (const toml::array* columns = doc["columns"].as_array())
     for (const toml::node& c : *columns) study.columns.push_back(c.value_or(std::string()));
-  if (study.columns.empty()) study.columns = {"D_xy", "theta_xy", "tt_frequency"};
+  if (study.columns.empty()) study.columns = {"D_xy", "theta_xy", "tt_frequency_orbit"};
   study.window = doc["window"].value_or(1.0);
   if (!(study.window > 0) || !std::isfinite(study.window)) fail(file, "window must be a finite number > 0");
   study.parameters = read_parameters(doc, file);

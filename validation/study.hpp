@@ -10,7 +10,7 @@
 //   set = ["time.t_end=20.0"]                      # overrides for every run
 //   combine = "grid"                               # grid: every combination (the first parameter
 //                                                  # slowest); zip: the i-th values together
-//   columns = ["D_xy", "theta_xy", "tt_frequency"] # timeseries.csv columns to collect
+//   columns = ["D_xy", "theta_xy", "tt_frequency_orbit"]  # timeseries.csv columns to collect
 //   window = 1.0                                   # collected values: means over the last window
 //   [[parameter]]
 //   name = "G"                                     # G | kappa_hat | lambda | any "section.key"

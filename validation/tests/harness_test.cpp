@@ -453,7 +453,7 @@ TEST(HarnessStudy, AGridRunsEveryCombinationWithTheGroupsAsConfigurationKeys) {
   EXPECT_EQ(set_value(run, "fluid.viscosity_ratio"), 5.0);
   EXPECT_EQ(set_value(run, "discretization.level"), 1.0);
   EXPECT_EQ(run.spec.sets.back().substr(0, 16), "bending.modulus=");  // after --set-all: the groups win
-  EXPECT_EQ(study.columns, (std::vector<std::string>{"D_xy", "theta_xy", "tt_frequency"}));
+  EXPECT_EQ(study.columns, (std::vector<std::string>{"D_xy", "theta_xy", "tt_frequency_orbit"}));
 }
 
 TEST(HarnessStudy, ZipTakesTheIthValuesTogetherAndKeysAreSetAsWritten) {

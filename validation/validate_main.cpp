@@ -98,6 +98,27 @@ std::optional<bendcap::OutputDirLock> prepare_out(const fs::path& out) {
   return std::nullopt;
 }
 
+/// The selection of suites as the collecting job repeats it (suite files by absolute path).
+std::vector<std::string> suite_arguments(const std::vector<std::string>& selectors, const std::vector<std::string>& vars) {
+  std::vector<std::string> args;
+  for (const std::string& sel : selectors)
+    args.insert(args.end(), {"--suite", sel.ends_with(".toml") ? fs::absolute(sel).string() : sel});
+  for (const std::string& v : vars) args.insert(args.end(), {"--var", v});
+  return args;
+}
+
+/// This harness's command line that collects what Slurm's jobs ran: the same selection and
+/// overrides, --collect, and the places (absolute paths: the job may start anywhere).
+std::vector<std::string> collect_command(const std::vector<std::string>& selection, const std::vector<std::string>& set_all,
+                                         const std::vector<std::string>& places) {
+  std::vector<std::string> command{fs::canonical("/proc/self/exe").string()};
+  command.insert(command.end(), selection.begin(), selection.end());
+  for (const std::string& v : set_all) command.insert(command.end(), {"--set-all", v});
+  command.insert(command.end(), {"--collect", "--quiet"});
+  command.insert(command.end(), places.begin(), places.end());
+  return command;
+}
+
 /// A study's runs with their folder names.
 std::vector<std::pair<RunSpec, std::string>> study_runs(const Study& study) {
   std::vector<std::pair<RunSpec, std::string>> runs;
@@ -190,12 +211,11 @@ int main(int argc, char** argv) {
                           ->excludes(suite_option);
   fs::path study_file;
   app.add_option("--study", study_file,
-                                      "Run the parameter study in FILE (e.g. data/studies/paper-fig3.toml) instead of suites: "
-                                      "a table of every run (default --out runs/study-NAME); complete runs are kept, "
-                                      "unfinished ones continued")
-                           ->type_name("FILE")
-                           ->excludes(suite_option)
-                           ->excludes(pair_option);
+                 "Run the parameter study in FILE (e.g. data/studies/paper-fig3.toml) instead of suites: a table of "
+                 "every run (default --out runs/study-NAME); complete runs are kept, unfinished ones continued")
+      ->type_name("FILE")
+      ->excludes(suite_option)
+      ->excludes(pair_option);
   std::string engine = "local";
   SlurmOptions slurm;
   bool collect_only = false;
@@ -291,15 +311,10 @@ int main(int argc, char** argv) {
       std::cerr << "error: --engine slurm runs suites and studies; run --pair here\n";
       return 2;
     }
-    std::vector<std::string> collect{fs::canonical("/proc/self/exe").string()};
-    if (study) collect.insert(collect.end(), {"--study", fs::absolute(study_file).string()});
-    for (const std::string& sel : selectors)
-      collect.insert(collect.end(), {"--suite", sel.ends_with(".toml") ? fs::absolute(sel).string() : sel});
-    for (const std::string& v : vars) collect.insert(collect.end(), {"--var", v});
-    for (const std::string& v : set_all) collect.insert(collect.end(), {"--set-all", v});
-    collect.insert(collect.end(), {"--collect", "--quiet", "--out", fs::absolute(out).string(), "--bin-dir",
-                                   fs::absolute(bin_dir).string(), "--data-dir", fs::absolute(data_dir).string(),
-                                   "--python", python});
+    const std::vector<std::string> collect = collect_command(
+        study ? std::vector<std::string>{"--study", fs::absolute(study_file).string()} : suite_arguments(selectors, vars),
+        set_all, {"--out", fs::absolute(out).string(), "--bin-dir", fs::absolute(bin_dir).string(), "--data-dir",
+                  fs::absolute(data_dir).string(), "--python", python});
     return submit(study ? study_runs(*study) : distinct_runs(checks), runner, slurm, collect, fs::absolute(out));
   }
   if (study) return run_study(*study, out, runner, info, python, script, collect_only);

@@ -131,14 +131,7 @@ std::vector<std::string> run_sets(const Study& study, const std::vector<std::str
 
 Study load_study(const fs::path& file, const std::vector<std::string>& set_all) {
   if (!fs::is_regular_file(file)) throw UsageError("no study file " + file.string());
-  toml::table doc;
-  try {
-    doc = toml::parse_file(file.string());
-  } catch (const toml::parse_error& e) {
-    std::ostringstream os;
-    os << file.string() << ":" << e.source().begin.line << ": " << e.description();
-    throw UsageError(os.str());
-  }
+  const toml::table doc = parse_toml_file(file);
   static const std::set<std::string> keys = {"title", "solver", "case", "set", "combine", "columns", "window", "parameter"};
   for (const auto& [key, value] : doc)
     if (!keys.count(std::string(key.str()))) fail(file, "unknown key \"" + std::string(key.str()) + "\"");

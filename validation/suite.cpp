@@ -39,6 +39,16 @@ std::vector<std::string> Check::texts(const std::string& key) const {
   return out;
 }
 
+toml::table parse_toml_file(const fs::path& file) {
+  try {
+    return toml::parse_file(file.string());
+  } catch (const toml::parse_error& e) {
+    std::ostringstream os;
+    os << file.string() << ":" << e.source().begin.line << ": " << e.description();
+    throw UsageError(os.str());
+  }
+}
+
 bool is_plain_name(const std::string& s) {
   const auto plain = [](char ch) {
     return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '-' || ch == '_' ||
@@ -182,14 +192,7 @@ std::vector<Check> load_suite_file(const SuiteContext& ctx, const fs::path& file
     fail(chain.back(), "include cycle: " + cycle + file.string());
   }
   if (!loaded.insert(fs::weakly_canonical(file)).second) return {};
-  toml::table doc;
-  try {
-    doc = toml::parse_file(file.string());
-  } catch (const toml::parse_error& e) {
-    std::ostringstream os;
-    os << file.string() << ":" << e.source().begin.line << ": " << e.description();
-    throw UsageError(os.str());
-  }
+  const toml::table doc = parse_toml_file(file);
   std::map<std::string, std::string> vars;
   if (const toml::table* v = doc["vars"].as_table())
     for (const auto& [k, n] : *v) vars[std::string(k.str())] = node_text(n);

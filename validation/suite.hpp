@@ -81,6 +81,9 @@ struct SuiteContext {
   bool regenerate_golden = false;                   ///< --regenerate-golden: golden files may be missing
 };
 
+/// A TOML file of the harness (suite, study); UsageError "FILE:LINE: what" when it does not parse.
+toml::table parse_toml_file(const std::filesystem::path& file);
+
 /// Whether s can name a folder or file under the harness's --out (check names, run labels, study
 /// runs): letters, digits, '-', '_' and '.', not starting with '.', so that none can leave it.
 bool is_plain_name(const std::string& s);

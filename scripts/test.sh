@@ -3,9 +3,10 @@
 # Long validation runs carry the ctest label "slow" and are excluded here; run them with
 #   ./scripts/test.sh --all        (everything)
 # With --sanitize: builds RelWithDebInfo with AddressSanitizer and UndefinedBehaviorSanitizer
-# (cmake -DBENDCAP_SANITIZE=ON) into build-sanitize/ and runs the unit tests there (labels slow and
-# validation excluded: the validation suite reruns the same code paths for minutes); any report
-# fails the test that produced it.
+# (cmake -DBENDCAP_SANITIZE=ON) into build-sanitize/ and runs the unit tests there (labels slow,
+# validation and slurm excluded: the validation suite reruns the same code paths for minutes, and
+# the Slurm test's study runs the sanitized solvers four times over, about 70 s a run; the study
+# test covers the same harness code); any report fails the test that produced it.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/install_deps.sh"
@@ -21,7 +22,7 @@ fi
 ctest_args=(--test-dir "${BUILD_DIR:-$root/build}" --output-on-failure -j "$(nproc 2>/dev/null || echo 2)")
 case "$mode" in
   --all) ;;
-  --sanitize) ctest_args+=(-LE "slow|validation") ;;
+  --sanitize) ctest_args+=(-LE "slow|validation|slurm") ;;
   *) ctest_args+=(-LE slow) ;;
 esac
 ctest "${ctest_args[@]}"

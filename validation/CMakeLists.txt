@@ -82,7 +82,7 @@ if(BENDCAP_BUILD_TESTS)
   add_test(NAME Validation.SlurmEngineEqualsLocal
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/slurm_test.sh $<TARGET_FILE:bendcap-validate>
                    ${CMAKE_CURRENT_SOURCE_DIR}/tests/small_study.toml)
-  set_tests_properties(Validation.SlurmEngineEqualsLocal PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 600
+  set_tests_properties(Validation.SlurmEngineEqualsLocal PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 1800
                        ENVIRONMENT OMP_NUM_THREADS=1)
   # --pair CASE: a user's own case compared without a suite file.
   add_test(NAME Validation.PairOfAUsersCase

@@ -16,6 +16,14 @@ export PATH="$PATH:/usr/sbin"
 [ "$(id -u)" -eq 0 ] || skip "slurmd runs jobs as their user only when started as root; run as root (CI does)"
 work="$(mktemp -d)"
 stop() {
+  # Our jobs first (a failed test may leave some), so that no job step outlives the daemons.
+  if [ -n "${SLURM_CONF:-}" ]; then
+    scancel --user="$(id -un)" 2> /dev/null
+    for _ in $(seq 100); do
+      [ -z "$(squeue -h 2> /dev/null)" ] && break
+      sleep 0.2
+    done
+  fi
   for d in slurmd slurmctld munged; do
     [ -f "$work/run/$d.pid" ] && kill "$(cat "$work/run/$d.pid")" 2> /dev/null
   done
@@ -72,9 +80,9 @@ for _ in $(seq 100); do
 done
 [ "$(sinfo -h -o %T 2> /dev/null)" = "idle" ] || skip "the one-node cluster did not come up: $(sinfo 2>&1; tail -3 "$work/log/slurmctld.log")"
 
-# Waits (at most 3 min) until none of the jobs $1 is queued or running.
+# Waits (at most 10 min) until none of the jobs $1 is queued or running.
 wait_for_jobs() {
-  for _ in $(seq 900); do
+  for _ in $(seq 3000); do
     [ -z "$(squeue -h -j "$1" 2> /dev/null)" ] && return 0
     sleep 0.2
   done

@@ -15,6 +15,12 @@ namespace {
 
 [[noreturn]] void fail(const fs::path& file, const std::string& what) { throw UsageError(file.string() + ": " + what); }
 
+std::string fmt_count(double n) {
+  std::ostringstream os;
+  os << n;
+  return os.str();
+}
+
 bool is_group(const std::string& name) { return name == "G" || name == "kappa_hat" || name == "lambda"; }
 
 /// The parameter's part of a run's folder name: the group, or the key without its section.
@@ -71,6 +77,11 @@ std::vector<StudyParameter> read_parameters(const toml::table& doc, const fs::pa
 std::vector<std::vector<size_t>> combinations(const std::vector<StudyParameter>& parameters, const std::string& combine,
                                               const fs::path& file) {
   std::vector<std::vector<size_t>> out;
+  double count = 1;  // a grid's size before it is built (a product can be astronomical)
+  for (const StudyParameter& p : parameters) count *= double(p.values.size());
+  if (combine == "grid" && count > double(kMaxStudyRuns))
+    fail(file, "a grid of " + fmt_count(count) + " runs, more than " + std::to_string(kMaxStudyRuns) +
+                   " (split the study, or zip lists instead of a grid)");
   if (combine == "zip") {
     const size_t n = parameters.front().values.size();
     for (const StudyParameter& p : parameters)
@@ -161,8 +172,13 @@ Study load_study(const fs::path& file, const std::vector<std::string>& set_all) 
   study.parameters = read_parameters(doc, file);
 
   const SolverKind kind = solver == "axisym" ? SolverKind::axisym : SolverKind::threed;
+  const std::vector<std::vector<size_t>> choices =
+      combinations(study.parameters, doc["combine"].value_or(std::string("grid")), file);
+  if (choices.size() > kMaxStudyRuns)
+    fail(file, std::to_string(choices.size()) + " runs, more than " + std::to_string(kMaxStudyRuns) +
+                   " (split the study, or zip lists instead of a grid)");
   std::set<std::string> names;
-  for (const std::vector<size_t>& choice : combinations(study.parameters, doc["combine"].value_or(std::string("grid")), file)) {
+  for (const std::vector<size_t>& choice : choices) {
     StudyRun run;
     for (size_t i = 0; i < study.parameters.size(); ++i) {
       run.values.push_back(shown(study.parameters[i].values[choice[i]]));

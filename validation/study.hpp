@@ -54,10 +54,13 @@ struct Study {
   std::vector<StudyRun> runs;
 };
 
+/// The most runs a study may have (more is a mistake in the file, not a study).
+inline constexpr size_t kMaxStudyRuns = 10000;
+
 /// Loads and expands a study file; `set_all` is appended to every run's overrides. Throws
 /// UsageError naming the file and what is wrong (a missing case, an unknown parameter or key, a
 /// value the base case refuses, a group that cannot be set: G with no flow rate, kappa_hat with
-/// E_s = 0, zip lists of unequal lengths, a value that cannot name a folder).
+/// E_s = 0, zip lists of unequal lengths, a value that cannot name a folder, more than kMaxStudyRuns).
 Study load_study(const std::filesystem::path& file, const std::vector<std::string>& set_all);
 
 }  // namespace bendcap::validation

@@ -481,6 +481,8 @@ TEST(HarnessStudy, ShippedStudiesExpand) {
 TEST(HarnessStudy, BadStudiesAreUsageErrorsNamingTheProblem) {
   const fs::path dir = temp_dir("study_bad");
   const std::string G = "[[parameter]]\nname = \"G\"\nvalues = [0.05]\n";
+  std::string many;  // 200 values
+  for (int i = 1; i <= 200; ++i) many += (i > 1 ? ", " : "") + std::to_string(i);
   const std::vector<std::tuple<std::string, std::string, std::string, std::string>> cases = {
       {"3d", "paper/fig3_sphere_G0.05.toml", "colums = [\"D_xy\"]\n" + G, "unknown key \"colums\""},
       {"3d", "paper/fig3_sphere_G0.05.toml", "", "no [[parameter]] tables"},
@@ -497,6 +499,9 @@ TEST(HarnessStudy, BadStudiesAreUsageErrorsNamingTheProblem) {
       {"axisym", "axisym/fig2_spheroid.toml", "[[parameter]]\nname = \"kappa_hat\"\nvalues = [0.01]\n",
        "needs membrane.elastic_modulus > 0"},
       {"3d", "no_such_case.toml", G, "does not exist"},
+      {"3d", "paper/fig3_sphere_G0.05.toml",
+       "[[parameter]]\nname = \"G\"\nvalues = [" + many + "]\n[[parameter]]\nname = \"lambda\"\nvalues = [" + many + "]\n",
+       "a grid of 40000 runs, more than 10000"},
   };
   for (const auto& [solver, case_name, body, expected] : cases) {
     try {

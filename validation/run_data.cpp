@@ -123,10 +123,20 @@ double number_at(const Json& object, const char* key) {
 
 }  // namespace
 
+bool zero_until_measured(const std::string& column) { return column.starts_with("tt_frequency"); }
+
 double window_mean(const RunData& r, const std::string& c, double window, double t1) {
   const auto& t = r.series.column("t");
   const auto& y = r.series.column(c);
-  const double t0 = t1 - window;
+  double t0 = t1 - window;
+  if (zero_until_measured(c)) {  // from the first row after the last 0 at or before t1
+    size_t last = t.size();    // the last row at or before t1
+    while (last > 0 && t[last - 1] > t1) --last;
+    size_t first = last;
+    while (first > 0 && y[first - 1] > 0.0) --first;
+    if (first == last) return std::numeric_limits<double>::quiet_NaN();  // not measured at t1
+    t0 = std::max(t0, t[first]);
+  }
   double integral = 0.0, length = 0.0;
   for (size_t k = 1; k < t.size(); ++k) {
     if (t[k] <= t0) continue;

@@ -63,7 +63,13 @@ struct RunData {
 /// Loads a run directory. Throws std::runtime_error naming the missing or malformed file.
 RunData load_run(const std::filesystem::path& dir, const std::string& solver);
 
-/// The mean of column c of r's timeseries over t in [t1 - window, t1] (trapezoidal in t).
+/// Whether a timeseries column is 0 until it is measured: the tank-treading frequencies
+/// (docs/outputs.md).
+bool zero_until_measured(const std::string& column);
+
+/// The mean of column c of r's timeseries over t in [t1 - window, t1] (trapezoidal in t). A column
+/// that is 0 until measured is averaged over the part of the window after its last 0 (NaN when
+/// it is not measured at t1).
 double window_mean(const RunData& r, const std::string& c, double window, double t1);
 
 /// Linear interpolation of column y against column x at xq (clamped to the ends).

@@ -77,11 +77,12 @@ std::vector<StudyParameter> read_parameters(const toml::table& doc, const fs::pa
 std::vector<std::vector<size_t>> combinations(const std::vector<StudyParameter>& parameters, const std::string& combine,
                                               const fs::path& file) {
   std::vector<std::vector<size_t>> out;
-  double count = 1;  // a grid's size before it is built (a product can be astronomical)
-  for (const StudyParameter& p : parameters) count *= double(p.values.size());
-  if (combine == "grid" && count > double(kMaxStudyRuns))
-    fail(file, "a grid of " + fmt_count(count) + " runs, more than " + std::to_string(kMaxStudyRuns) +
-                   " (split the study, or zip lists instead of a grid)");
+  double count = combine == "zip" ? double(parameters.front().values.size()) : 1.0;  // before anything is built:
+  if (combine != "zip")                                                           // a grid can be astronomical
+    for (const StudyParameter& p : parameters) count *= double(p.values.size());
+  if (count > double(kMaxStudyRuns))
+    fail(file, fmt_count(count) + " runs, more than " + std::to_string(kMaxStudyRuns) +
+                   " (split the study" + (combine == "zip" ? std::string(")") : ", or zip lists instead of a grid)"));
   if (combine == "zip") {
     const size_t n = parameters.front().values.size();
     for (const StudyParameter& p : parameters)
@@ -174,9 +175,6 @@ Study load_study(const fs::path& file, const std::vector<std::string>& set_all) 
   const SolverKind kind = solver == "axisym" ? SolverKind::axisym : SolverKind::threed;
   const std::vector<std::vector<size_t>> choices =
       combinations(study.parameters, doc["combine"].value_or(std::string("grid")), file);
-  if (choices.size() > kMaxStudyRuns)
-    fail(file, std::to_string(choices.size()) + " runs, more than " + std::to_string(kMaxStudyRuns) +
-                   " (split the study, or zip lists instead of a grid)");
   std::set<std::string> names;
   for (const std::vector<size_t>& choice : choices) {
     StudyRun run;

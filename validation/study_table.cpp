@@ -18,22 +18,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-/// A tank-treading frequency column is 0 until it is measured (docs/outputs.md).
-bool zero_until_measured(const std::string& column) { return column.starts_with("tt_frequency"); }
-
-/// The collected value of column c: its mean over the last window; for a frequency, the mean of
-/// the rows in the window where it is measured (NaN if none is).
-double collected(const RunData& data, const std::string& c, double window, double t1) {
-  if (!zero_until_measured(c)) return window_mean(data, c, window, t1);
-  const auto& t = data.series.column("t");
-  const auto& y = data.series.column(c);
-  double sum = 0.0;
-  int n = 0;
-  for (size_t k = 0; k < t.size(); ++k)
-    if (t[k] >= t1 - window && t[k] <= t1 && y[k] > 0.0) sum += y[k], ++n;
-  return n > 0 ? sum / n : kNaN;
-}
-
 StudyRow collect_run(const Study& study, const StudyRun& run, const fs::path& dir) {
   StudyRow row{run.name, run.values, "not run", kNaN, std::vector<double>(study.columns.size(), kNaN), kNaN, kNaN, kNaN, {}};
   if (!fs::is_regular_file(dir / "summary.json")) return row;
@@ -47,7 +31,7 @@ StudyRow collect_run(const Study& study, const StudyRun& run, const fs::path& di
       return row;
     }
     row.t = data.t_end();
-    for (size_t c = 0; c < study.columns.size(); ++c) row.finals[c] = collected(data, study.columns[c], study.window, row.t);
+    for (size_t c = 0; c < study.columns.size(); ++c) row.finals[c] = window_mean(data, study.columns[c], study.window, row.t);
     const auto& t = data.series.column("t");
     const auto& first = data.series.column(study.columns.front());
     row.drift = std::abs(interpolate(t, first, row.t) - interpolate(t, first, row.t - study.window));

@@ -23,9 +23,7 @@ struct StudyRow {
   /// no summary.json yet) or "unreadable" (its outputs could not be read: see problem).
   std::string status;
   double t = 0;                     ///< the last time in timeseries.csv
-  /// per study column: its mean over the last window; a tank-treading frequency's over the rows
-  /// where it is measured (NaN: none)
-  std::vector<double> finals;
+  std::vector<double> finals;       ///< per study column: window_mean over the last window (NaN: none)
   double drift = 0;                 ///< first column: |c(t) - c(t - window)|, whether it is stationary
   double max_volume_change = 0;     ///< from summary.json
   double wall_seconds = 0;          ///< the solver's, over all its attempts (summary.json)

@@ -274,6 +274,21 @@ TEST(HarnessData, RunOutputsAreReadByTheirFormatsParsers) {
   EXPECT_THROW((void)load_run(d, "3d"), std::runtime_error);
 }
 
+// window_mean: trapezoidal over [t1 - window, t1]; a tank-treading frequency (0 until measured)
+// only over the part after its last 0, NaN where it is not measured at t1.
+TEST(HarnessData, WindowMeansSkipTheRowsBeforeAFrequencyIsMeasured) {
+  RunData r;
+  r.series.header = {"t", "D_xy", "tt_frequency"};
+  r.series.columns["t"] = {0.0, 0.5, 1.0, 1.5, 2.0};
+  r.series.columns["D_xy"] = {0.0, 0.1, 0.2, 0.3, 0.4};
+  r.series.columns["tt_frequency"] = {0.0, 0.0, 0.0, 0.8, 0.9};
+  EXPECT_NEAR(window_mean(r, "D_xy", 1.0, 2.0), 0.3, 1e-15);            // linear: the midpoint value
+  EXPECT_NEAR(window_mean(r, "tt_frequency", 1.0, 2.0), 0.85, 1e-15);   // over [1.5, 2], not [1, 2]
+  EXPECT_NEAR(window_mean(r, "tt_frequency", 0.25, 2.0), 0.875, 1e-15); // a window inside the measured part
+  EXPECT_TRUE(std::isnan(window_mean(r, "tt_frequency", 1.0, 1.0)));    // not measured yet at t = 1
+  EXPECT_NEAR(window_mean(r, "tt_frequency", 1.0, 1.5), 0.8, 1e-15);    // measured at the last row only
+}
+
 TEST(HarnessVerdict, ToleranceIsInclusiveAndNanIsAnError) {
   EXPECT_EQ(verdict_of(0.01, 0.01), "pass");
   EXPECT_EQ(verdict_of(0.0100001, 0.01), "FAIL");
@@ -501,7 +516,7 @@ TEST(HarnessStudy, BadStudiesAreUsageErrorsNamingTheProblem) {
       {"3d", "no_such_case.toml", G, "does not exist"},
       {"3d", "paper/fig3_sphere_G0.05.toml",
        "[[parameter]]\nname = \"G\"\nvalues = [" + many + "]\n[[parameter]]\nname = \"lambda\"\nvalues = [" + many + "]\n",
-       "a grid of 40000 runs, more than 10000"},
+       "40000 runs, more than 10000"},
   };
   for (const auto& [solver, case_name, body, expected] : cases) {
     try {

@@ -25,6 +25,7 @@
 #include "common/interrupt.hpp"
 #include "common/output.hpp"
 #include "common/resume.hpp"
+#include "common/thread_governor.hpp"
 #include "common/time_loop.hpp"
 
 namespace bendcap {
@@ -108,7 +109,10 @@ int solver_main(int argc, const char* const* argv, SolverKind solver, std::strin
     lock.emplace(prepare_output_dir(cli->out, cli->overwrite || same_dir));
     remove_stale_outputs(cli->out, same_dir);
     install_interrupt_handlers();  // a model's setup (level 5: minutes) stops at its safe points too
-    auto model = make_model(params);
+    auto model = [&] {
+      const OneThreadSetup one_thread;  // until the time loop's governor chooses
+      return make_model(params);
+    }();
     if (resume) {
       if (resume->state.size() != model.initial_state().size()) {
         throw CheckpointError(cli->restart.string() + ": its state has " + std::to_string(resume->state.size()) +

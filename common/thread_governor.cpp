@@ -9,6 +9,19 @@
 
 namespace bendcap {
 
+OneThreadSetup::OneThreadSetup() : threads_before_(0) {
+#ifdef _OPENMP
+  threads_before_ = omp_get_max_threads();
+  if (std::getenv("OMP_NUM_THREADS") == nullptr) omp_set_num_threads(1);
+#endif
+}
+
+OneThreadSetup::~OneThreadSetup() {
+#ifdef _OPENMP
+  omp_set_num_threads(threads_before_);
+#endif
+}
+
 ThreadGovernor::ThreadGovernor(int max_threads) : max_threads_(std::max(1, max_threads)) {
 #ifdef _OPENMP
   omp_set_num_threads(next_threads());

@@ -9,8 +9,10 @@
 // min and logical and; tested by common/tests/thread_count_test.sh), so the count is free to
 // change from one velocity evaluation to the next.
 //
-// The governor runs the first kWarmupSeconds of evaluations with one thread (where a run is that
-// short, the threads would gain little and a probe under load could cost a good part of it).
+// The governor runs the first kWarmupSeconds of evaluations with one thread: where a run is that
+// short, the threads would gain little, and on a loaded machine a probe's one evaluation with all
+// threads costs a time slice at each of its parallel loops (tens of milliseconds at levels 2-3).
+// The model's setup before it runs on one thread too (OneThreadSetup).
 // Then it runs a block of evaluations with one thread and a block with all, each at least
 // kProbeSeconds of wall time and kProbeEvaluations evaluations, and compares their mean times per
 // evaluation, each evaluation timed from its start to the start of the next so that the time
@@ -27,9 +29,24 @@
 
 namespace bendcap {
 
+/// For its lifetime, OpenMP runs one thread unless OMP_NUM_THREADS fixes the count: the model's
+/// setup, before the governor's first choice. On a loaded machine each parallel loop of the setup
+/// could lose a time slice, and the setup is a small part of any run (0.02 s at level 3; level 5,
+/// the largest: about a minute of one thread, against hours of time steps).
+class OneThreadSetup {
+ public:
+  OneThreadSetup();
+  ~OneThreadSetup();  ///< gives back the count before it
+  OneThreadSetup(const OneThreadSetup&) = delete;
+  OneThreadSetup& operator=(const OneThreadSetup&) = delete;
+
+ private:
+  int threads_before_;
+};
+
 class ThreadGovernor {
  public:
-  static constexpr double kWarmupSeconds = 0.25;
+  static constexpr double kWarmupSeconds = 1.0;
   static constexpr double kProbeSeconds = 0.01;
   static constexpr long kProbeEvaluations = 2;
   /// All threads are chosen only if they take less than this fraction of one thread's time: where

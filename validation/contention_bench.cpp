@@ -119,15 +119,15 @@ void contention_bench(const std::filesystem::path& bin_dir, const std::filesyste
                       bool busy_core) {
   const std::filesystem::path cases = source_dir / "data" / "cases";
   std::vector<Case> runs;
-  // Runs of 0.2 to 20 s on one thread; all but the shortest last beyond the governor's warm-up.
-  // The near-sphere under bending of the contention issue, rkc dt = 1e-3:
-  for (auto [elements, t_end] : {std::pair{32, "0.2"}, {64, "0.1"}, {128, "0.02"}, {256, "0.005"}})
+  // Runs of 2 to 20 s on one thread, each past the governor's warm-up (ThreadGovernor::kWarmupSeconds):
+  // the near-sphere under bending of the contention issue, rkc dt = 1e-3:
+  for (auto [elements, t_end] : {std::pair{32, "2.0"}, {64, "0.4"}, {128, "0.05"}, {256, "0.005"}})
     runs.push_back({"axisym", std::to_string(elements) + " elements",
                     {(cases / "axisym" / "bending_l2.toml").string(), "--set", "discretization.elements=" + std::to_string(elements),
                      "--set", "time.dt=0.001", "--set", std::string("time.t_end=") + t_end, "--set",
                      std::string("output.every=") + t_end}});
-  // Figure 2(a), rkc dt = 0.025: 20 steps at level 2, 4 at level 3, 1 at level 4.
-  for (auto [level, t_end] : {std::pair{2, "0.5"}, {3, "0.1"}, {4, "0.025"}}) {
+  // Figure 2(a), rkc dt = 0.025: 80 steps at level 2, 6 at level 3, 1 at level 4.
+  for (auto [level, t_end] : {std::pair{2, "2.0"}, {3, "0.15"}, {4, "0.025"}}) {
     if (level > last_level) break;
     runs.push_back({"3d", "level " + std::to_string(level),
                     {(cases / "threed" / "fig2_spheroid.toml").string(), "--set", "discretization.level=" + std::to_string(level),

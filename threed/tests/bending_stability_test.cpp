@@ -8,9 +8,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include <Eigen/Eigenvalues>
 
@@ -178,14 +181,16 @@ StiffShearRun stiffest_figure3_run(BendingOperator op, int smoothing) {
   TimeStepper stepper(IntegratorKind::rkc);
   constexpr double dt = 0.02;
   StiffShearRun run;
-  EXPECT_EQ(model.timeseries_columns()[6], "D_xy");
+  const std::vector<std::string> columns = model.timeseries_columns();
+  const auto D_xy = std::find(columns.begin(), columns.end(), "D_xy") - columns.begin();
+  EXPECT_LT(D_xy, std::ssize(columns));
   for (int s = 0; s < 250; ++s) {
     stepper.advance(y, s * dt, dt, [&](double, const Eigen::VectorXd& v) { return model.velocity(v); });
     EXPECT_EQ(model.state_trouble(y), "") << "kt = " << (s + 1) * dt;
     if (!model.state_trouble(y).empty()) return run;
-    if (s + 1 == 200) run.D_at_4 = model.timeseries_row((s + 1) * dt, y)[6];
+    if (s + 1 == 200) run.D_at_4 = model.timeseries_row((s + 1) * dt, y)[D_xy];
   }
-  run.D_at_5 = model.timeseries_row(5.0, y)[6];
+  run.D_at_5 = model.timeseries_row(5.0, y)[D_xy];
   run.volume_change = enclosed_volume(model.mesh(), CapsuleModel::as_nodes(y)) / v0 - 1.0;
   std::printf("    D_xy %.4f at kt = 4, %.4f at kt = 5; volume change %+.2e\n", run.D_at_4, run.D_at_5, run.volume_change);
   return run;

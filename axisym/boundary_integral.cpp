@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "axisym/ring_kernels.hpp"
 #include "common/row_block_product.hpp"
@@ -38,19 +39,18 @@ BoundaryIntegral::Treatment BoundaryIntegral::treatment(int i, int e, const Eige
 Eigen::VectorXd BoundaryIntegral::single_layer(const Eigen::VectorXd& x, const Eigen::VectorXd& sigma,
                                                const Eigen::VectorXd& df_x, const Eigen::VectorXd& df_sigma) const {
   const int n = intervals_ + 1;
-  const SourcePoints coarse = source_points(coarse_, x, sigma);
-  const SourcePoints fine = source_points(fine_, x, sigma);
+  const PointSet* const sets[] = {&coarse_, &fine_, &log_start_, &log_end_};
+  const std::vector<SourcePoints> at = source_points(sets, x, sigma, &df_x, &df_sigma);
+  const SourcePoints &coarse = at[0], &fine = at[1];
   // Force density per unit theta, f ds/dtheta, at the points of each set.
-  auto density = [&](const PointSet& set, const Eigen::VectorXd& s_t) {
-    Eigen::MatrixXd g(set.size(), 2);
-    g.col(0) = interpolate(set.even, df_x).cwiseProduct(s_t);
-    g.col(1) = interpolate(set.odd, df_sigma).cwiseProduct(s_t);
+  auto density = [](const SourcePoints& s) {
+    Eigen::MatrixXd g(s.s_t.size(), 2);
+    g.col(0) = s.df_x.cwiseProduct(s.s_t);
+    g.col(1) = s.df_sigma.cwiseProduct(s.s_t);
     return g;
   };
-  const Eigen::MatrixXd g_coarse = density(coarse_, coarse.s_t);
-  const Eigen::MatrixXd g_fine = density(fine_, fine.s_t);
-  const Eigen::MatrixXd g_log_start = density(log_start_, source_points(log_start_, x, sigma).s_t);
-  const Eigen::MatrixXd g_log_end = density(log_end_, source_points(log_end_, x, sigma).s_t);
+  const Eigen::MatrixXd g_coarse = density(coarse), g_fine = density(fine);
+  const Eigen::MatrixXd g_log_start = density(at[2]), g_log_end = density(at[3]);
   // The same with the quadrature weights, for the batch sums.
   const auto weighted = [](const PointSet& set, const Eigen::MatrixXd& g) -> Eigen::MatrixXd {
     return Eigen::Map<const Eigen::VectorXd>(set.weight.data(), set.size()).asDiagonal() * g;
@@ -96,8 +96,9 @@ Eigen::VectorXd BoundaryIntegral::single_layer(const Eigen::VectorXd& x, const E
 
 Eigen::MatrixXd BoundaryIntegral::double_layer_operator(const Eigen::VectorXd& x, const Eigen::VectorXd& sigma) const {
   const int n = intervals_ + 1;
-  const SourcePoints coarse = source_points(coarse_, x, sigma);
-  const SourcePoints fine = source_points(fine_, x, sigma);
+  const PointSet* const sets[] = {&coarse_, &fine_};
+  const std::vector<SourcePoints> at = source_points(sets, x, sigma);
+  const SourcePoints &coarse = at[0], &fine = at[1];
   // Quadrature weight times ds/dtheta at the points.
   const Eigen::VectorXd w_coarse = Eigen::Map<const Eigen::VectorXd>(coarse_.weight.data(), coarse_.size()).cwiseProduct(coarse.s_t);
   const Eigen::VectorXd w_fine = Eigen::Map<const Eigen::VectorXd>(fine_.weight.data(), fine_.size()).cwiseProduct(fine.s_t);

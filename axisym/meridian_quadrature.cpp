@@ -1,7 +1,9 @@
 #include "axisym/meridian_quadrature.hpp"
 
+#include <algorithm>
+#include <utility>
+
 #include "common/quadrature.hpp"
-#include "common/row_block_product.hpp"
 
 namespace bendcap::axisym {
 namespace {
@@ -50,21 +52,55 @@ PointSet log_points(const MeridianBasis& basis, int points, bool singular_at_sta
 }
 
 Eigen::VectorXd interpolate(const Eigen::MatrixXd& matrix, const Eigen::VectorXd& values) {
-  Eigen::VectorXd out = Eigen::VectorXd::Zero(matrix.rows());
-  add_row_block_product(out, matrix, values, 256);
+  Eigen::VectorXd out;
+  const Interpolation one[] = {{&matrix, &values, &out}};
+  interpolate_all(one);
   return out;
 }
 
+void interpolate_all(std::span<const Interpolation> list) {
+  constexpr Eigen::Index kBlock = 256;
+  std::vector<std::pair<std::size_t, Eigen::Index>> tasks;  // (interpolation, first row of its block)
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const Eigen::Index rows = list[k].matrix->rows();
+    list[k].out->setZero(rows);
+    for (Eigen::Index first = 0; first < rows; first += kBlock) tasks.emplace_back(k, first);
+  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t t = 0; t < tasks.size(); ++t) {
+    const auto [k, first] = tasks[t];
+    const Interpolation& p = list[k];
+    const Eigen::Index count = std::min(kBlock, p.matrix->rows() - first);
+    p.out->segment(first, count).noalias() += p.matrix->middleRows(first, count) * *p.values;
+  }
+}
+
 SourcePoints source_points(const PointSet& set, const Eigen::VectorXd& x, const Eigen::VectorXd& sigma) {
-  SourcePoints s;
-  s.x = interpolate(set.even, x);
-  s.sigma = interpolate(set.odd, sigma);
-  const Eigen::VectorXd x_t = interpolate(set.even_d1, x);
-  const Eigen::VectorXd sigma_t = interpolate(set.odd_d1, sigma);
-  s.s_t = (x_t.array().square() + sigma_t.array().square()).sqrt();
-  s.n_x = -sigma_t.cwiseQuotient(s.s_t);
-  s.n_sigma = x_t.cwiseQuotient(s.s_t);
-  return s;
+  const PointSet* const one[] = {&set};
+  return std::move(source_points(one, x, sigma).front());
+}
+
+std::vector<SourcePoints> source_points(std::span<const PointSet* const> sets, const Eigen::VectorXd& x,
+                                        const Eigen::VectorXd& sigma, const Eigen::VectorXd* df_x,
+                                        const Eigen::VectorXd* df_sigma) {
+  std::vector<SourcePoints> out(sets.size());
+  std::vector<Eigen::VectorXd> x_t(sets.size()), sigma_t(sets.size());
+  std::vector<Interpolation> list;
+  for (std::size_t k = 0; k < sets.size(); ++k) {
+    const PointSet& set = *sets[k];
+    SourcePoints& s = out[k];
+    list.insert(list.end(), {{&set.even, &x, &s.x}, {&set.odd, &sigma, &s.sigma}, {&set.even_d1, &x, &x_t[k]},
+                             {&set.odd_d1, &sigma, &sigma_t[k]}});
+    if (df_x && df_sigma) list.insert(list.end(), {{&set.even, df_x, &s.df_x}, {&set.odd, df_sigma, &s.df_sigma}});
+  }
+  interpolate_all(list);
+  for (std::size_t k = 0; k < sets.size(); ++k) {
+    SourcePoints& s = out[k];
+    s.s_t = (x_t[k].array().square() + sigma_t[k].array().square()).sqrt();
+    s.n_x = -sigma_t[k].cwiseQuotient(s.s_t);
+    s.n_sigma = x_t[k].cwiseQuotient(s.s_t);
+  }
+  return out;
 }
 
 }  // namespace bendcap::axisym

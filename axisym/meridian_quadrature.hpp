@@ -6,6 +6,7 @@
 //           element divided by its length (the ring kernel's log singularity at a marker).
 
 #include <Eigen/Core>
+#include <span>
 #include <vector>
 
 #include "axisym/meridian_basis.hpp"
@@ -31,13 +32,32 @@ PointSet log_points(const MeridianBasis& basis, int points, bool singular_at_sta
 /// of the fine points are large and dense: most of an evaluation's serial work otherwise).
 Eigen::VectorXd interpolate(const Eigen::MatrixXd& matrix, const Eigen::VectorXd& values);
 
+/// One interpolation of a list: *out = *matrix * *values.
+struct Interpolation {
+  const Eigen::MatrixXd* matrix;
+  const Eigen::VectorXd* values;
+  Eigen::VectorXd* out;
+};
+
+/// Every interpolation of the list in one OpenMP loop over fixed blocks of rows of each: the same
+/// bits as interpolate() one by one, and one barrier for all of them where interpolate() has one
+/// each (an evaluation at 64 elements has two dozen, on a loaded machine each a time slice).
+void interpolate_all(std::span<const Interpolation> list);
+
 /// Positions, normals and the arclength metric at a point set, with a force density carried along.
 struct SourcePoints {
   Eigen::VectorXd x, sigma;    ///< positions
   Eigen::VectorXd n_x, n_sigma;  ///< outward unit normal
   Eigen::VectorXd s_t;         ///< ds/dtheta
+  Eigen::VectorXd df_x, df_sigma;  ///< the force density at the points, where one was given
 };
 
 SourcePoints source_points(const PointSet& set, const Eigen::VectorXd& x, const Eigen::VectorXd& sigma);
+
+/// The same at several point sets, with the force density (df_x even, df_sigma odd in theta) at
+/// their points where df_x and df_sigma are given: all interpolations in one interpolate_all().
+std::vector<SourcePoints> source_points(std::span<const PointSet* const> sets, const Eigen::VectorXd& x,
+                                        const Eigen::VectorXd& sigma, const Eigen::VectorXd* df_x = nullptr,
+                                        const Eigen::VectorXd* df_sigma = nullptr);
 
 }  // namespace bendcap::axisym

@@ -36,6 +36,9 @@ if(BENDCAP_BUILD_TESTS)
   file(GLOB BENDCAP_COMMON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*_test.cpp)
   add_executable(bendcap_common_tests ${BENDCAP_COMMON_TESTS})
   target_link_libraries(bendcap_common_tests PRIVATE bendcap::common bendcap::warnings GTest::gtest_main)
+  if(OpenMP_CXX_FOUND)
+    target_link_libraries(bendcap_common_tests PRIVATE OpenMP::OpenMP_CXX)  # the thread count of OneThreadSetup
+  endif()
   target_compile_definitions(bendcap_common_tests PRIVATE BENDCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(bendcap_common_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
   # The NaN checks of the time loop rely on IEEE semantics: state_checks.hpp refuses to compile

@@ -1,12 +1,19 @@
 // The thread governor (common/thread_governor.hpp) fed with the evaluation times of a machine
 // whose cost per thread count is given: it must run the faster count, pay little for its probes,
 // not be fooled by evaluations that are mostly fast and sometimes lose a time slice, and follow a
-// change of the load.
+// change of the load; and the one-thread setup before it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <functional>
+#include <optional>
+#include <string>
 #include <vector>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #include "common/thread_governor.hpp"
 
@@ -111,6 +118,36 @@ TEST(ThreadGovernor, FollowsAChangeOfTheLoad) {
     EXPECT_GT(counted, 0) << change;
     EXPECT_LE(wrong, 0.05 * double(counted)) << "after the change at t = " << change;
   }
+}
+
+// The model's setup runs on one thread unless OMP_NUM_THREADS fixes the count; the count before it
+// comes back afterwards.
+TEST(OneThreadSetup, RunsOneThreadUnlessOmpNumThreadsIsSetAndGivesTheCountBack) {
+#ifdef _OPENMP
+  const char* set = std::getenv("OMP_NUM_THREADS");
+  const std::optional<std::string> saved = set ? std::optional<std::string>(set) : std::nullopt;
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(3);
+  unsetenv("OMP_NUM_THREADS");
+  {
+    const OneThreadSetup setup;
+    EXPECT_EQ(omp_get_max_threads(), 1);
+  }
+  EXPECT_EQ(omp_get_max_threads(), 3);
+  setenv("OMP_NUM_THREADS", "3", 1);
+  {
+    const OneThreadSetup setup;
+    EXPECT_EQ(omp_get_max_threads(), 3);
+  }
+  EXPECT_EQ(omp_get_max_threads(), 3);
+  if (saved)
+    setenv("OMP_NUM_THREADS", saved->c_str(), 1);
+  else
+    unsetenv("OMP_NUM_THREADS");
+  omp_set_num_threads(before);
+#else
+  GTEST_SKIP() << "built without OpenMP: there is one thread";
+#endif
 }
 
 }  // namespace

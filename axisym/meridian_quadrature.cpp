@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <utility>
+#include <vector>
 
 #include "common/quadrature.hpp"
 
@@ -13,6 +14,32 @@ void build_matrices(const MeridianBasis& basis, PointSet& set) {
   set.odd = basis.evaluation(Parity::odd, set.theta, 0);
   set.even_d1 = basis.evaluation(Parity::even, set.theta, 1);
   set.odd_d1 = basis.evaluation(Parity::odd, set.theta, 1);
+}
+
+// One interpolation: *out = *matrix * *values, for one of a PointSet's interpolation matrices
+// [points x nodes] and node values [nodes].
+struct Interpolation {
+  const Eigen::MatrixXd* matrix;
+  const Eigen::VectorXd* values;
+  Eigen::VectorXd* out;
+};
+
+// Every interpolation of the list in one OpenMP loop over fixed blocks of rows of each.
+void interpolate_all(std::span<const Interpolation> list) {
+  constexpr Eigen::Index kBlock = 256;
+  std::vector<std::pair<std::size_t, Eigen::Index>> tasks;  // (interpolation, first row of its block)
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const Eigen::Index rows = list[k].matrix->rows();
+    list[k].out->setZero(rows);
+    for (Eigen::Index first = 0; first < rows; first += kBlock) tasks.emplace_back(k, first);
+  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t t = 0; t < tasks.size(); ++t) {
+    const auto [k, first] = tasks[t];
+    const Interpolation& p = list[k];
+    const Eigen::Index count = std::min(kBlock, p.matrix->rows() - first);
+    p.out->segment(first, count).noalias() += p.matrix->middleRows(first, count) * *p.values;
+  }
 }
 
 }  // namespace
@@ -49,35 +76,6 @@ PointSet log_points(const MeridianBasis& basis, int points, bool singular_at_sta
   }
   build_matrices(basis, set);
   return set;
-}
-
-Eigen::VectorXd interpolate(const Eigen::MatrixXd& matrix, const Eigen::VectorXd& values) {
-  Eigen::VectorXd out;
-  const Interpolation one[] = {{&matrix, &values, &out}};
-  interpolate_all(one);
-  return out;
-}
-
-void interpolate_all(std::span<const Interpolation> list) {
-  constexpr Eigen::Index kBlock = 256;
-  std::vector<std::pair<std::size_t, Eigen::Index>> tasks;  // (interpolation, first row of its block)
-  for (std::size_t k = 0; k < list.size(); ++k) {
-    const Eigen::Index rows = list[k].matrix->rows();
-    list[k].out->setZero(rows);
-    for (Eigen::Index first = 0; first < rows; first += kBlock) tasks.emplace_back(k, first);
-  }
-#pragma omp parallel for schedule(static)
-  for (std::size_t t = 0; t < tasks.size(); ++t) {
-    const auto [k, first] = tasks[t];
-    const Interpolation& p = list[k];
-    const Eigen::Index count = std::min(kBlock, p.matrix->rows() - first);
-    p.out->segment(first, count).noalias() += p.matrix->middleRows(first, count) * *p.values;
-  }
-}
-
-SourcePoints source_points(const PointSet& set, const Eigen::VectorXd& x, const Eigen::VectorXd& sigma) {
-  const PointSet* const one[] = {&set};
-  return std::move(source_points(one, x, sigma).front());
 }
 
 std::vector<SourcePoints> source_points(std::span<const PointSet* const> sets, const Eigen::VectorXd& x,

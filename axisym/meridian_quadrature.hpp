@@ -27,23 +27,6 @@ PointSet gauss_points(const MeridianBasis& basis, int points, int subdivisions);
 /// Log-weighted points; singular at the start (theta_e) of each element, or at its end.
 PointSet log_points(const MeridianBasis& basis, int points, bool singular_at_start);
 
-/// matrix * values for one of a PointSet's interpolation matrices [points x nodes] and node values
-/// [nodes]: the values at the points, the rows shared between the OpenMP threads (the matrices
-/// of the fine points are large and dense: most of an evaluation's serial work otherwise).
-Eigen::VectorXd interpolate(const Eigen::MatrixXd& matrix, const Eigen::VectorXd& values);
-
-/// One interpolation of a list: *out = *matrix * *values.
-struct Interpolation {
-  const Eigen::MatrixXd* matrix;
-  const Eigen::VectorXd* values;
-  Eigen::VectorXd* out;
-};
-
-/// Every interpolation of the list in one OpenMP loop over fixed blocks of rows of each: the same
-/// bits as interpolate() one by one, and one barrier for all of them where interpolate() has one
-/// each (an evaluation at 64 elements has two dozen, on a loaded machine each a time slice).
-void interpolate_all(std::span<const Interpolation> list);
-
 /// Positions, normals and the arclength metric at a point set, with a force density carried along.
 struct SourcePoints {
   Eigen::VectorXd x, sigma;    ///< positions
@@ -52,10 +35,11 @@ struct SourcePoints {
   Eigen::VectorXd df_x, df_sigma;  ///< the force density at the points, where one was given
 };
 
-SourcePoints source_points(const PointSet& set, const Eigen::VectorXd& x, const Eigen::VectorXd& sigma);
-
-/// The same at several point sets, with the force density (df_x even, df_sigma odd in theta) at
-/// their points where df_x and df_sigma are given: all interpolations in one interpolate_all().
+/// The source points of each of `sets`, with the force density (df_x even, df_sigma odd in theta)
+/// at their points where df_x and df_sigma are given. All interpolations run in one OpenMP loop
+/// over fixed blocks of rows of each matrix: the bits do not depend on the thread count, and the
+/// loop has one barrier for all of them (an evaluation at 64 elements has two dozen; the matrices
+/// of the fine points are large and dense).
 std::vector<SourcePoints> source_points(std::span<const PointSet* const> sets, const Eigen::VectorXd& x,
                                         const Eigen::VectorXd& sigma, const Eigen::VectorXd* df_x = nullptr,
                                         const Eigen::VectorXd* df_sigma = nullptr);

@@ -31,8 +31,8 @@ namespace bendcap {
 
 /// For its lifetime, OpenMP runs one thread unless OMP_NUM_THREADS fixes the count: the model's
 /// setup, before the governor's first choice. On a loaded machine each parallel loop of the setup
-/// could lose a time slice, and the setup is a small part of any run (0.02 s at level 3; level 5,
-/// the largest: about a minute of one thread, against hours of time steps).
+/// could lose a time slice, and the setup is a small part of any run, even at level 5 where it
+/// takes longest (docs/performance.md, "Contention").
 class OneThreadSetup {
  public:
   OneThreadSetup();

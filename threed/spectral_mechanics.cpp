@@ -49,11 +49,10 @@ Eigen::MatrixXd basis_transpose_times(const Eigen::MatrixXd& basis, const Eigen:
 }
 
 // basis C [n x k] for series coefficients C [size x k], k small: Eigen's matrix product on fixed
-// blocks of kRows nodes, one block a task. Its packing of the basis costs as much as the product
-// for so few columns, but the packed panels are then multiplied from cache: at level 4 this takes
-// 0.75 of the time of a loop that streams the basis once into a block of the result, and it
-// scales with the threads (2.6x faster than that loop on 2). The blocks are fixed, so the sums
-// are the same on any thread count.
+// blocks of kRows nodes, one block a task. It packs the basis first, and multiplies the packed
+// panels from cache: faster than a loop that streams the basis into blocks of the result, and it
+// scales with the threads (docs/performance.md). The blocks are fixed, so the sums are the same
+// on any thread count.
 Eigen::MatrixXd basis_times(const Eigen::MatrixXd& basis, const Eigen::MatrixXd& C) {
   constexpr Eigen::Index kRows = 512;
   const Eigen::Index n = basis.rows();
@@ -113,8 +112,8 @@ SpectralMechanics::SpectralMechanics(const Eigen::Matrix3Xd& material, const Eig
 
 Eigen::MatrixXd SpectralMechanics::fit(const Eigen::Matrix3Xd& nodes) const {
   Eigen::MatrixXd coefficients = basis_transpose_times(basis_, nodes.transpose());
-  // The triangular solves of the three coordinates are independent and serial each (at level 4
-  // a third of the loads on 2 threads): one a task, the same sums on any thread count.
+  // The triangular solves of the three coordinates are independent and serial each: one a task,
+  // the same sums on any thread count.
 #pragma omp parallel for schedule(static)
   for (Eigen::Index c = 0; c < coefficients.cols(); ++c) {
     auto column = coefficients.col(c);

@@ -8,11 +8,17 @@
 #endif
 
 namespace bendcap {
+namespace {
+
+/// Where the user set OMP_NUM_THREADS, that count holds everywhere: nothing is chosen.
+bool thread_count_set_by_user() { return std::getenv("OMP_NUM_THREADS") != nullptr; }
+
+}  // namespace
 
 OneThreadSetup::OneThreadSetup() : threads_before_(0) {
 #ifdef _OPENMP
   threads_before_ = omp_get_max_threads();
-  if (std::getenv("OMP_NUM_THREADS") == nullptr) omp_set_num_threads(1);
+  if (!thread_count_set_by_user()) omp_set_num_threads(1);
 #endif
 }
 
@@ -37,7 +43,7 @@ ThreadGovernor::~ThreadGovernor() {
 ThreadGovernor::ThreadGovernor(int threads, Fixed) : max_threads_(std::max(1, threads)), fixed_(true) {}
 
 ThreadGovernor ThreadGovernor::for_this_run() {
-  if (std::getenv("OMP_NUM_THREADS") != nullptr) return ThreadGovernor(openmp_thread_count(), Fixed{});
+  if (thread_count_set_by_user()) return ThreadGovernor(openmp_thread_count(), Fixed{});
   return ThreadGovernor(openmp_thread_count());
 }
 

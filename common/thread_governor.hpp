@@ -11,7 +11,7 @@
 //
 // The governor runs the first kWarmupSeconds of evaluations with one thread: where a run is that
 // short, the threads would gain little, and on a loaded machine a probe's one evaluation with all
-// threads costs a time slice at each of its parallel loops (tens of milliseconds at levels 2-3).
+// threads costs a time slice at each of its parallel loops.
 // The model's setup before it runs on one thread too (OneThreadSetup).
 // Then it runs a block of evaluations with one thread and a block with all, each at least
 // kProbeSeconds of wall time and kProbeEvaluations evaluations, and compares their mean times per

@@ -183,7 +183,10 @@ StiffShearRun stiffest_figure3_run(BendingOperator op, int smoothing) {
   StiffShearRun run;
   const std::vector<std::string> columns = model.timeseries_columns();
   const auto D_xy = std::find(columns.begin(), columns.end(), "D_xy") - columns.begin();
-  EXPECT_LT(D_xy, std::ssize(columns));
+  if (D_xy == std::ssize(columns)) {
+    ADD_FAILURE() << "no D_xy column";
+    return run;
+  }
   for (int s = 0; s < 250; ++s) {
     stepper.advance(y, s * dt, dt, [&](double, const Eigen::VectorXd& v) { return model.velocity(v); });
     EXPECT_EQ(model.state_trouble(y), "") << "kt = " << (s + 1) * dt;

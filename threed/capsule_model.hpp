@@ -98,8 +98,8 @@ class CapsuleModel {
  public:
   // For the time loop's checkpoints and checks (common/time_loop.hpp).
 
-  /// The mutable history: "last_velocity" (the GMRES initial guess), "last_solve" (iterations,
-  /// residual, converged), "tracked_angles" (t, angle pairs of the tt_angle rows), "last_row_plane"
+  /// The mutable history: the velocity solver's (VelocitySolver::save: the secant initial
+  /// guess's solutions and states, the last solve, the quadrature layout), "tracked_angles" (t, angle pairs of the tt_angle rows), "last_row_plane"
   /// (t and the trace points of the last row, for tt_frequency_orbit).
   ModelHistory save_history() const;
   /// Restores save_history(); CheckpointError when it does not fit this mesh.

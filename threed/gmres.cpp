@@ -69,6 +69,12 @@ SolveReport gmres(const LinearOperator& A, const Eigen::VectorXd& b, Eigen::Vect
     // x += V y with H y = g on the k x k triangle.
     const Eigen::VectorXd y = H.topLeftCorner(k, k).triangularView<Eigen::Upper>().solve(g.head(k));
     x += V.leftCols(k) * y;
+    // |g(k)| is |b - A x| of the new x (the least-squares residual of the cycle): converged by it,
+    // the solve ends without the operator application that recomputing the residual would cost.
+    if (const double estimate = std::abs(g(k)) / b_norm; estimate <= options.tolerance) {
+      residual = estimate;
+      break;
+    }
     r = b - A(x);
     residual = r.norm() / b_norm;
   }

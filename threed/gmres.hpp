@@ -17,8 +17,12 @@ struct GmresOptions {
 };
 
 struct SolveReport {
-  int iterations;   ///< Arnoldi steps taken (one operator application each, plus one per cycle for the true residual)
-  double residual;  ///< |b - A x| / |b| at exit (true residual, recomputed)
+  /// Arnoldi steps taken: one operator application each, plus one for the initial residual and
+  /// one for the true residual at the end of every cycle that did not converge.
+  int iterations;
+  /// |b - A x| / |b| at exit: the cycle's least-squares residual when it converged (equal to the
+  /// true one to rounding), else recomputed.
+  double residual;
   bool converged;   ///< residual <= tolerance
 };
 

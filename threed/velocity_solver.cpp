@@ -46,7 +46,7 @@ VelocitySolver::Outcome VelocitySolver::solve(const Eigen::Matrix3Xd& nodes, con
     return out;
   }
   // Eq. (2.2), (I - K) u = rhs, with the double layer A of K applied matrix-free to the velocity at
-  // the targets (carried to all nodes), from the last velocity as initial guess.
+  // the targets (carried to all nodes), from the secant initial guess.
   const double c = equation_.double_layer_factor();
   const auto K = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
     const Eigen::Matrix3Xd Av = layers.double_layer(symmetry.to_all_nodes(Eigen::Map<const Eigen::Matrix3Xd>(v.data(), 3, T)));
@@ -54,21 +54,49 @@ VelocitySolver::Outcome VelocitySolver::solve(const Eigen::Matrix3Xd& nodes, con
   };
   const Eigen::Matrix3Xd rhs = equation_.right_hand_side(u_inf, S);
   const Eigen::Map<const Eigen::VectorXd> b(rhs.data(), rhs.size());
-  Eigen::VectorXd u = last_velocity_.size() == 3 * T ? last_velocity_ : Eigen::VectorXd::Zero(3 * T);
+  Eigen::VectorXd u = initial_guess(nodes, 3 * T);
   if (linear_solver_ == LinearSolverKind::successive_substitution) {
     out.solve = successive_substitution(K, b, u);
   } else {
-    out.solve = gmres([&K](const Eigen::VectorXd& v) -> Eigen::VectorXd { return v - K(v); }, b, u);
+    out.solve = gmres([&K](const Eigen::VectorXd& v) -> Eigen::VectorXd { return v - K(v); }, b, u,
+                      GmresOptions{.tolerance = kTolerance});
   }
   lap(out.timings.solve);
+  previous_velocity_ = std::move(last_velocity_);
+  previous_nodes_ = std::move(last_nodes_);
   last_velocity_ = u;
+  last_nodes_ = nodes;
   last_solve_ = out.solve;
   out.at_targets = Eigen::Map<const Eigen::Matrix3Xd>(u.data(), 3, T);
   return out;
 }
 
+Eigen::VectorXd VelocitySolver::initial_guess(const Eigen::Matrix3Xd& nodes, Eigen::Index size) const {
+  if (last_velocity_.size() != size) return Eigen::VectorXd::Zero(size);
+  if (previous_velocity_.size() != size || last_nodes_.cols() != nodes.cols() || previous_nodes_.cols() != nodes.cols())
+    return last_velocity_;
+  const Eigen::Matrix3Xd step = last_nodes_ - previous_nodes_;
+  const double step_squared = step.squaredNorm();
+  if (step_squared == 0.0) return last_velocity_;
+  const double s = (nodes - last_nodes_).cwiseProduct(step).sum() / step_squared;
+  return last_velocity_ + s * (last_velocity_ - previous_velocity_);
+}
+
+namespace {
+
+/// The coefficients of a vector or matrix, column by column.
+template <class Dense>
+std::vector<double> as_list(const Dense& m) {
+  return {m.data(), m.data() + m.size()};
+}
+
+}  // namespace
+
 void VelocitySolver::save(ModelHistory& h) const {
-  h["last_velocity"] = std::vector<double>(last_velocity_.data(), last_velocity_.data() + last_velocity_.size());
+  h["last_velocity"] = as_list(last_velocity_);
+  h["last_nodes"] = as_list(last_nodes_);
+  h["previous_velocity"] = as_list(previous_velocity_);
+  h["previous_nodes"] = as_list(previous_nodes_);
   h["last_solve"] = {double(last_solve_.iterations), last_solve_.residual, last_solve_.converged ? 1.0 : 0.0};
   // The state the quadrature layout was built for: a restart rebuilds it there (LayerPotentials::update).
   std::vector<double>& layout = h["quadrature_layout_nodes"];
@@ -95,6 +123,21 @@ void VelocitySolver::restore(const ModelHistory& history, const TriangleMesh& me
   }
   last_velocity_ = Eigen::Map<const Eigen::VectorXd>(u.data(), static_cast<Eigen::Index>(u.size()));
   last_solve_ = {static_cast<int>(solve[0]), solve[1], solve[2] != 0.0};
+  // The secant's states and its earlier solution; checkpoints written before the secant guess have
+  // none, and the first solve then starts from the last velocity.
+  const auto optional_entry = [&](const std::string& name, std::size_t size) -> std::vector<double> {
+    const auto it = history.find(name);
+    if (it == history.end()) return {};
+    if (!it->second.empty() && it->second.size() != size)
+      throw CheckpointError("the checkpoint's 3D model history does not fit this mesh");
+    return it->second;
+  };
+  const std::size_t n = 3 * static_cast<std::size_t>(mesh.node_count());
+  const std::vector<double> x1 = optional_entry("last_nodes", n), x0 = optional_entry("previous_nodes", n);
+  const std::vector<double> u0 = optional_entry("previous_velocity", u.size());
+  last_nodes_ = Eigen::Map<const Eigen::Matrix3Xd>(x1.data(), 3, static_cast<Eigen::Index>(x1.size() / 3));
+  previous_nodes_ = Eigen::Map<const Eigen::Matrix3Xd>(x0.data(), 3, static_cast<Eigen::Index>(x0.size() / 3));
+  previous_velocity_ = Eigen::Map<const Eigen::VectorXd>(u0.data(), static_cast<Eigen::Index>(u0.size()));
 }
 
 }  // namespace bendcap::threed

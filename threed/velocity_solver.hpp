@@ -3,8 +3,8 @@
 // targets of the mirror symmetry from the traction jump. The quadrature of the boundary
 // integrals (LayerPotentials) is rebuilt in place for every state; at lambda != 1 the double
 // layer is solved for, matrix-free, by restarted GMRES or the paper's successive substitution,
-// from the last solution as initial guess. That state between evaluations is what a checkpoint
-// must carry for a restart to continue bit for bit.
+// from a secant initial guess through the last two solutions (initial_guess). That state between
+// evaluations is what a checkpoint must carry for a restart to continue bit for bit.
 
 #include <Eigen/Core>
 #include <optional>
@@ -47,9 +47,15 @@ class VelocitySolver {
   /// The report of the last solve (converged and 0 iterations before the first).
   const SolveReport& last_solve() const { return last_solve_; }
 
-  /// Into / from a model history: "last_velocity", "last_solve", "quadrature_layout_nodes" (the
-  /// state the quadrature layout was built for). restore throws CheckpointError for a history
-  /// that does not fit.
+  /// The relative residual to which eq. (2.2) is solved at lambda != 1. 1e-8 changes the shear
+  /// runs by less than 1e-8 in D_xy against 1e-10; 1e-6 lets the solve's error grow into a fold
+  /// (docs/notes/gmres_deflation_measured.md).
+  static constexpr double kTolerance = 1e-8;
+
+  /// Into / from a model history: "last_velocity", "last_nodes", "previous_velocity",
+  /// "previous_nodes" (the secant's two solutions and their states), "last_solve",
+  /// "quadrature_layout_nodes" (the state the quadrature layout was built for). restore throws
+  /// CheckpointError for a history that does not fit.
   void save(ModelHistory& history) const;
   void restore(const ModelHistory& history, const TriangleMesh& mesh, const MirrorSymmetry& symmetry);
 
@@ -58,8 +64,15 @@ class VelocitySolver {
   FlowParams flow_;
   LinearSolverKind linear_solver_;
   BoundaryIntegral integral_;
+  /// The initial guess for the state `nodes`: the secant through the last two solutions,
+  /// u1 + s (u1 - u0) with s = <x - x1, x1 - x0> / |x1 - x0|^2 (x the node positions), which
+  /// follows the velocity along the path of the states (rkc's stages lie nearly on a line);
+  /// the last solution while there is only one, zero before the first.
+  Eigen::VectorXd initial_guess(const Eigen::Matrix3Xd& nodes, Eigen::Index size) const;
+
   std::optional<LayerPotentials> layers_;  // the quadrature of the last state, rebuilt in place
-  Eigen::VectorXd last_velocity_;          // the initial guess of the next solve
+  Eigen::VectorXd last_velocity_, previous_velocity_;  // the last two solutions [3 T]
+  Eigen::Matrix3Xd last_nodes_, previous_nodes_;       // the states they solve for
   SolveReport last_solve_{0, 0.0, true};
 };
 

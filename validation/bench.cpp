@@ -9,6 +9,8 @@
 //   bendcap-bench --section level5   the level-5 setup, memory and evaluation (minutes, 3 GB)
 //   bendcap-bench --section contention [--busy-core] [--level4]   whole runs, default thread
 //                            count against one thread (validation/contention_bench.hpp)
+//   bendcap-bench --section lambda [--level4]   whole 3D shear runs, lambda = 5 against 1, per
+//                            evaluation (validation/viscosity_ratio_bench.hpp)
 //   bendcap-bench --spectrum LEVEL [--operator nodal|spectral] [--part bending|elastic]
 //                            the linearised operators about the sphere at one 3D level
 //   bendcap-bench --help
@@ -38,6 +40,7 @@
 #include "threed/linear_stability.hpp"
 #include "validation/contention_bench.hpp"
 #include "validation/dense_eigenvalues.hpp"
+#include "validation/viscosity_ratio_bench.hpp"
 
 namespace {
 
@@ -388,8 +391,9 @@ int main(int argc, char** argv) {
   bool busy_core = false;
   app.add_flag("--level4", level4, "also the 3D level 4 (minutes)");
   app.add_option("--section", section,
-                 "only this part: 3d, throughput, loads, axisym, level5 or contention (these two not in all), or all (default)")
-      ->check(CLI::IsMember({"all", "3d", "throughput", "loads", "axisym", "level5", "contention"}));
+                 "only this part: 3d, throughput, loads, axisym, level5, contention or lambda (these three not in all), or "
+                 "all (default)")
+      ->check(CLI::IsMember({"all", "3d", "throughput", "loads", "axisym", "level5", "contention", "lambda"}));
   app.add_flag("--busy-core", busy_core, "with --section contention: keep one core busy with a process of the bench's own");
   app.add_option("--spectrum", spectrum_level, "print the spectra of the linearised operators at this 3D level instead")
       ->check(CLI::Range(0, 4));
@@ -420,5 +424,8 @@ int main(int argc, char** argv) {
   if (section == "contention")
     bendcap::contention_bench(std::filesystem::canonical("/proc/self/exe").parent_path(), BENDCAP_SOURCE_DIR, last_level,
                               busy_core);
+  if (section == "lambda")
+    bendcap::viscosity_ratio_bench(std::filesystem::canonical("/proc/self/exe").parent_path(), BENDCAP_SOURCE_DIR,
+                                   last_level);
   return 0;
 }

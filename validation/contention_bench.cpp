@@ -5,10 +5,8 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>
@@ -16,8 +14,7 @@
 #include <vector>
 
 #include "common/json.hpp"
-
-extern char** environ;
+#include "validation/solver_process.hpp"
 
 namespace bendcap {
 namespace {
@@ -43,50 +40,6 @@ class BusyCore {
   pid_t pid_;
 };
 
-struct Run {
-  double seconds = 0.0;  // wall time of the whole process
-  long with_one = 0, with_all = 0;
-};
-
-// One run of `binary` on `args` into the empty directory `out`, with OMP_NUM_THREADS=1 or without
-// OMP_NUM_THREADS (the default count); its wall time and the thread governor's choices.
-Run run_solver(const std::filesystem::path& binary, std::vector<std::string> args, const std::filesystem::path& out,
-               bool one_thread) {
-  std::filesystem::remove_all(out);
-  args.insert(args.begin(), binary.string());
-  for (const char* a : {"--out", out.c_str(), "--quiet"}) args.emplace_back(a);
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  std::vector<std::string> env_text;
-  for (char** e = environ; *e; ++e)
-    if (std::string_view(*e).rfind("OMP_NUM_THREADS=", 0) != 0) env_text.emplace_back(*e);
-  if (one_thread) env_text.emplace_back("OMP_NUM_THREADS=1");
-  std::vector<char*> envp;
-  for (auto& e : env_text) envp.push_back(e.data());
-  envp.push_back(nullptr);
-
-  const auto start = std::chrono::steady_clock::now();
-  const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error("bendcap-bench: cannot fork a solver");
-  if (pid == 0) {
-    execve(argv[0], argv.data(), envp.data());
-    _exit(127);
-  }
-  int status = 0;
-  waitpid(pid, &status, 0);
-  Run run;
-  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw std::runtime_error("bendcap-bench: " + binary.string() + " failed (" + std::to_string(status) + ")");
-  std::ifstream summary(out / "summary.json");
-  const Json choice = Json::parse(summary).at("thread_choice");
-  run.with_one = choice.at("evaluations_with_one_thread").get<long>();
-  run.with_all = choice.at("evaluations_with_all_threads").get<long>();
-  std::filesystem::remove_all(out);
-  return run;
-}
-
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
@@ -102,14 +55,16 @@ void print_comparison(const Case& c, const std::filesystem::path& bin_dir, const
   constexpr int kRounds = 3;
   const std::filesystem::path binary = bin_dir / (c.solver == "axisym" ? "bendcap-axisym" : "bendcap-3d");
   std::vector<double> one, all;
-  Run last;
+  Json choice;
   for (int round = 0; round < kRounds; ++round) {
-    one.push_back(run_solver(binary, c.args, out, true).seconds);
-    last = run_solver(binary, c.args, out, false);
-    all.push_back(last.seconds);
+    one.push_back(run_solver_process(binary, c.args, out, true).seconds);
+    const SolverProcessRun run = run_solver_process(binary, c.args, out, false);
+    all.push_back(run.seconds);
+    choice = run.summary.at("thread_choice");
   }
   std::printf("%-7s %-13s %9.2fs %9.2fs %9.2f  %ld / %ld\n", c.solver.c_str(), c.label.c_str(), median(one), median(all),
-              median(all) / median(one), last.with_one, last.with_all);
+              median(all) / median(one), choice.at("evaluations_with_one_thread").get<long>(),
+              choice.at("evaluations_with_all_threads").get<long>());
   std::fflush(stdout);
 }
 

@@ -23,6 +23,26 @@ Eigen::MatrixXd well_conditioned_matrix(int n) {
   return Eigen::MatrixXd::Identity(n, n) + 0.5 / std::sqrt(n) * Eigen::MatrixXd::Random(n, n);
 }
 
+// Converged within its first cycle, the solve applies the operator once per iteration and once for
+// the initial residual: no application to recompute the final residual.
+TEST(Gmres, AppliesTheOperatorOncePerIterationAndOnceForTheInitialResidual) {
+  constexpr int kSize = 100;
+  const Eigen::MatrixXd A = well_conditioned_matrix(kSize);
+  const Eigen::VectorXd b = A * Eigen::VectorXd::Random(kSize);
+  int applications = 0;
+  Eigen::VectorXd x;
+  const SolveReport report = gmres(
+      [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
+        ++applications;
+        return A * v;
+      },
+      b, x);
+  ASSERT_TRUE(report.converged);
+  ASSERT_LT(report.iterations, GmresOptions{}.restart);  // one cycle
+  EXPECT_EQ(applications, report.iterations + 1);
+  EXPECT_LE((b - A * x).norm() / b.norm(), kSolveTol * (1 + 1e-3));
+}
+
 TEST(Gmres, SolvesARandomWellConditionedSystem) {
   constexpr int kSize = 200;
   const Eigen::MatrixXd A = well_conditioned_matrix(kSize);
@@ -33,7 +53,7 @@ TEST(Gmres, SolvesARandomWellConditionedSystem) {
   RecordProperty("iterations", report.iterations);
   EXPECT_TRUE(report.converged);
   EXPECT_LE(report.residual, kSolveTol);
-  EXPECT_NEAR((b - A * x).norm() / b.norm(), report.residual, 1e-14);  // the reported residual is the true one
+  EXPECT_NEAR((b - A * x).norm() / b.norm(), report.residual, 1e-14);  // the cycle's estimate is the true residual
   EXPECT_LT((x - x_exact).cwiseAbs().maxCoeff(), kErrorTol);
   EXPECT_GT(report.iterations, 0);
   EXPECT_LT(report.iterations, kSize);  // clustered spectrum: far fewer steps than the size

@@ -1,0 +1,48 @@
+// The velocity solver of eq. (2.2) at lambda != 1: its secant initial guess.
+
+#include <gtest/gtest.h>
+
+#include "threed/mesh.hpp"
+#include "threed/velocity_solver.hpp"
+
+namespace bendcap::threed {
+namespace {
+
+// States along a line, x_k = x_0 + k h w: the secant through the solutions at x_0 and x_1 predicts
+// the velocity at x_2 to O(h^2), the last solution alone to O(h), so GMRES needs fewer iterations
+// from the secant: at h = 1e-3 it starts about 1e-3 closer, and GMRES gains about a factor 10 per
+// iteration here, so it saves at least 2. Both solve to the same tolerance: the velocities agree to it.
+TEST(VelocitySolver, SecantInitialGuessSavesIterationsAlongAPathOfStates) {
+  RunParams p;
+  p.fluid.viscosity_ratio = 5.0;
+  p.flow.kind = FlowKind::simple_shear;
+  ShapeParams shape;  // the 1:2:2 spheroid
+  const TriangleMesh mesh = capsule_mesh(shape, 2);
+  const MirrorSymmetry symmetry(mesh, false);
+  Eigen::Matrix3Xd df = mesh.nodes;  // a smooth load: radial, growing with the distance
+  Eigen::Matrix3Xd w(3, mesh.node_count());  // a smooth deformation: stretch along x, squeeze along y
+  w.row(0) = mesh.nodes.row(0);
+  w.row(1) = -mesh.nodes.row(1);
+  w.row(2).setZero();
+  constexpr double h = 1e-3;  // about one rkc stage of the figure-6 runs (dt = 0.02, ~7 stages, |u| ~ 1)
+  const auto state = [&](int k) -> Eigen::Matrix3Xd { return mesh.nodes + (k * h) * w; };
+
+  VelocitySolver along_the_path(mesh, p), from_the_last_state(mesh, p);
+  along_the_path.solve(state(0), df, symmetry);
+  along_the_path.solve(state(1), df, symmetry);
+  from_the_last_state.solve(state(1), df, symmetry);
+  const VelocitySolver::Outcome secant = along_the_path.solve(state(2), df, symmetry);
+  const VelocitySolver::Outcome last = from_the_last_state.solve(state(2), df, symmetry);
+
+  ASSERT_TRUE(secant.solve.converged);
+  ASSERT_TRUE(last.solve.converged);
+  RecordProperty("iterations_secant", secant.solve.iterations);
+  RecordProperty("iterations_last", last.solve.iterations);
+  EXPECT_LE(secant.solve.iterations, last.solve.iterations - 2);
+  // Each within kTolerance of the solution in residual; the operator's condition number is below
+  // 3 (eigenvalues in [1 - 2/3, 1 + 2/3]), so the two differ by a few kTolerance at most.
+  EXPECT_LE((secant.at_targets - last.at_targets).norm(), 10 * VelocitySolver::kTolerance * last.at_targets.norm());
+}
+
+}  // namespace
+}  // namespace bendcap::threed

@@ -23,9 +23,12 @@ if(BENDCAP_BUILD_TESTS)
 endif()
 
 if(BENDCAP_FUZZ)
-  # A fuzzing build holds the readers under test and their fuzz targets, nothing else.
+  # A fuzzing build holds the readers under test (with the solvers' configuration schemas) and
+  # their fuzz targets, nothing else.
   enable_testing()
   add_subdirectory(common)
+  add_subdirectory(axisym)
+  add_subdirectory(threed)
   add_subdirectory(common/fuzz)
   return()
 endif()

@@ -1,9 +1,16 @@
 # bendcap::axisym — the meridional boundary-element solver, and the bendcap-axisym binary.
+# The solver's configuration alone (axisym/config.hpp), for the harness that reads its runs.
+add_library(bendcap_axisym_config STATIC config.cpp)
+add_library(bendcap::axisym_config ALIAS bendcap_axisym_config)
+target_link_libraries(bendcap_axisym_config PUBLIC bendcap::common PRIVATE bendcap::warnings)
+if(BENDCAP_FUZZ)
+  return()  # a fuzzing build needs only the configuration
+endif()
 add_library(bendcap_axisym STATIC
   ring_kernels.cpp meridian_basis.cpp meridian_quadrature.cpp membrane_mechanics.cpp boundary_integral.cpp
   capsule_model.cpp)
 add_library(bendcap::axisym ALIAS bendcap_axisym)
-target_link_libraries(bendcap_axisym PUBLIC bendcap::common PRIVATE Boost::headers bendcap::warnings)
+target_link_libraries(bendcap_axisym PUBLIC bendcap::common bendcap::axisym_config PRIVATE Boost::headers bendcap::warnings)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(bendcap_axisym PUBLIC OpenMP::OpenMP_CXX)
 endif()

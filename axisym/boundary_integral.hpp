@@ -19,7 +19,7 @@
 #include <Eigen/Core>
 
 #include "axisym/meridian_quadrature.hpp"
-#include "common/parameters.hpp"
+#include "axisym/parameters.hpp"
 
 namespace bendcap::axisym {
 

@@ -33,7 +33,7 @@ double refined_maximum(const std::function<double(double)>& f, double theta_best
 
 }  // namespace
 
-CapsuleModel::CapsuleModel(const RunParams& params)
+CapsuleModel::CapsuleModel(const Params& params)
     : params_(params),
       basis_(params.discretization.elements, params.discretization.filter),
       operators_(basis_),

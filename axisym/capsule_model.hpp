@@ -14,7 +14,7 @@
 #include "common/checkpoint.hpp"
 #include "common/diagnostics.hpp"
 #include "common/model.hpp"
-#include "common/parameters.hpp"
+#include "axisym/parameters.hpp"
 #include "common/shape_modes.hpp"
 
 namespace bendcap::axisym {
@@ -28,7 +28,7 @@ struct CapsuleEvaluation {
 
 class CapsuleModel {
  public:
-  explicit CapsuleModel(const RunParams& params);
+  explicit CapsuleModel(const Params& params);
 
   int markers() const { return basis_.nodes(); }
   const Eigen::VectorXd& initial_state() const { return initial_state_; }
@@ -51,7 +51,7 @@ class CapsuleModel {
   void write_snapshot(const std::filesystem::path& dir, double t, const Eigen::VectorXd& state) const;
 
  private:
-  RunParams params_;
+  Params params_;
   MeridianBasis basis_;
   NodeOperators operators_;
   BoundaryIntegral integral_;

@@ -29,7 +29,7 @@
 
 #include <Eigen/Core>
 
-#include "common/parameters.hpp"
+#include "axisym/parameters.hpp"
 
 namespace bendcap::axisym {
 

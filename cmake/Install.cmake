@@ -16,7 +16,7 @@ set_target_properties(bendcap_codegen PROPERTIES EXPORT_NAME codegen)
 set_target_properties(bendcap_warnings PROPERTIES EXPORT_NAME warnings)
 set_target_properties(bendcap_sanitize PROPERTIES EXPORT_NAME sanitize)
 set_target_properties(bendcap_cli11 PROPERTIES EXPORT_NAME cli11)
-install(TARGETS bendcap_common bendcap_axisym bendcap_threed bendcap_codegen bendcap_warnings bendcap_sanitize
+install(TARGETS bendcap_common bendcap_axisym_config bendcap_axisym bendcap_threed_config bendcap_threed bendcap_codegen bendcap_warnings bendcap_sanitize
                 bendcap_cli11
         EXPORT bendcapTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

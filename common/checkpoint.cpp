@@ -319,9 +319,9 @@ bool may_change_on_restart(const std::string& key) {
   return key == "time.t_end" || key == "time.volume_change_limit" || key.starts_with("output.");
 }
 
-std::vector<std::string> restart_conflicts(const RunParams& checkpoint, const RunParams& now) {
+std::vector<std::string> restart_conflicts(const std::vector<ConfigDifference>& differences) {
   std::vector<std::string> conflicts;
-  for (const ConfigDifference& d : config_differences(checkpoint, now))
+  for (const ConfigDifference& d : differences)
     if (!may_change_on_restart(d.key)) conflicts.push_back(d.key + " (checkpoint " + d.before + ", now " + d.after + ")");
   return conflicts;
 }

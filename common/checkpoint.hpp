@@ -17,6 +17,7 @@
 #include <string_view>
 #include <vector>
 
+#include "common/config.hpp"
 #include "common/diagnostics.hpp"
 #include "common/parameters.hpp"
 #include "common/time_integrators.hpp"
@@ -77,7 +78,8 @@ std::string restamped_checkpoint(std::string bytes);
 bool may_change_on_restart(const std::string& key);
 
 /// The differences that forbid continuing a run: "section.key (checkpoint A, now B)" for every
-/// key outside may_change_on_restart whose resolved value differs. Empty when compatible.
-std::vector<std::string> restart_conflicts(const RunParams& checkpoint, const RunParams& now);
+/// key outside may_change_on_restart among the differences from the checkpoint's configuration
+/// to the restart's (config_differences). Empty when compatible.
+std::vector<std::string> restart_conflicts(const std::vector<ConfigDifference>& differences);
 
 }  // namespace bendcap

@@ -23,72 +23,8 @@
 namespace bendcap {
 namespace {
 
-using config_detail::first_problem;
 using config_detail::Problem;
 using config_detail::toml_text;
-
-// ---------------------------------------------------------------------------------------------
-// Enum spellings: the enumerator names themselves (the macro stringizes them).
-
-template <class E>
-struct Spelling {
-  E value;
-  std::string_view name;
-};
-
-#define BENDCAP_SPELL(E, v) Spelling<E>{E::v, #v}
-constexpr Spelling<ShapeKind> shape_kinds[] = {
-    BENDCAP_SPELL(ShapeKind, sphere), BENDCAP_SPELL(ShapeKind, spheroid),
-    BENDCAP_SPELL(ShapeKind, biconcave), BENDCAP_SPELL(ShapeKind, modes)};
-constexpr Spelling<MembraneLawKind> membrane_laws[] = {
-    BENDCAP_SPELL(MembraneLawKind, pozrikidis2001), BENDCAP_SPELL(MembraneLawKind, neo_hookean),
-    BENDCAP_SPELL(MembraneLawKind, skalak), BENDCAP_SPELL(MembraneLawKind, none)};
-constexpr Spelling<BendingLawKind> bending_laws[] = {
-    BENDCAP_SPELL(BendingLawKind, cartesian), BENDCAP_SPELL(BendingLawKind, zarda),
-    BENDCAP_SPELL(BendingLawKind, zarda_reduced)};
-constexpr Spelling<BendingReference> bending_references[] = {
-    BENDCAP_SPELL(BendingReference, flat), BENDCAP_SPELL(BendingReference, sphere),
-    BENDCAP_SPELL(BendingReference, initial)};
-constexpr Spelling<FlowKind> flow_kinds[] = {
-    BENDCAP_SPELL(FlowKind, quiescent), BENDCAP_SPELL(FlowKind, simple_shear),
-    BENDCAP_SPELL(FlowKind, uniaxial_extension), BENDCAP_SPELL(FlowKind, planar_extension)};
-constexpr Spelling<IntegratorKind> integrators[] = {
-    BENDCAP_SPELL(IntegratorKind, euler), BENDCAP_SPELL(IntegratorKind, rk2),
-    BENDCAP_SPELL(IntegratorKind, rk4), BENDCAP_SPELL(IntegratorKind, rkc)};
-constexpr Spelling<LinearSolverKind> linear_solvers[] = {
-    BENDCAP_SPELL(LinearSolverKind, gmres), BENDCAP_SPELL(LinearSolverKind, successive_substitution)};
-constexpr Spelling<SymmetryKind> symmetries[] = {BENDCAP_SPELL(SymmetryKind, none), BENDCAP_SPELL(SymmetryKind, z0)};
-constexpr Spelling<NodeMotion> node_motions[] = {BENDCAP_SPELL(NodeMotion, material), BENDCAP_SPELL(NodeMotion, normal)};
-constexpr Spelling<BendingOperator> bending_operators[] = {BENDCAP_SPELL(BendingOperator, nodal),
-                                                           BENDCAP_SPELL(BendingOperator, weak),
-                                                           BENDCAP_SPELL(BendingOperator, spectral)};
-constexpr Spelling<EllipticIntegrals> elliptic_integrals[] = {BENDCAP_SPELL(EllipticIntegrals, agm),
-                                                              BENDCAP_SPELL(EllipticIntegrals, gsl)};
-constexpr Spelling<SolverKind> solvers[] = {BENDCAP_SPELL(SolverKind, axisym),
-                                            BENDCAP_SPELL(SolverKind, threed)};
-#undef BENDCAP_SPELL
-
-// The spelling table of each enum type (the argument only selects the overload).
-std::span<const Spelling<ShapeKind>> spellings(ShapeKind) { return shape_kinds; }
-std::span<const Spelling<MembraneLawKind>> spellings(MembraneLawKind) { return membrane_laws; }
-std::span<const Spelling<BendingLawKind>> spellings(BendingLawKind) { return bending_laws; }
-std::span<const Spelling<BendingReference>> spellings(BendingReference) { return bending_references; }
-std::span<const Spelling<FlowKind>> spellings(FlowKind) { return flow_kinds; }
-std::span<const Spelling<IntegratorKind>> spellings(IntegratorKind) { return integrators; }
-std::span<const Spelling<LinearSolverKind>> spellings(LinearSolverKind) { return linear_solvers; }
-std::span<const Spelling<SymmetryKind>> spellings(SymmetryKind) { return symmetries; }
-std::span<const Spelling<NodeMotion>> spellings(NodeMotion) { return node_motions; }
-std::span<const Spelling<BendingOperator>> spellings(BendingOperator) { return bending_operators; }
-std::span<const Spelling<EllipticIntegrals>> spellings(EllipticIntegrals) { return elliptic_integrals; }
-std::span<const Spelling<SolverKind>> spellings(SolverKind) { return solvers; }
-
-template <class E>
-std::string_view spelling_of(E v) {
-  for (const auto& s : spellings(v)) {
-    if (s.value == v) return s.name;
-  }
-  return "(invalid)";  // only for a value cast from an out-of-range integer
-}
 
 // ---------------------------------------------------------------------------------------------
 // Suggestions for problems (config_detail::Problem, common/config_problem.hpp).
@@ -157,20 +93,12 @@ void read_value(const toml::node& n, bool& out) {
   out = b->get();
 }
 
-template <class E>
-  requires std::is_enum_v<E>
-void read_value(const toml::node& n, E& out) {
-  std::vector<std::string> names;
-  for (const auto& s : spellings(out)) names.emplace_back(s.name);
+void read_value(const toml::node& n, const EnumField& out) {
+  std::vector<std::string> names(out.names.begin(), out.names.end());
   const std::string expected = "one of " + join(names);
   const auto* s = n.as_string();
   if (!s) throw Problem{.key = {}, .what = "wrong type", .expected = "a string, " + expected};
-  for (const auto& sp : spellings(out)) {
-    if (sp.name == s->get()) {
-      out = sp.value;
-      return;
-    }
-  }
+  if (out.set(s->get())) return;
   const auto close = nearest(s->get(), names);
   throw Problem{.key = {}, .what = "unknown value", .expected = expected,
                 .hint = close ? did_you_mean(*close) : ""};
@@ -222,16 +150,12 @@ void read_value(const toml::node& n, std::vector<double>& out) {
   std::sort(out.begin(), out.end());
 }
 
-// JSON for each field type.
+// JSON and TOML text for each field type.
 template <class T>
 Json json_value(const T& v) {
   return v;
 }
-template <class E>
-  requires std::is_enum_v<E>
-Json json_value(const E& v) {
-  return std::string(spelling_of(v));
-}
+Json json_value(const EnumField& v) { return std::string(v.get()); }
 template <class T, std::size_t N>
 Json json_value(const std::array<T, N>& v) {
   return std::vector<T>(v.begin(), v.end());
@@ -241,97 +165,80 @@ Json json_value(const std::vector<ShapeMode>& modes) {
   for (const ShapeMode& m : modes) list.push_back({m.degree, m.order, m.amplitude});
   return list;
 }
+std::string toml_value(const EnumField& v) { return json_string(v.get()); }
+template <class T>
+std::string toml_value(const T& v) {
+  return toml_text(v);
+}
+
+// A field's member, whatever its type: f(value) with value the member itself (or the EnumField).
+template <class F>
+decltype(auto) visit_member(const ConfigField& field, F&& f) {
+  return std::visit(
+      [&](const auto& target) -> decltype(auto) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(target)>, EnumField>)
+          return f(target);
+        else
+          return f(*target);
+      },
+      field.target);
+}
+
+void read_field(const toml::node& n, const ConfigField& field) {
+  std::visit(
+      [&](const auto& target) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(target)>, EnumField>)
+          read_value(n, target);
+        else
+          read_value(n, *target);
+      },
+      field.target);
+}
 
 // ---------------------------------------------------------------------------------------------
-// The schema: one Field per configuration key, in the order of parameters.hpp. The macro takes
-// the section and key names from the struct members themselves, so they cannot drift apart.
+// The schema: the fields a solver binds (config_fields), in its order.
 
-struct Field {
-  std::string_view section;
-  std::string_view key;
-  void (*read)(const toml::node&, RunParams&);
-  std::string (*toml)(const RunParams&);
-  Json (*json)(const RunParams&);
+using Fields = std::vector<ConfigField>;
 
-  std::string path() const { return std::string(section) + "." + std::string(key); }
-};
-
-#define BENDCAP_FIELD(section, key)                                                      \
-  Field {                                                                                \
-    #section, #key,                                                                      \
-        [](const toml::node& n, RunParams& p) { read_value(n, p.section.key); },         \
-        [](const RunParams& p) { return toml_text(p.section.key); },                     \
-        [](const RunParams& p) { return json_value(p.section.key); }                     \
-  }
-const Field fields[] = {
-    BENDCAP_FIELD(fluid, viscosity),
-    BENDCAP_FIELD(fluid, viscosity_ratio),
-    BENDCAP_FIELD(shape, kind),
-    BENDCAP_FIELD(shape, axes),
-    BENDCAP_FIELD(shape, modes),
-    BENDCAP_FIELD(shape, equivalent_radius),
-    BENDCAP_FIELD(shape, rotation),
-    BENDCAP_FIELD(membrane, law),
-    BENDCAP_FIELD(membrane, elastic_modulus),
-    BENDCAP_FIELD(membrane, skalak_c),
-    BENDCAP_FIELD(membrane, surface_tension),
-    BENDCAP_FIELD(bending, modulus),
-    BENDCAP_FIELD(bending, reference),
-    BENDCAP_FIELD(bending, law),
-    BENDCAP_FIELD(bending, poisson_ratio),
-    BENDCAP_FIELD(flow, kind),
-    BENDCAP_FIELD(flow, rate),
-    BENDCAP_FIELD(discretization, level),
-    BENDCAP_FIELD(discretization, elements),
-    BENDCAP_FIELD(discretization, quadrature_points),
-    BENDCAP_FIELD(discretization, filter),
-    BENDCAP_FIELD(discretization, elliptic_integrals),
-    BENDCAP_FIELD(discretization, linear_solver),
-    BENDCAP_FIELD(discretization, symmetry),
-    BENDCAP_FIELD(discretization, node_motion),
-    BENDCAP_FIELD(discretization, bending_operator),
-    BENDCAP_FIELD(discretization, load_smoothing),
-    BENDCAP_FIELD(discretization, harmonic_degree),
-    BENDCAP_FIELD(time, integrator),
-    BENDCAP_FIELD(time, dt),
-    BENDCAP_FIELD(time, t_end),
-    BENDCAP_FIELD(time, volume_change_limit),
-    BENDCAP_FIELD(output, every),
-    BENDCAP_FIELD(output, snapshots),
-    BENDCAP_FIELD(output, vtk),
-    BENDCAP_FIELD(output, checkpoint_every),
-};
-#undef BENDCAP_FIELD
-
-const Field* find_field(std::string_view path) {
-  for (const Field& f : fields) {
+const ConfigField* find_field(const Fields& fields, std::string_view path) {
+  for (const ConfigField& f : fields) {
     if (f.path() == path) return &f;
   }
   return nullptr;
 }
 
 /// The section names, in schema order.
-std::vector<std::string> section_names() {
+std::vector<std::string> section_names(const Fields& fields) {
   std::vector<std::string> names;
-  for (const Field& f : fields) {
-    if (names.empty() || names.back() != f.section) names.emplace_back(f.section);
+  for (const std::string_view section : config_detail::kSectionOrder) {
+    if (std::any_of(fields.begin(), fields.end(), [&](const ConfigField& f) { return f.section == section; }))
+      names.emplace_back(section);
   }
   return names;
 }
 
+/// The fields in the order to_toml writes them: by section (kSectionOrder), then as bound.
+std::vector<const ConfigField*> in_section_order(const Fields& fields) {
+  std::vector<const ConfigField*> ordered;
+  for (const std::string_view section : config_detail::kSectionOrder)
+    for (const ConfigField& f : fields)
+      if (f.section == section) ordered.push_back(&f);
+  return ordered;
+}
+
 /// "section.key" of the first field called `key` in any section.
-std::optional<std::string> path_of_key(std::string_view key) {
-  for (const Field& f : fields) {
+std::optional<std::string> path_of_key(const Fields& fields, std::string_view key) {
+  for (const ConfigField& f : fields) {
     if (f.key == key) return f.path();
   }
   return std::nullopt;
 }
 
 /// A top-level name that is not a section: suggests the section or section.key meant.
-Problem unknown_section(const std::string& name, bool is_table) {
+Problem unknown_section(const Fields& fields, const std::string& name, bool is_table) {
   Problem pr{.key = name, .what = is_table ? "unknown section" : "key outside any section"};
-  const std::vector<std::string> sections = section_names();
-  if (const auto path = path_of_key(name)) {
+  const std::vector<std::string> sections = section_names(fields);
+  if (const auto path = path_of_key(fields, name)) {
     pr.hint = did_you_mean(*path);
   } else if (const auto s = nearest(name, sections)) {
     pr.hint = did_you_mean(*s);
@@ -342,25 +249,25 @@ Problem unknown_section(const std::string& name, bool is_table) {
 }
 
 /// A "section.key" that is not in the schema: suggests the key meant.
-Problem unknown_key(const std::string& path) {
+Problem unknown_key(const Fields& fields, const std::string& path) {
   Problem pr{.key = path, .what = "unknown key"};
   std::vector<std::string> paths;
-  for (const Field& f : fields) paths.push_back(f.path());
+  for (const ConfigField& f : fields) paths.push_back(f.path());
   const std::size_t dot = path.find('.');
   const std::string section = path.substr(0, dot);
   const std::string key = dot == std::string::npos ? path : path.substr(dot + 1);
   std::vector<std::string> section_keys;
-  for (const Field& f : fields) {
+  for (const ConfigField& f : fields) {
     if (f.section == section) section_keys.emplace_back(f.key);
   }
   if (const auto close = nearest(path, paths)) {
     pr.hint = did_you_mean(*close);
-  } else if (const auto elsewhere = path_of_key(key)) {
+  } else if (const auto elsewhere = path_of_key(fields, key)) {
     pr.hint = did_you_mean(*elsewhere);
   } else if (!section_keys.empty()) {
     pr.expected = "one of " + join(section_keys);
   } else {
-    pr.expected = "a section among " + join(section_names());
+    pr.expected = "a section among " + join(section_names(fields));
   }
   return pr;
 }
@@ -417,14 +324,15 @@ struct Setting {
 };
 using Settings = std::map<std::string, Setting>;  // by "section.key"; a later setting wins
 
-/// Records every key of the file; an unknown section or key, or a section that is not a table,
-/// is a ConfigError.
-void collect_settings(const Document& d, Settings& settings) {
-  const std::vector<std::string> sections = section_names();
+/// Records every key of the file but those in `skipped`; an unknown section or key, or a section
+/// that is not a table, is a ConfigError.
+void collect_settings(const Fields& fields, std::span<const std::string_view> skipped, const Document& d,
+                      Settings& settings) {
+  const std::vector<std::string> sections = section_names(fields);
   for (const auto& [name, node] : d.table) {
     const std::string section(name.str());
     if (std::find(sections.begin(), sections.end(), section) == sections.end()) {
-      throw ConfigError(where(d, name.source()) + unknown_section(section, node.is_table()).message());
+      throw ConfigError(where(d, name.source()) + unknown_section(fields, section, node.is_table()).message());
     }
     const toml::table* table = node.as_table();
     if (!table) {
@@ -434,7 +342,8 @@ void collect_settings(const Document& d, Settings& settings) {
     }
     for (const auto& [key, value] : *table) {
       const std::string path = section + "." + std::string(key.str());
-      if (!find_field(path)) throw ConfigError(where(d, key.source()) + unknown_key(path).message());
+      if (std::find(skipped.begin(), skipped.end(), path) != skipped.end()) continue;
+      if (!find_field(fields, path)) throw ConfigError(where(d, key.source()) + unknown_key(fields, path).message());
       settings[path] = {&value, &d};
     }
   }
@@ -447,14 +356,14 @@ std::string trim(std::string_view s) {
 }
 
 /// Parses one "section.key=value" override into a new document of `docs` and records it.
-void add_override(std::string_view text, std::deque<Document>& docs, Settings& settings) {
+void add_override(const Fields& fields, std::string_view text, std::deque<Document>& docs, Settings& settings) {
   const std::size_t eq = text.find('=');
   const std::string path = trim(text.substr(0, eq));
   const std::size_t dot = path.find('.');
   if (eq == std::string_view::npos || dot == std::string::npos || dot == 0 || dot + 1 == path.size()) {
     throw ConfigError("--set: '" + config_detail::abbreviated(text) + "' is not of the form section.key=value");
   }
-  if (!find_field(path)) throw ConfigError("--set: " + unknown_key(path).message());
+  if (!find_field(fields, path)) throw ConfigError("--set: " + unknown_key(fields, path).message());
   const std::string value = trim(text.substr(eq + 1));
 
   Document& d = docs.emplace_back(Document{"--set", "value = " + value, false, {}});
@@ -476,14 +385,46 @@ void add_override(std::string_view text, std::deque<Document>& docs, Settings& s
 
 // ---------------------------------------------------------------------------------------------
 
-RunParams parse_config(std::string_view toml_text, std::string_view source_name,
-                       const std::vector<std::string>& overrides, SolverKind solver) {
+namespace config_detail {
+
+std::vector<ConfigField> shared_fields(RunParams& p) {
+  return {
+      BENDCAP_CONFIG_FIELD(p, fluid, viscosity),
+      BENDCAP_CONFIG_FIELD(p, fluid, viscosity_ratio),
+      BENDCAP_CONFIG_FIELD(p, shape, kind),
+      BENDCAP_CONFIG_FIELD(p, shape, axes),
+      BENDCAP_CONFIG_FIELD(p, shape, modes),
+      BENDCAP_CONFIG_FIELD(p, shape, equivalent_radius),
+      BENDCAP_CONFIG_FIELD(p, shape, rotation),
+      BENDCAP_CONFIG_FIELD(p, membrane, law),
+      BENDCAP_CONFIG_FIELD(p, membrane, elastic_modulus),
+      BENDCAP_CONFIG_FIELD(p, membrane, skalak_c),
+      BENDCAP_CONFIG_FIELD(p, membrane, surface_tension),
+      BENDCAP_CONFIG_FIELD(p, bending, modulus),
+      BENDCAP_CONFIG_FIELD(p, bending, reference),
+      BENDCAP_CONFIG_FIELD(p, bending, law),
+      BENDCAP_CONFIG_FIELD(p, bending, poisson_ratio),
+      BENDCAP_CONFIG_FIELD(p, flow, kind),
+      BENDCAP_CONFIG_FIELD(p, flow, rate),
+      BENDCAP_CONFIG_FIELD(p, time, integrator),
+      BENDCAP_CONFIG_FIELD(p, time, dt),
+      BENDCAP_CONFIG_FIELD(p, time, t_end),
+      BENDCAP_CONFIG_FIELD(p, time, volume_change_limit),
+      BENDCAP_CONFIG_FIELD(p, output, every),
+      BENDCAP_CONFIG_FIELD(p, output, snapshots),
+      BENDCAP_CONFIG_FIELD(p, output, checkpoint_every),
+  };
+}
+
+void read_config(std::string_view toml_text, std::string_view source_name, const std::vector<std::string>& overrides,
+                 const std::vector<ConfigField>& fields, std::span<const std::string_view> skipped,
+                 const std::function<std::optional<Problem>()>& check) {
   std::deque<Document> docs;  // a deque: settings point into its elements
   Document& file = docs.emplace_back(Document{std::string(source_name), std::string(toml_text), true, {}});
   parse_document(file);
   Settings settings;
-  collect_settings(file, settings);
-  for (const std::string& o : overrides) add_override(o, docs, settings);
+  collect_settings(fields, skipped, file, settings);
+  for (const std::string& o : overrides) add_override(fields, o, docs, settings);
 
   // Read every setting in schema order; remember where each came from and how it was written.
   struct Origin {
@@ -491,84 +432,74 @@ RunParams parse_config(std::string_view toml_text, std::string_view source_name,
     std::string written;
   };
   std::map<std::string, Origin> origins;
-  RunParams p;
-  for (const Field& f : fields) {
-    const auto it = settings.find(f.path());
+  for (const ConfigField* f : in_section_order(fields)) {
+    const auto it = settings.find(f->path());
     if (it == settings.end()) continue;
     const auto [node, doc] = it->second;
     const Origin origin{where(*doc, node->source()), as_written(doc->text, node->source())};
     try {
-      f.read(*node, p);
+      read_field(*node, *f);
     } catch (Problem& pr) {
-      pr.key = f.path();
+      pr.key = f->path();
       pr.got = origin.written;
       // No field is a table: a dotted key (dt.x = 1) or a header [time.dt] made it one.
       if (const toml::table* t = node->as_table()) {
         pr.got = "a table";
-        if (!t->empty()) pr.got += ", from '" + f.path() + "." + std::string(t->begin()->first.str()) + "'";
+        if (!t->empty()) pr.got += ", from '" + f->path() + "." + std::string(t->begin()->first.str()) + "'";
       }
       throw ConfigError(origin.where + pr.message());
     }
-    origins[f.path()] = origin;
+    origins[f->path()] = origin;
   }
 
-  if (auto problem = first_problem(p, solver)) {
+  if (auto problem = check()) {
     const auto it = origins.find(problem->key);
     if (it == origins.end()) throw ConfigError(file.name + ": " + problem->message());
     problem->got = it->second.written;
     throw ConfigError(it->second.where + problem->message());
   }
-  return p;
 }
 
-RunParams load_config(const std::filesystem::path& file, const std::vector<std::string>& overrides,
-                      SolverKind solver) {
-  const BoundedInput input =
+std::string read_config_file(const std::filesystem::path& file) {
+  BoundedInput input =
       read_bounded_input(file, {"a TOML file", "no such file", "a configuration file", kMaxConfigBytes});
   if (!input.problem.empty()) throw ConfigError(input.problem);
-  return parse_config(input.bytes, file.string(), overrides, solver);
+  return std::move(input.bytes);
 }
 
-std::string to_toml(const RunParams& p) {
+std::string fields_toml(const std::vector<ConfigField>& fields) {
   std::string out;
   std::string_view section;
-  for (const Field& f : fields) {
-    if (f.section != section) {
-      section = f.section;
+  for (const ConfigField* f : in_section_order(fields)) {
+    if (f->section != section) {
+      section = f->section;
       out += (out.empty() ? "[" : "\n[") + std::string(section) + "]\n";
     }
-    out += std::string(f.key) + " = " + f.toml(p) + "\n";
+    out += std::string(f->key) + " = " + visit_member(*f, [](const auto& v) { return toml_value(v); }) + "\n";
   }
   return out;
 }
 
-Json to_json(const RunParams& p) {
+Json fields_json(const std::vector<ConfigField>& fields) {
   Json root = Json::object();
-  for (const Field& f : fields) root[std::string(f.section)][std::string(f.key)] = f.json(p);
+  for (const ConfigField* f : in_section_order(fields))
+    root[std::string(f->section)][std::string(f->key)] = visit_member(*f, [](const auto& v) { return json_value(v); });
   return root;
 }
 
-std::vector<ConfigDifference> config_differences(const RunParams& before, const RunParams& after) {
+std::vector<ConfigDifference> fields_differences(const std::vector<ConfigField>& before,
+                                                 const std::vector<ConfigField>& after) {
   std::vector<ConfigDifference> out;
-  for (const Field& f : fields) {  // schema order
-    std::string a = f.toml(before), b = f.toml(after);
-    if (a != b) out.push_back({f.path(), std::move(a), std::move(b)});
+  const std::vector<const ConfigField*> a = in_section_order(before), b = in_section_order(after);
+  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) {  // the same schema: the same keys in the same order
+    std::string x = visit_member(*a[i], [](const auto& v) { return toml_value(v); });
+    std::string y = visit_member(*b[i], [](const auto& v) { return toml_value(v); });
+    if (x != y) out.push_back({a[i]->path(), std::move(x), std::move(y)});
   }
   return out;
 }
 
-std::string_view name_of(ShapeKind v) { return spelling_of(v); }
-std::string_view name_of(MembraneLawKind v) { return spelling_of(v); }
-std::string_view name_of(BendingLawKind v) { return spelling_of(v); }
-std::string_view name_of(BendingReference v) { return spelling_of(v); }
-std::string_view name_of(FlowKind v) { return spelling_of(v); }
-std::string_view name_of(IntegratorKind v) { return spelling_of(v); }
-std::string_view name_of(LinearSolverKind v) { return spelling_of(v); }
-std::string_view name_of(SymmetryKind v) { return spelling_of(v); }
-std::string_view name_of(NodeMotion v) { return spelling_of(v); }
-std::string_view name_of(BendingOperator v) { return spelling_of(v); }
-std::string_view name_of(EllipticIntegrals v) { return spelling_of(v); }
-std::string_view name_of(SolverKind v) { return spelling_of(v); }
+}  // namespace config_detail
 
 // ---------------------------------------------------------------------------------------------
 // Values as TOML text (declared in common/config_problem.hpp).

@@ -1,16 +1,18 @@
 #pragma once
-// Internal to the configuration code (config.cpp, config_validate.cpp): a problem with a
-// configuration before it is located in a source, the values as TOML text, and the range and
-// combination checks.
+// Internal to the configuration code (common/config*.cpp and the solvers' config.cpp): a problem
+// with a configuration before it is located in a source, the values as TOML text, and the
+// collector of the range and combination checks.
 
+#include <algorithm>
+#include <cmath>
 #include <optional>
 #include <span>
 #include <string_view>
 #include <string>
 #include <type_traits>
 
-#include "common/config.hpp"
-#include "common/output.hpp"
+#include "common/json.hpp"
+#include "common/parameters.hpp"
 
 namespace bendcap::config_detail {
 
@@ -49,13 +51,39 @@ std::string toml_text(int v);
 std::string toml_text(bool v);
 std::string toml_text(std::span<const double> v);
 std::string toml_text(const std::vector<ShapeMode>& modes);
-template <class E>
-  requires std::is_enum_v<E>
+template <Spelled E>
 std::string toml_text(E v) {
   return json_string(name_of(v));
 }
 
-/// The first failed range or combination check of p for `solver`, if any.
-std::optional<Problem> first_problem(const RunParams& p, SolverKind solver);
+/// Collects the first failed requirement of the checks.
+class Checker {
+ public:
+  /// Records Problem{key, what, got, expected} unless `ok`, if nothing failed before.
+  /// Callers write `ok` so that NaN fails it.
+  void require(bool ok, std::string_view key, const std::string& got, std::string_view what,
+               std::string_view expected) {
+    if (ok || first_) return;
+    first_ = Problem{.key = std::string(key), .what = std::string(what), .got = got,
+                     .expected = std::string(expected)};
+  }
+  /// The common case: a value out of its range.
+  template <class T>
+  void in_range(bool ok, std::string_view key, const T& value, std::string_view expected) {
+    require(ok, key, toml_text(value), "out of range", expected);
+  }
+  const std::optional<Problem>& first() const { return first_; }
+
+ private:
+  std::optional<Problem> first_;
+};
+
+inline bool positive(double v) { return std::isfinite(v) && v > 0; }
+inline bool non_negative(double v) { return std::isfinite(v) && v >= 0; }
+inline bool finite(double v) { return std::isfinite(v); }
+template <class Pred>
+bool all(std::span<const double> v, Pred pred) {
+  return std::all_of(v.begin(), v.end(), pred);
+}
 
 }  // namespace bendcap::config_detail

@@ -1,8 +1,9 @@
 #pragma once
-// Run parameters shared by both solvers: one struct per configuration section, defaults
-// in-class, one comment per field with meaning and unit. Text parsing lives in config.cpp;
-// solvers only ever see these structs. The TOML schema mirrors them one to one
-// (section [fluid] <-> FluidParams, key viscosity <-> FluidParams::viscosity, ...).
+// Run parameters shared by both solvers, the physics and the plumbing: one struct per
+// configuration section, defaults in-class, one comment per field with meaning and unit. Each
+// solver adds its own [discretization] (axisym/parameters.hpp, threed/parameters.hpp). Text
+// parsing lives in config.cpp; solvers only ever see these structs. The TOML schema mirrors them
+// one to one (section [fluid] <-> FluidParams, key viscosity <-> FluidParams::viscosity, ...).
 //
 // Units are any consistent system; every default is 1 so that mu = a_eq = 1.
 
@@ -10,10 +11,14 @@
 #include <string>
 #include <vector>
 
+#include "common/spelling.hpp"
+
 namespace bendcap {
 
-/// Which solver a configuration is checked for: some keys only make sense in one of them.
+/// Which solver wrote a checkpoint or a summary.
 enum class SolverKind { axisym, threed };
+inline constexpr Spelling<SolverKind> solver_kinds[] = {BENDCAP_SPELL(SolverKind, axisym), BENDCAP_SPELL(SolverKind, threed)};
+constexpr std::span<const Spelling<SolverKind>> spellings(SolverKind) { return solver_kinds; }
 
 struct FluidParams {
   double viscosity = 1.0;        ///< mu, viscosity of the ambient fluid
@@ -21,6 +26,9 @@ struct FluidParams {
 };
 
 enum class ShapeKind { sphere, spheroid, biconcave, modes };
+inline constexpr Spelling<ShapeKind> shape_kinds[] = {BENDCAP_SPELL(ShapeKind, sphere), BENDCAP_SPELL(ShapeKind, spheroid),
+                                               BENDCAP_SPELL(ShapeKind, biconcave), BENDCAP_SPELL(ShapeKind, modes)};
+constexpr std::span<const Spelling<ShapeKind>> spellings(ShapeKind) { return shape_kinds; }
 
 /// One surface harmonic of a `modes` shape: r = R [1 + sum amplitude Y_lm(theta, phi)], with Y_lm
 /// the real harmonic of common/surface_harmonics.hpp (polar axis x; Y_l0 = P_l(cos theta)).
@@ -36,10 +44,14 @@ struct ShapeParams {
   std::array<double, 3> axes = {1.0, 2.0, 2.0};      ///< semi-axis ratios along x, y, z (spheroid)
   std::vector<ShapeMode> modes;                      ///< kind = modes: the harmonics added to a sphere
   double equivalent_radius = 1.0;                    ///< a_eq: radius of the sphere of equal volume
-  std::array<double, 3> rotation = {0.0, 0.0, 0.0};  ///< 3D only: rotation about x, y, z [degrees]
+  std::array<double, 3> rotation = {0.0, 0.0, 0.0};  ///< rotation about x, y, z [degrees] (axisym: none)
 };
 
 enum class MembraneLawKind { pozrikidis2001, neo_hookean, skalak, none };
+inline constexpr Spelling<MembraneLawKind> membrane_laws[] = {
+    BENDCAP_SPELL(MembraneLawKind, pozrikidis2001), BENDCAP_SPELL(MembraneLawKind, neo_hookean),
+    BENDCAP_SPELL(MembraneLawKind, skalak), BENDCAP_SPELL(MembraneLawKind, none)};
+constexpr std::span<const Spelling<MembraneLawKind>> spellings(MembraneLawKind) { return membrane_laws; }
 
 struct MembraneParams {
   MembraneLawKind law = MembraneLawKind::pozrikidis2001;  ///< eq. (4.5) | neo_hookean | skalak | none
@@ -49,7 +61,15 @@ struct MembraneParams {
 };
 
 enum class BendingLawKind { cartesian, zarda, zarda_reduced };
+inline constexpr Spelling<BendingLawKind> bending_laws[] = {BENDCAP_SPELL(BendingLawKind, cartesian),
+                                                     BENDCAP_SPELL(BendingLawKind, zarda),
+                                                     BENDCAP_SPELL(BendingLawKind, zarda_reduced)};
+constexpr std::span<const Spelling<BendingLawKind>> spellings(BendingLawKind) { return bending_laws; }
 enum class BendingReference { flat, sphere, initial };
+inline constexpr Spelling<BendingReference> bending_references[] = {
+    BENDCAP_SPELL(BendingReference, flat), BENDCAP_SPELL(BendingReference, sphere),
+    BENDCAP_SPELL(BendingReference, initial)};
+constexpr std::span<const Spelling<BendingReference>> spellings(BendingReference) { return bending_references; }
 
 struct BendingParams {
   double modulus = 0.0;  ///< kappa_B, bending modulus [force * length]
@@ -59,61 +79,20 @@ struct BendingParams {
 };
 
 enum class FlowKind { quiescent, simple_shear, uniaxial_extension, planar_extension };
+inline constexpr Spelling<FlowKind> flow_kinds[] = {BENDCAP_SPELL(FlowKind, quiescent), BENDCAP_SPELL(FlowKind, simple_shear),
+                                             BENDCAP_SPELL(FlowKind, uniaxial_extension),
+                                             BENDCAP_SPELL(FlowKind, planar_extension)};
+constexpr std::span<const Spelling<FlowKind>> spellings(FlowKind) { return flow_kinds; }
 
 struct FlowParams {
   FlowKind kind = FlowKind::quiescent;
   double rate = 1.0;  ///< k, shear or extension rate [1/time]
 };
 
-enum class LinearSolverKind { gmres, successive_substitution };
-enum class SymmetryKind { none, z0 };
-enum class NodeMotion { material, normal };
-enum class BendingOperator { nodal, weak, spectral };
-enum class EllipticIntegrals { agm, gsl };
-
-struct DiscretizationParams {
-  int level = 3;              ///< 3D: octahedron subdivisions, 8 * 4^level six-node elements
-  int elements = 64;          ///< axisym: meridian elements (marker intervals) from pole to pole
-  /// axisym: Gauss points per element. 3D: Gauss points per polar direction and angular panel on
-  /// the singular elements (threed/boundary_integral.hpp; the regular rule is fixed).
-  int quadrature_points = 6;
-  double filter = 36.0;       ///< axisym: exponential filter strength alpha (0 disables)
-  /// axisym: how the ring kernels evaluate K(k) and E(k) (axisym/ring_kernels.hpp): agm, the
-  /// arithmetic-geometric mean (fast, vectorised); gsl, GSL's Carlson forms (the reference the
-  /// quick suite holds agm to).
-  EllipticIntegrals elliptic_integrals = EllipticIntegrals::agm;
-  /// 3D, lambda != 1: how eq. (2.2) is solved each step: restarted GMRES, or the paper's
-  /// successive substitution (section 5). Axisym always solves its small dense system by LU.
-  LinearSolverKind linear_solver = LinearSolverKind::gmres;
-  /// 3D: reflection symmetry about the plane z = 0 (as the paper used): the velocity is computed
-  /// at the nodes with z >= 0 only and mirrored; needs a shape and flow symmetric about z = 0.
-  SymmetryKind symmetry = SymmetryKind::none;
-  /// 3D: how the nodes move. material: with the fluid velocity (the paper; needed whenever elastic
-  /// tensions are tracked against material points). normal: with its normal component only, for
-  /// membranes without in-plane elasticity (E_s = 0: drops, bending alone), whose loads depend
-  /// on the shape alone; the mesh then does not drift tangentially, and the tangential mesh modes
-  /// that grow under material motion there (docs/bending_stability.md) cannot arise.
-  NodeMotion node_motion = NodeMotion::material;
-  /// 3D: how the membrane loads are computed from the shape (docs/bending_stability.md).
-  /// spectral: every load from a spherical-harmonic series of the surface in material coordinates,
-  /// the traction jump in Galerkin form (threed/spectral_mechanics.hpp; no mode above the series'
-  /// degree carries a load, none grows). nodal: the paper's node-wise derivatives (mesh modes
-  /// grow: figure 2 folds at t ~ 1.2 at level 3). weak: nodal with the last derivative,
-  /// kappa_B Delta_s(2 kappa_m), by the cotangent Laplacian of the flat sub-triangles (stable near
-  /// the sphere only, first order).
-  BendingOperator bending_operator = BendingOperator::spectral;
-  /// 3D, bending_operator = spectral: the degree L of the series; 0 picks the largest L with
-  /// (L + 1)^2 <= nodes / 2 (10, 21, 44 at levels 2, 3, 4).
-  int harmonic_degree = 0;
-  /// 3D: sweeps of neighbour averaging of the traction jump before the boundary integral
-  /// (threed/load_smoothing.hpp): 0 is the paper's scheme; each sweep halves the load's
-  /// mesh-scale part, whose growth ends long shear runs with material node motion; afterwards
-  /// the load gets back its net force and torque (threed/net_load.hpp). The same
-  /// smoothing length at every level takes 4^(level - 3) sweeps (1 at level 3, 4 at level 4).
-  int load_smoothing = 0;
-};
-
 enum class IntegratorKind { euler, rk2, rk4, rkc };
+inline constexpr Spelling<IntegratorKind> integrators[] = {BENDCAP_SPELL(IntegratorKind, euler), BENDCAP_SPELL(IntegratorKind, rk2),
+                                                    BENDCAP_SPELL(IntegratorKind, rk4), BENDCAP_SPELL(IntegratorKind, rkc)};
+constexpr std::span<const Spelling<IntegratorKind>> spellings(IntegratorKind) { return integrators; }
 
 struct TimeParams {
   IntegratorKind integrator = IntegratorKind::euler;
@@ -128,20 +107,19 @@ struct TimeParams {
 struct OutputParams {
   double every = 0.01;                        ///< timeseries cadence [time]
   std::vector<double> snapshots = {0.25, 0.5, 0.75};  ///< times of shape snapshots [time]
-  bool vtk = true;                            ///< 3D: also write .vtu snapshots
   /// Simulation time between checkpoints DIR/checkpoint.bin [time]; 0: only at the end of the run
   /// and on an interruption (SIGINT/SIGTERM).
   double checkpoint_every = 0.0;
 };
 
-/// The full resolved configuration of one run.
+/// The resolved configuration of one run that both solvers share; each solver's parameters
+/// (axisym::Params, threed::Params) add its discretization.
 struct RunParams {
   FluidParams fluid;
   ShapeParams shape;
   MembraneParams membrane;
   BendingParams bending;
   FlowParams flow;
-  DiscretizationParams discretization;
   TimeParams time;
   OutputParams output;
 };

@@ -11,9 +11,8 @@ namespace bendcap {
 namespace fs = std::filesystem;
 namespace {
 
-/// OutputError unless the run in `file` (its configuration `there`) is of the configuration `here`.
-void require_same(const RunParams& here, const RunParams& there, const fs::path& file) {
-  const std::vector<ConfigDifference> differences = config_differences(there, here);
+/// OutputError unless the run in `file` is of this configuration: `differences` from it are none.
+void require_same(const std::vector<ConfigDifference>& differences, const fs::path& file) {
   if (differences.empty()) return;
   const ConfigDifference& d = differences.front();
   throw OutputError("--resume: " + file.string() + " is a run of another configuration (" + d.key + " = " + d.before +
@@ -30,7 +29,8 @@ bool is_empty_dir(const fs::path& dir) {
 
 }  // namespace
 
-ResumePlan plan_resume(const fs::path& out, const RunParams& params, SolverKind solver) {
+ResumePlan plan_resume(const fs::path& out, SolverKind solver, const TimeParams& time,
+                       const SavedConfigDifferences& differences) {
   std::error_code ec;
   // No directory, or not a directory (the output checks then say so): a plain start.
   if (!fs::is_directory(out, ec) || is_empty_dir(out)) return {};
@@ -46,8 +46,8 @@ ResumePlan plan_resume(const fs::path& out, const RunParams& params, SolverKind 
       throw OutputError("--resume: " + checkpoint_file.string() + " was written by the " +
                         std::string(name_of(checkpoint.solver)) + " solver");
     }
-    require_same(params, parse_config(checkpoint.config_toml, checkpoint_file.string(), {}, solver), checkpoint_file);
-    if (checkpoint.step >= step_count(params.time.t_end, params.time.dt)) {
+    require_same(differences(checkpoint.config_toml, checkpoint_file.string()), checkpoint_file);
+    if (checkpoint.step >= step_count(time.t_end, time.dt)) {
       return {ResumePlan::Action::complete, {},
               out.string() + " holds the complete run (t = " + std::to_string(double(checkpoint.step) * checkpoint.dt) + ")"};
     }
@@ -57,7 +57,7 @@ ResumePlan plan_resume(const fs::path& out, const RunParams& params, SolverKind 
   if (!fs::exists(config_file, ec)) {
     throw OutputError("--resume: " + out.string() + " is not empty and holds no bendcap run (no config.toml)");
   }
-  require_same(params, load_config(config_file, {}, solver), config_file);
+  require_same(differences(config_detail::read_config_file(config_file), config_file.string()), config_file);
   return {ResumePlan::Action::start_over, {}, {}};
 }
 

@@ -11,9 +11,13 @@
 // "This configuration" is the resolved configuration, compared key by key (config_differences).
 
 #include <filesystem>
+#include <functional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "common/cli.hpp"
+#include "common/config.hpp"
 #include "common/parameters.hpp"
 
 namespace bendcap {
@@ -25,9 +29,23 @@ struct ResumePlan {
   std::string why;                   ///< complete, failed: what the directory holds
 };
 
-/// The plan for `cli.out` and the configuration `params` (from CONFIG and the overrides).
-/// OutputError when the directory holds something else: another configuration (the first key
-/// that differs named) or files of no bendcap run.
-ResumePlan plan_resume(const std::filesystem::path& out, const RunParams& params, SolverKind solver);
+/// The keys in which a configuration bendcap wrote (its text, and the file it came from) differs
+/// from this run's; ConfigError when it cannot be read.
+using SavedConfigDifferences =
+    std::function<std::vector<ConfigDifference>(std::string_view text, const std::string& source)>;
+
+/// The plan for `out` and a run of `solver` with the time parameters `time`. OutputError when the
+/// directory holds something else: another configuration (the first key that differs named) or
+/// files of no bendcap run.
+ResumePlan plan_resume(const std::filesystem::path& out, SolverKind solver, const TimeParams& time,
+                       const SavedConfigDifferences& differences);
+
+/// The same for the configuration `params` (from CONFIG and the overrides).
+template <SolverParams P>
+ResumePlan plan_resume(const std::filesystem::path& out, const P& params) {
+  return plan_resume(out, P::solver, params.time, [&params](std::string_view text, const std::string& source) {
+    return config_differences(parse_saved_config<P>(text, source), params);
+  });
+}
 
 }  // namespace bendcap

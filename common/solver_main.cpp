@@ -34,19 +34,19 @@ std::string signal_name(int signal_number) {
   return "signal " + std::to_string(signal_number);
 }
 
-Json summary_head(const RunParams& params, SolverKind solver, std::string_view status) {
+Json summary_head(const RunParams& params, SolverKind solver, const Json& config, std::string_view status) {
   return {{"status", status},
           {"version", version_string()},
           {"solver", name_of(solver)},
-          {"config", to_json(params)},
+          {"config", config},
           {"derived", groups_json(derived_groups(params))},
           {"provenance", provenance_json(provenance())}};
 }
 
 }  // namespace
 
-std::string run_summary_json(const RunParams& params, SolverKind solver, const TimeLoopReport& report) {
-  Json summary = summary_head(params, solver, status_name(report.status));
+std::string run_summary_json(const RunParams& params, SolverKind solver, const Json& config, const TimeLoopReport& report) {
+  Json summary = summary_head(params, solver, config, status_name(report.status));
   summary["steps"] = report.steps;
   summary["first_step"] = report.first_step;
   summary["last_step"] = report.last_step;
@@ -66,32 +66,32 @@ std::string run_summary_json(const RunParams& params, SolverKind solver, const T
   return json_text(summary) + "\n";
 }
 
-std::string provisional_summary_json(const RunParams& params, SolverKind solver, std::string_view status,
-                                     std::string_view error) {
-  Json summary = summary_head(params, solver, status);
+std::string provisional_summary_json(const RunParams& params, SolverKind solver, const Json& config,
+                                     std::string_view status, std::string_view error) {
+  Json summary = summary_head(params, solver, config, status);
   if (!error.empty()) summary["error"] = error;
   return json_text(summary) + "\n";
 }
 
-void print_dry_run(const RunParams& params, SolverKind solver) {
+void print_dry_run(const RunParams& params, SolverKind solver, const std::string& config_toml) {
   const DerivedGroups g = derived_groups(params);
-  std::printf("# resolved configuration (%s)\n%s\n", std::string(name_of(solver)).c_str(), to_toml(params).c_str());
+  std::printf("# resolved configuration (%s)\n%s\n", std::string(name_of(solver)).c_str(), config_toml.c_str());
   std::printf("# derived groups: G = %.6g, kappa_hat = %.6g, lambda = %.6g, bending time mu a^3/kappa_B = %.6g\n",
               g.capillary_G, g.kappa_hat, g.lambda, g.bending_time);
   std::printf("# %ld steps of dt = %.6g to t_end = %.6g\n", step_count(params.time.t_end, params.time.dt),
               step_length(params.time), params.time.t_end);
 }
 
-RunParams restart_params(const CommandLine& cli, const RunCheckpoint& checkpoint, SolverKind solver) {
-  const std::string file = cli.restart.string();
+void require_checkpoint_of(const RunCheckpoint& checkpoint, SolverKind solver, const std::string& file) {
   if (checkpoint.solver != solver) {
     throw CheckpointError(file + ": written by the " + std::string(name_of(checkpoint.solver)) + " solver, not " +
                           std::string(name_of(solver)));
   }
-  const RunParams saved = parse_config(checkpoint.config_toml, file + " (its configuration)", {}, solver);
-  const RunParams now = cli.config.empty() ? parse_config(checkpoint.config_toml, file, cli.overrides, solver)
-                                           : load_config(cli.config, cli.overrides, solver);
-  if (const std::vector<std::string> conflicts = restart_conflicts(saved, now); !conflicts.empty()) {
+}
+
+void require_continuable(const RunCheckpoint& checkpoint, const std::string& file,
+                         const std::vector<ConfigDifference>& differences, const RunParams& now) {
+  if (const std::vector<std::string> conflicts = restart_conflicts(differences); !conflicts.empty()) {
     std::string list;
     for (const std::string& c : conflicts) list += "\n  " + c;
     throw CheckpointError(file + ": the configuration differs from the checkpoint's in" + list +
@@ -111,7 +111,6 @@ RunParams restart_params(const CommandLine& cli, const RunCheckpoint& checkpoint
     throw CheckpointError(file + ": the checkpoint is at t = " + std::to_string(double(checkpoint.step) * checkpoint.dt) +
                           ", beyond time.t_end = " + std::to_string(now.time.t_end));
   }
-  return now;
 }
 
 void remove_stale_outputs(const fs::path& dir, bool continues_in_place) {

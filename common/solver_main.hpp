@@ -36,21 +36,39 @@ inline constexpr int kInterruptedExitCode = 130;
 /// summary.json of a finished invocation: status, the resolved configuration, derived groups,
 /// step counts, initial and final diagnostics, wall time, version, the checkpoint written, and
 /// for a failed run the diagnosis.
-std::string run_summary_json(const RunParams& params, SolverKind solver, const TimeLoopReport& report);
+/// `config` is to_json of the solver's parameters.
+std::string run_summary_json(const RunParams& params, SolverKind solver, const Json& config, const TimeLoopReport& report);
 
 /// summary.json while running (or after an error outside the time loop: status "failed" and the
 /// message).
-std::string provisional_summary_json(const RunParams& params, SolverKind solver, std::string_view status,
-                                     std::string_view error = {});
+std::string provisional_summary_json(const RunParams& params, SolverKind solver, const Json& config,
+                                     std::string_view status, std::string_view error = {});
 
-/// Prints the resolved configuration and the derived groups (--dry-run).
-void print_dry_run(const RunParams& params, SolverKind solver);
+/// Prints the resolved configuration (config_toml: to_toml of the solver's parameters) and the
+/// derived groups (--dry-run).
+void print_dry_run(const RunParams& params, SolverKind solver, const std::string& config_toml);
+
+/// CheckpointError unless the checkpoint was written by `solver`.
+void require_checkpoint_of(const RunCheckpoint& checkpoint, SolverKind solver, const std::string& file);
+
+/// CheckpointError unless a run can continue the checkpoint bit for bit with the parameters
+/// `now` (`differences`: from the checkpoint's configuration to now's): a changed mesh, physics,
+/// integrator or step, or a t_end before the checkpoint.
+void require_continuable(const RunCheckpoint& checkpoint, const std::string& file,
+                         const std::vector<ConfigDifference>& differences, const RunParams& now);
 
 /// The parameters of a restart, checked against the checkpoint: from CONFIG if given, else from
-/// the checkpoint's own configuration, with the overrides applied. CheckpointError when the run
-/// cannot continue bit for bit (a changed mesh, physics, integrator or step, or a t_end before
-/// the checkpoint).
-RunParams restart_params(const CommandLine& cli, const RunCheckpoint& checkpoint, SolverKind solver);
+/// the checkpoint's own configuration, with the overrides applied.
+template <SolverParams P>
+P restart_params(const CommandLine& cli, const RunCheckpoint& checkpoint) {
+  const std::string file = cli.restart.string();
+  require_checkpoint_of(checkpoint, P::solver, file);
+  const P saved = parse_saved_config<P>(checkpoint.config_toml, file + " (its configuration)");
+  const P now = cli.config.empty() ? parse_saved_config<P>(checkpoint.config_toml, file, cli.overrides)
+                                   : load_config<P>(cli.config, cli.overrides);
+  require_continuable(checkpoint, file, config_differences(saved, now), now);
+  return now;
+}
 
 /// Before a run writes into DIR: removes what an earlier run left there that this one would not
 /// overwrite and that could pass for its output (summary.json, the last good state; unless the
@@ -65,19 +83,20 @@ int report_outcome(const TimeLoopReport& report, std::string_view program, const
 /// Prints that a signal stopped the model's setup, before the first step, and returns the exit code.
 int report_interrupted_setup(std::string_view program, bool restart);
 
-/// Runs a solver binary. make_model(params) builds the model for run_time_loop.
-template <class MakeModel>
-int solver_main(int argc, const char* const* argv, SolverKind solver, std::string_view program,
-                std::string_view description, MakeModel&& make_model) {
+/// Runs a solver binary whose parameters are P. make_model(params) builds the model for run_time_loop.
+template <SolverParams P, class MakeModel>
+int solver_main(int argc, const char* const* argv, std::string_view program, std::string_view description,
+                MakeModel&& make_model) {
+  constexpr SolverKind solver = P::solver;
   keep_freed_memory();
   int exit_code = 0;
   auto cli = parse_command_line(argc, argv, program, description, &exit_code);
   if (!cli) return exit_code;
-  std::optional<RunParams> running;  // set once summary.json says "running"
+  std::optional<P> running;  // set once summary.json says "running"
   std::optional<OutputDirLock> lock;  // the output directory is this run's until it returns
   try {
     if (cli->resume) {  // becomes a plain start, a start over it, or a --restart in place
-      const ResumePlan plan = plan_resume(cli->out, load_config(cli->config, cli->overrides, solver), solver);
+      const ResumePlan plan = plan_resume(cli->out, load_config<P>(cli->config, cli->overrides));
       switch (plan.action) {
         case ResumePlan::Action::complete:
           if (!cli->quiet) std::printf("%s: %s; nothing to do\n", std::string(program).c_str(), plan.why.c_str());
@@ -97,10 +116,9 @@ int solver_main(int argc, const char* const* argv, SolverKind solver, std::strin
     }
     std::optional<RunCheckpoint> resume;
     if (!cli->restart.empty()) resume = read_checkpoint(cli->restart);
-    const RunParams params =
-        resume ? restart_params(*cli, *resume, solver) : load_config(cli->config, cli->overrides, solver);
+    const P params = resume ? restart_params<P>(*cli, *resume) : load_config<P>(cli->config, cli->overrides);
     if (cli->dry_run) {
-      print_dry_run(params, solver);
+      print_dry_run(params, solver, to_toml(params));
       return 0;
     }
     // A restart may continue in the checkpoint's own directory without --overwrite.
@@ -121,12 +139,12 @@ int solver_main(int argc, const char* const* argv, SolverKind solver, std::strin
       model.restore_history(resume->history);
     }
     write_file_atomic(cli->out / "config.toml", to_toml(params));
-    write_file_atomic(cli->out / "summary.json", provisional_summary_json(params, solver, "running"));
+    write_file_atomic(cli->out / "summary.json", provisional_summary_json(params, solver, to_json(params), "running"));
     running = params;
     const TimeLoopSetup setup{cli->out, cli->quiet, solver, to_toml(params), resume ? &*resume : nullptr,
                               cli->progress_every};
     const TimeLoopReport report = run_time_loop(model, params, setup);
-    write_file_atomic(cli->out / "summary.json", run_summary_json(params, solver, report));
+    write_file_atomic(cli->out / "summary.json", run_summary_json(params, solver, to_json(params), report));
     return report_outcome(report, program, cli->out, cli->quiet);
   } catch (const Interrupted&) {  // in the model's setup (the time loop handles its own)
     return report_interrupted_setup(program, !cli->restart.empty());
@@ -136,7 +154,8 @@ int solver_main(int argc, const char* const* argv, SolverKind solver, std::strin
     std::cerr << "error: " << e.what() << '\n';
     if (running) {  // never leave a summary that says "running" behind
       try {
-        write_file_atomic(cli->out / "summary.json", provisional_summary_json(*running, solver, "failed", e.what()));
+        write_file_atomic(cli->out / "summary.json",
+                          provisional_summary_json(*running, solver, to_json(*running), "failed", e.what()));
       } catch (const std::exception&) {
         // the error above is the one to report
       }

@@ -1,9 +1,16 @@
 # bendcap::threed — the 3D boundary-element solver on six-node curved triangles, and bendcap-3d.
 file(GLOB BENDCAP_THREED_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER BENDCAP_THREED_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
+list(FILTER BENDCAP_THREED_SOURCES EXCLUDE REGEX ".*/(main|config)\\.cpp$")
+# The 3D solver's configuration alone (threed/config.hpp), for the harness that reads its runs.
+add_library(bendcap_threed_config STATIC config.cpp)
+add_library(bendcap::threed_config ALIAS bendcap_threed_config)
+target_link_libraries(bendcap_threed_config PUBLIC bendcap::common PRIVATE bendcap::warnings)
+if(BENDCAP_FUZZ)
+  return()  # a fuzzing build needs only the configuration
+endif()
 add_library(bendcap_threed STATIC ${BENDCAP_THREED_SOURCES})
 add_library(bendcap::threed ALIAS bendcap_threed)
-target_link_libraries(bendcap_threed PUBLIC bendcap::common PRIVATE Boost::headers bendcap::warnings)
+target_link_libraries(bendcap_threed PUBLIC bendcap::common bendcap::threed_config PRIVATE Boost::headers bendcap::warnings)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(bendcap_threed PUBLIC OpenMP::OpenMP_CXX)
 endif()

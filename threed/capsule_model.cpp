@@ -32,7 +32,7 @@ double signed_area_element(const Eigen::Matrix<double, 3, 6>& X, int k) {
 
 }  // namespace
 
-CapsuleModel::CapsuleModel(const RunParams& params)
+CapsuleModel::CapsuleModel(const Params& params)
     : params_(params),
       mesh_(capsule_mesh(params.shape, params.discretization.level)),
       mechanics_(mesh_, params),
@@ -132,7 +132,7 @@ void CapsuleModel::write_snapshot(const std::filesystem::path& dir, double t, co
   const MembraneLoads loads = mechanics_.all_fields(mesh_, nodes);
   write_plane_loads_csv(dir / ("loads_z0_" + stamp + ".csv"), nodes, loads, trace_nodes_,
                         trace_centroid(trace));
-  if (!params_.output.vtk) return;
+  if (!params_.vtk) return;
   // The velocity and the traction jump that drives it (smoothed, with load_smoothing) from evaluate().
   const CapsuleEvaluation ev = evaluate(state);
   const int n = mesh_.node_count();

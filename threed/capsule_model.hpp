@@ -13,7 +13,7 @@
 #include "common/checkpoint.hpp"
 #include "common/diagnostics.hpp"
 #include "common/model.hpp"
-#include "common/parameters.hpp"
+#include "threed/parameters.hpp"
 #include "threed/boundary_integral.hpp"
 #include "threed/gmres.hpp"
 #include "threed/membrane_mechanics.hpp"
@@ -40,7 +40,7 @@ struct CapsuleEvaluation {
 
 class CapsuleModel {
  public:
-  explicit CapsuleModel(const RunParams& params);
+  explicit CapsuleModel(const Params& params);
   // The quadrature workspace of solver_ points into its own BoundaryIntegral: a model stays where it
   // was built.
   CapsuleModel(const CapsuleModel&) = delete;
@@ -80,7 +80,7 @@ class CapsuleModel {
   }
 
  private:
-  RunParams params_;
+  Params params_;
   TriangleMesh mesh_;
   TractionJump mechanics_;  // from the node positions to the traction jump (3.9)
   MirrorSymmetry symmetry_;  // the targets of the boundary integrals (discretization.symmetry)

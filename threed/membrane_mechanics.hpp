@@ -23,6 +23,7 @@
 #include "common/bending_laws.hpp"
 #include "common/membrane_laws.hpp"
 #include "threed/mesh.hpp"
+#include "threed/parameters.hpp"
 
 namespace bendcap::threed {
 

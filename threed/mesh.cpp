@@ -15,8 +15,6 @@
 namespace bendcap::threed {
 namespace {
 
-constexpr int kMaxLevel = 5;
-
 using Face = std::array<int, 3>;
 
 /// Vertex positions on the unit sphere, grown by midpoint insertion; each edge's midpoint is made

@@ -27,8 +27,13 @@ struct TriangleMesh {
   int element_count() const { return static_cast<int>(elements.size()); }
 };
 
+/// The finest subdivision level of the octahedron.
+inline constexpr int kMaxLevel = 5;
+/// The nodes of the mesh at `level`: 16 * 4^level + 2.
+constexpr long mesh_node_count(int level) { return 16L * (1L << (2 * level)) + 2; }
+
 /// The subdivided octahedron on the unit sphere (every node projected radially onto it):
-/// 8 * 4^level elements, 16 * 4^level + 2 nodes. level in 0..5.
+/// 8 * 4^level elements, mesh_node_count(level) nodes. level in 0..kMaxLevel.
 TriangleMesh unit_sphere_mesh(int level);
 
 /// The mesh of the [shape] section: each node p of unit_sphere_mesh mapped to

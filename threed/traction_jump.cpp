@@ -5,7 +5,7 @@
 
 namespace bendcap::threed {
 
-TractionJump::TractionJump(const TriangleMesh& mesh, const RunParams& params)
+TractionJump::TractionJump(const TriangleMesh& mesh, const Params& params)
     : operator_(params.discretization.bending_operator),
       smoothing_sweeps_(params.discretization.load_smoothing),
       membrane_(MembraneLaw::from_params(params.membrane)),

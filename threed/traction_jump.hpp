@@ -10,7 +10,7 @@
 #include <optional>
 #include <vector>
 
-#include "common/parameters.hpp"
+#include "threed/parameters.hpp"
 #include "threed/membrane_mechanics.hpp"
 #include "threed/mesh.hpp"
 #include "threed/spectral_mechanics.hpp"
@@ -20,7 +20,7 @@ namespace bendcap::threed {
 class TractionJump {
  public:
   /// The laws and the stress-free reference of `params` on `mesh` (its nodes at t = 0).
-  TractionJump(const TriangleMesh& mesh, const RunParams& params);
+  TractionJump(const TriangleMesh& mesh, const Params& params);
 
   /// The loads that drive a step: Δf and the normals (the spectral operator fills no other field),
   /// smoothed with load_smoothing.

@@ -7,7 +7,7 @@
 
 namespace bendcap::threed {
 
-VelocitySolver::VelocitySolver(const TriangleMesh& mesh, const RunParams& params)
+VelocitySolver::VelocitySolver(const TriangleMesh& mesh, const Params& params)
     : equation_{params.fluid.viscosity, params.fluid.viscosity_ratio},
       flow_(params.flow),
       linear_solver_(params.discretization.linear_solver),

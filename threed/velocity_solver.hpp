@@ -11,7 +11,7 @@
 #include <string>
 
 #include "common/checkpoint.hpp"
-#include "common/parameters.hpp"
+#include "threed/parameters.hpp"
 #include "common/velocity_equation.hpp"
 #include "threed/boundary_integral.hpp"
 #include "threed/gmres.hpp"
@@ -30,7 +30,7 @@ class VelocitySolver {
  public:
   /// The quadrature workspace points into the solver's BoundaryIntegral: a solver stays where it
   /// was built.
-  VelocitySolver(const TriangleMesh& mesh, const RunParams& params);
+  VelocitySolver(const TriangleMesh& mesh, const Params& params);
   VelocitySolver(const VelocitySolver&) = delete;
   VelocitySolver& operator=(const VelocitySolver&) = delete;
 

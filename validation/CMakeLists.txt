@@ -1,9 +1,11 @@
 # validation/ — the harness bendcap-validate (suites in data/suites/) and the benchmark binary.
 add_library(bendcap_validation STATIC
   suite.cpp pair_case.cpp run_pool.cpp run_data.cpp checks.cpp pair_check.cpp family_check.cpp profile_check.cpp analytic_checks.cpp
-  reference_check.cpp golden_check.cpp report_json.cpp report_text.cpp study.cpp study_table.cpp slurm_engine.cpp)
+  reference_check.cpp golden_check.cpp report_json.cpp report_text.cpp study.cpp study_table.cpp slurm_engine.cpp
+  solver_configs.cpp)
 add_library(bendcap::validation ALIAS bendcap_validation)
-target_link_libraries(bendcap_validation PUBLIC bendcap::common PRIVATE bendcap::warnings)
+target_link_libraries(bendcap_validation PUBLIC bendcap::common PRIVATE bendcap::axisym_config bendcap::threed_config
+                      bendcap::warnings)
 add_executable(bendcap-validate validate_main.cpp)
 target_link_libraries(bendcap-validate PRIVATE bendcap::validation bendcap::warnings)
 target_compile_definitions(bendcap-validate PRIVATE BENDCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -17,8 +19,9 @@ if(BENDCAP_BUILD_BENCHMARKS AND TARGET bendcap_threed)
 endif()
 
 if(BENDCAP_BUILD_TESTS)
-  add_executable(bendcap_validation_tests tests/harness_test.cpp)
-  target_link_libraries(bendcap_validation_tests PRIVATE bendcap::validation bendcap::warnings GTest::gtest_main)
+  add_executable(bendcap_validation_tests tests/harness_test.cpp tests/solver_config_test.cpp)
+  target_link_libraries(bendcap_validation_tests PRIVATE bendcap::validation bendcap::axisym_config bendcap::threed_config
+                        bendcap::warnings GTest::gtest_main)
   target_compile_definitions(bendcap_validation_tests PRIVATE BENDCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(bendcap_validation_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
@@ -88,8 +91,8 @@ if(BENDCAP_BUILD_TESTS)
   # --pair CASE: a user's own case compared without a suite file.
   add_test(NAME Validation.PairOfAUsersCase
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/pair_case_test.sh $<TARGET_FILE:bendcap-validate>
-                   ${PROJECT_SOURCE_DIR}/data/cases/threed/fig2_spheroid.toml
-                   ${PROJECT_SOURCE_DIR}/data/cases/threed/shear_sphere_G0.1.toml)
+                   ${PROJECT_SOURCE_DIR}/data/cases/pair/fig2_spheroid.toml
+                   ${PROJECT_SOURCE_DIR}/data/cases/threed/fig2_spheroid.toml)
   # cmake --install, a consumer of the package, and the installed harness.
   add_test(NAME Install.PackageConsumerAndInstalledHarness
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})

@@ -46,8 +46,10 @@ namespace {
 
 using clock_type = std::chrono::steady_clock;
 
-bendcap::RunParams figure2(double lambda) {
-  bendcap::RunParams p;
+/// The figure-2 spheroid under bending alone, in the parameters of either solver.
+template <class Params>
+Params figure2(double lambda) {
+  Params p;
   p.shape.kind = bendcap::ShapeKind::spheroid;
   p.shape.axes = {1.0, 2.0, 2.0};
   p.membrane.law = bendcap::MembraneLawKind::none;
@@ -217,12 +219,12 @@ void print_spectrum(const std::string& what, const Eigen::MatrixXd& J, double ja
 // (docs/bending_stability.md): bending alone (flat reference, normal modes: n evaluations) and
 // the law (4.5) alone (E_s = 1, all 3n node components: 3n evaluations), for the given membrane
 // mechanics (default both).
-int spectrum(int level, const std::vector<bendcap::BendingOperator>& operators, bool bending_part, bool elastic_part) {
+int spectrum(int level, const std::vector<bendcap::threed::BendingOperator>& operators, bool bending_part, bool elastic_part) {
   std::printf("# bendcap-bench %s: linearised operators about the unit sphere, level %d, lambda = 1, one thread\n",
               BENDCAP_VERSION, level);
   set_threads(1);
   for (auto op : operators) {
-    bendcap::RunParams p;
+    bendcap::threed::Params p;
     p.shape.kind = bendcap::ShapeKind::sphere;
     p.membrane.law = bendcap::MembraneLawKind::none;
     p.bending.modulus = 1.0;
@@ -263,7 +265,7 @@ void threed_steps(int last_level) {
               "speed-up of 2 threads: median over rounds (range)");
   for (int level = 2; level <= last_level; ++level) {
     for (double lambda : {1.0, 5.0}) {
-      bendcap::RunParams p = figure2(lambda);
+      bendcap::threed::Params p = figure2<bendcap::threed::Params>(lambda);
       p.discretization.level = level;
       const bendcap::threed::CapsuleModel model(p);
       for (bool new_layout : {false, true}) {
@@ -287,7 +289,7 @@ void stokeslet_throughput(int last_level) {
   std::printf("\n## 3D Stokeslet throughput, one thread (pairs = source point - target evaluations)\n");
   set_threads(1);
   for (int level = 2; level <= last_level; ++level) {
-    bendcap::RunParams p = figure2(1.0);
+    bendcap::threed::Params p = figure2<bendcap::threed::Params>(1.0);
     p.discretization.level = level;
     const bendcap::threed::CapsuleModel model(p);
     const Eigen::Matrix3Xd nodes = model.mesh().nodes;
@@ -316,10 +318,10 @@ void membrane_loads(int last_level) {
               "spectral/step", "setup [s]");
   set_threads(1);
   for (int level = 2; level <= last_level; ++level) {
-    bendcap::RunParams p = figure2(1.0);
+    bendcap::threed::Params p = figure2<bendcap::threed::Params>(1.0);
     p.discretization.level = level;
     const bendcap::threed::CapsuleModel nodal(p);
-    p.discretization.bending_operator = bendcap::BendingOperator::spectral;
+    p.discretization.bending_operator = bendcap::threed::BendingOperator::spectral;
     const auto setup_start = clock_type::now();
     const bendcap::threed::CapsuleModel spectral(p);
     const double setup_s = 1e-3 * ms_since(setup_start);
@@ -343,7 +345,7 @@ void membrane_loads(int last_level) {
 // Level 5 (16 386 nodes, degree 89): the model's setup, its memory, and one evaluation at lambda = 1
 // with 1 and 2 threads, part by part.
 void level5_evaluation() {
-  bendcap::RunParams p = figure2(1.0);
+  bendcap::threed::Params p = figure2<bendcap::threed::Params>(1.0);
   p.discretization.level = 5;
   set_threads(2);
   const auto setup_start = clock_type::now();
@@ -369,7 +371,7 @@ void axisym_steps() {
               "speed-up of 2 threads: median over rounds (range)");
   for (double lambda : {1.0, 5.0}) {
     for (int elements : {64, 128, 256}) {
-      bendcap::RunParams p = figure2(lambda);
+      bendcap::axisym::Params p = figure2<bendcap::axisym::Params>(lambda);
       p.discretization.elements = elements;
       const bendcap::axisym::CapsuleModel model(p);
       const ThreadComparison c = axisym_step(model, 5, 4.0);
@@ -407,9 +409,9 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;  // --help: 0; bad usage: 2, as the solvers
   }
   if (spectrum_level >= 0) {
-    std::vector<bendcap::BendingOperator> operators;
-    if (operator_name != "spectral") operators.push_back(bendcap::BendingOperator::nodal);
-    if (operator_name != "nodal") operators.push_back(bendcap::BendingOperator::spectral);
+    std::vector<bendcap::threed::BendingOperator> operators;
+    if (operator_name != "spectral") operators.push_back(bendcap::threed::BendingOperator::nodal);
+    if (operator_name != "nodal") operators.push_back(bendcap::threed::BendingOperator::spectral);
     return spectrum(spectrum_level, operators, part != "elastic", part != "bending");
   }
   std::printf("# bendcap-bench %s: one velocity evaluation (= one Euler step), figure-2 spheroid, bending only, "

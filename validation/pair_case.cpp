@@ -4,8 +4,11 @@
 #include <cctype>
 #include <limits>
 
+#include <toml++/toml.h>
+
 #include "common/config.hpp"
 #include "common/output.hpp"
+#include "validation/solver_configs.hpp"
 
 namespace bendcap::validation {
 namespace fs = std::filesystem;
@@ -23,19 +26,43 @@ std::string plain_name(const fs::path& file) {
 
 RunParams read_case(const PairRequest& r, SolverKind solver) {
   try {
-    return load_config(r.case_file, r.sets, solver);
+    return load_case(solver, r.case_file, r.sets).params;
   } catch (const ConfigError& e) {
     const std::string who = solver == SolverKind::axisym ? "the axisymmetric solver" : "the 3D solver";
     throw UsageError("--pair: " + who + " cannot run this case: " + e.what());
   }
 }
 
+/// UsageError if the case sets a [discretization]: each solver has its own.
+void require_physics_only(const fs::path& case_file) {
+  std::string text;
+  try {
+    text = config_detail::read_config_file(case_file);
+  } catch (const ConfigError& e) {
+    throw UsageError(std::string("--pair: ") + e.what());
+  }
+  toml::table parsed;
+  try {
+    parsed = toml::parse(text, case_file.string());
+  } catch (const toml::parse_error&) {
+    return;  // reading it as a configuration says what is wrong
+  }
+  if (parsed.contains("discretization")) {
+    throw UsageError("--pair: " + case_file.string() +
+                     " has a [discretization] section: a --pair case gives the physics, and each solver has its own "
+                     "discretization; leave it out and choose the resolutions with --elements N (axisym) and "
+                     "--level3d N (3D)");
+  }
+}
+
 }  // namespace
 
 Check pair_check_for_case(const PairRequest& request, const fs::path& data_dir) {
-  const RunParams axisym = read_case(request, SolverKind::axisym);
-  PairRequest threed = request;  // the 3D run's request: the same with its level
+  require_physics_only(request.case_file);
+  PairRequest axisym_request = request, threed = request;  // each run's request: the same with its resolution
+  axisym_request.sets.push_back("discretization.elements=" + std::to_string(request.elements));
   threed.sets.push_back("discretization.level=" + std::to_string(request.level3d));
+  const RunParams axisym = read_case(axisym_request, SolverKind::axisym);
   (void)read_case(threed, SolverKind::threed);
 
   const double t_end = axisym.time.t_end;
@@ -52,14 +79,15 @@ Check pair_check_for_case(const PairRequest& request, const fs::path& data_dir) 
   c.name = "pair-" + plain_name(request.case_file);
   c.suite = "--pair";
   c.kind = "pair";
-  c.title = "Axisymmetric and 3D (level " + std::to_string(request.level3d) + ") solvers on " +
+  c.title = "Axisymmetric (" + std::to_string(request.elements) + " elements) and 3D (level " +
+            std::to_string(request.level3d) + ") solvers on " +
             request.case_file.filename().string();
   c.description = "bendcap-validate --pair " + request.case_file.string() +
                   ": the 3D run against the axisymmetric reference at t = " + snapshots + ".";
   c.data_dir = data_dir;
   const fs::path case_file = fs::absolute(request.case_file);
   const std::string snapshot_set = "output.snapshots=[" + snapshots + "]";
-  std::vector<std::string> axisym_sets = request.sets, threed_sets = threed.sets;
+  std::vector<std::string> axisym_sets = axisym_request.sets, threed_sets = threed.sets;
   axisym_sets.push_back(snapshot_set);
   threed_sets.push_back(snapshot_set);
   c.runs.push_back({"axisym", "axisym", case_file, axisym_sets});

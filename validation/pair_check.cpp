@@ -123,7 +123,7 @@ void evaluate_pair(const Check& check, const LoadedRuns& runs, CheckResult& resu
     p.integer_x = true;
     Series sa{"max rel. diff a", {}, {}, "o-", 0}, sb{"max rel. diff b", {}, {}, "s-", 1}, sd{"max abs. diff D", {}, {}, "^-", 2};
     for (size_t i = 1; i < runs.size(); ++i) {
-      const double level = runs[i].params.discretization.level;
+      const double level = runs[i].mesh_resolution;
       sa.x.push_back(level), sa.y.push_back(disc[i].rel_a);
       sb.x.push_back(level), sb.y.push_back(disc[i].rel_b);
       sd.x.push_back(level), sd.y.push_back(disc[i].abs_D);

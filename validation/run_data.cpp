@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "common/config.hpp"
+#include "validation/solver_configs.hpp"
 
 namespace bendcap::validation {
 namespace fs = std::filesystem;
@@ -95,8 +96,8 @@ double RunData::param(const std::string& section, const std::string& key, double
 }
 
 std::string RunData::resolution() const {
-  if (solver == "axisym") return "axisym, " + std::to_string(params.discretization.elements) + " elements";
-  return "3D, level " + std::to_string(params.discretization.level);
+  if (solver == "axisym") return "axisym, " + std::to_string(mesh_resolution) + " elements";
+  return "3D, level " + std::to_string(mesh_resolution);
 }
 
 double RunData::t_end() const {
@@ -157,7 +158,9 @@ RunData load_run(const fs::path& dir, const std::string& solver) {
   const std::string config_text = read_all(config_file);
   try {
     r.config = toml::parse(config_text, config_file.string());
-    r.params = parse_config(config_text, config_file.string(), {}, solver == "axisym" ? SolverKind::axisym : SolverKind::threed);
+    const SolverConfig resolved = parse_run_config(solver_kind(solver), config_text, config_file.string());
+    r.params = resolved.params;
+    r.mesh_resolution = resolved.mesh_resolution;
   } catch (const toml::parse_error& e) {
     throw std::runtime_error(config_file.string() + ": " + std::string(e.description()));
   } catch (const ConfigError& e) {

@@ -42,7 +42,8 @@ struct RunData {
   std::string solver;                   ///< "axisym" or "3d"
   Table series;                         ///< timeseries.csv
   toml::table config;                   ///< config.toml, the resolved configuration, as a table
-  RunParams params;                     ///< the same, read by the solvers' own parser (parse_config)
+  RunParams params;                     ///< the same, read by the solver's own parser (solver_configs.hpp)
+  int mesh_resolution = 0;              ///< axisym: discretization.elements; 3D: discretization.level
   std::string version;                  ///< from summary.json
   std::string status;                   ///< from summary.json: complete, failed, interrupted, running
   double solver_wall_seconds = 0;       ///< from summary.json

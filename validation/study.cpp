@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "common/config.hpp"
+#include "validation/solver_configs.hpp"
 #include "common/json.hpp"
 #include "common/output.hpp"
 
@@ -115,7 +116,7 @@ std::vector<std::string> run_sets(const Study& study, const std::vector<std::str
   }
   const auto resolved = [&] {
     try {
-      return load_config(case_file, sets, solver);
+      return load_case(solver, case_file, sets).params;
     } catch (const ConfigError& e) {
       fail(study.file, "run " + run + ": " + e.what());
     }

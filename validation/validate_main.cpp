@@ -235,6 +235,9 @@ int main(int argc, char** argv) {
   app.add_option("--level3d", pair.level3d, "With --pair: the 3D run's discretization.level (default 3)")
       ->check(CLI::Range(0, 5))
       ->needs(pair_option);
+  app.add_option("--elements", pair.elements, "With --pair: the axisymmetric run's discretization.elements (default 64)")
+      ->check(CLI::Range(8, 4096))
+      ->needs(pair_option);
   app.add_option("--times", pair.times, "With --pair: comparison times, e.g. 0.25,0.5,0.75 (default t_end/3, 2 t_end/3, t_end)")
       ->delimiter(',')
       ->type_name("T1,T2,...")

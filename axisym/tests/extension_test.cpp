@@ -15,7 +15,7 @@ namespace {
 
 TEST(AxisymExtension, DropReachesTaylorSmallDeformation) {
   for (double lambda : {1.0, 5.0}) {
-    RunParams p;
+    Params p;
     p.shape.kind = ShapeKind::sphere;
     p.membrane.law = MembraneLawKind::none;
     p.membrane.surface_tension = 1.0;

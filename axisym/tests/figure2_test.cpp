@@ -13,8 +13,8 @@
 namespace bendcap::axisym {
 namespace {
 
-RunParams figure2_params(ShapeKind shape, int elements) {
-  RunParams p;
+Params figure2_params(ShapeKind shape, int elements) {
+  Params p;
   p.shape.kind = shape;
   p.shape.axes = {1.0, 2.0, 2.0};
   p.membrane.law = MembraneLawKind::none;
@@ -25,7 +25,7 @@ RunParams figure2_params(ShapeKind shape, int elements) {
 }
 
 // Diagnostics at the requested times (RKC with fixed dt).
-std::vector<ShapeDiagnostics> relax(const RunParams& p, double dt, const std::vector<double>& times) {
+std::vector<ShapeDiagnostics> relax(const Params& p, double dt, const std::vector<double>& times) {
   const CapsuleModel model(p);
   Eigen::VectorXd y = model.initial_state();
   TimeStepper stepper(IntegratorKind::rkc);

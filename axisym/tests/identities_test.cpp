@@ -14,8 +14,8 @@
 namespace bendcap::axisym {
 namespace {
 
-RunParams sphere_params(double lambda) {
-  RunParams p;
+Params sphere_params(double lambda) {
+  Params p;
   p.shape.kind = ShapeKind::sphere;
   p.membrane.law = MembraneLawKind::none;
   p.fluid.viscosity_ratio = lambda;
@@ -29,7 +29,7 @@ constexpr double kStillTol = 1e-8;
 
 TEST(AxisymIdentities, SphereUnderUniformTensionDoesNotMove) {
   for (double lambda : {1.0, 5.0}) {
-    RunParams p = sphere_params(lambda);
+    Params p = sphere_params(lambda);
     p.membrane.surface_tension = 1.0;
     const CapsuleModel model(p);
     const CapsuleEvaluation ev = model.evaluate(model.initial_state());
@@ -41,7 +41,7 @@ TEST(AxisymIdentities, SphereUnderUniformTensionDoesNotMove) {
 TEST(AxisymIdentities, SphereUnderUniformElasticTensionDoesNotMove) {
   // A uniformly inflated sphere (radius 1 against a reference of radius 1/1.1) with law (4.5):
   // isotropic tension, so Delta f is normal and uniform.
-  RunParams p = sphere_params(1.0);
+  Params p = sphere_params(1.0);
   p.membrane.law = MembraneLawKind::pozrikidis2001;
   p.membrane.elastic_modulus = 1.0;
   const CapsuleModel model(p);
@@ -54,7 +54,7 @@ TEST(AxisymIdentities, SphereUnderUniformElasticTensionDoesNotMove) {
 
 TEST(AxisymIdentities, SphereWithBendingAloneDoesNotMove) {
   for (BendingLawKind law : {BendingLawKind::cartesian, BendingLawKind::zarda, BendingLawKind::zarda_reduced}) {
-    RunParams p = sphere_params(1.0);
+    Params p = sphere_params(1.0);
     p.bending.modulus = 1.0;
     p.bending.law = law;
     const CapsuleModel model(p);
@@ -105,7 +105,7 @@ TEST(AxisymIdentities, DoubleLayerReproducesAxialTranslation) {
 }
 
 TEST(AxisymGeometry, SpheroidCurvaturesAreSpectrallyAccurateIncludingPoles) {
-  RunParams p;
+  Params p;
   p.shape.kind = ShapeKind::spheroid;
   p.shape.axes = {1.0, 2.0, 2.0};
   p.bending.modulus = 1.0;
@@ -125,7 +125,7 @@ TEST(AxisymGeometry, SpheroidCurvaturesAreSpectrallyAccurateIncludingPoles) {
 }
 
 TEST(AxisymGeometry, VolumeAndAreaOfASpheroidAreExact) {
-  RunParams p;
+  Params p;
   p.shape.kind = ShapeKind::spheroid;
   p.shape.axes = {1.0, 2.0, 2.0};
   p.discretization.elements = 32;
@@ -144,7 +144,7 @@ TEST(AxisymGeometry, VolumeAndAreaOfASpheroidAreExact) {
 // largest half-thickness of the profile less its half-thickness on the axis, here from the
 // reference shape sampled densely (the solver's a comes from its spline, refined between nodes).
 TEST(AxisymGeometry, DimpleIsZeroForASpheroidAndTheProfileDepthForTheBiconcaveDisk) {
-  RunParams p;
+  Params p;
   p.shape.kind = ShapeKind::spheroid;
   p.shape.axes = {1.0, 2.0, 2.0};
   p.discretization.elements = 48;

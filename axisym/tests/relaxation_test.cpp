@@ -19,7 +19,7 @@ constexpr double kRateTol = 1e-3;
 
 // Decay rate of D for a nearly spherical prolate spheroid (axes 1 + eps : 1 : 1), measured by
 // fitting ln D(t) at two times.
-double measured_rate(RunParams p, double t_end, int steps, IntegratorKind integrator) {
+double measured_rate(Params p, double t_end, int steps, IntegratorKind integrator) {
   p.shape.kind = ShapeKind::spheroid;
   p.shape.axes = {1.0 + 1e-4, 1.0, 1.0};
   p.discretization.elements = 32;
@@ -37,7 +37,7 @@ double measured_rate(RunParams p, double t_end, int steps, IntegratorKind integr
 // Drop: s = 40 (lambda + 1) / ((2 lambda + 3)(19 lambda + 16)) gamma / (mu a) (Taylor; Rallison 1984).
 TEST(AxisymRelaxation, DropL2RateMatchesTheory) {
   for (double lambda : {1.0, 5.0}) {
-    RunParams p;
+    Params p;
     p.membrane.law = MembraneLawKind::none;
     p.membrane.surface_tension = 1.0;
     p.fluid.viscosity_ratio = lambda;
@@ -53,7 +53,7 @@ TEST(AxisymRelaxation, DropL2RateMatchesTheory) {
 // 72/35 at lambda = 1 and 344/481 at lambda = 5.
 TEST(AxisymRelaxation, BendingL2RateMatchesLambTheory) {
   for (double lambda : {1.0, 5.0}) {
-    RunParams p;
+    Params p;
     p.membrane.law = MembraneLawKind::none;
     p.bending.modulus = 1.0;
     p.fluid.viscosity_ratio = lambda;
@@ -65,7 +65,7 @@ TEST(AxisymRelaxation, BendingL2RateMatchesLambTheory) {
 
 // Bending and an isotropic tension together: the linear rates add (docs/bending_mode_theory.md, section 7).
 TEST(AxisymRelaxation, BendingAndTensionRatesAdd) {
-  RunParams p;
+  Params p;
   p.membrane.law = MembraneLawKind::none;
   p.membrane.surface_tension = 2.0;
   p.bending.modulus = 1.0;

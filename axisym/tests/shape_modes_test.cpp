@@ -16,7 +16,7 @@ TEST(ShapeModeColumns, AxisymFindsTheGivenAmplitudesToRounding) {
   // r = R (1 + sum eps Y) holds only the given degrees about the origin, and the centroid moves by
   // too little to add others: the spectral meridian measures the amplitudes to 4e-11 relative and
   // the other degrees at 4e-12 or below (32 elements); 1e-7 and 1e-10 leave room for rounding.
-  RunParams p = bending_modes({{2, 0, 1e-3}, {5, 0, -2e-3}});
+  axisym::Params p = bending_modes<axisym::Params>({{2, 0, 1e-3}, {5, 0, -2e-3}});
   p.discretization.elements = 32;
   const axisym::CapsuleModel model(p);
   EXPECT_NEAR(initial_column(model, "mode_2") / 1e-3, 1.0, 1e-7);

@@ -9,7 +9,7 @@ namespace bendcap::axisym {
 namespace {
 
 CapsuleModel spheroid_model() {
-  RunParams p;
+  Params p;
   p.bending.modulus = 1.0;
   p.discretization.elements = 16;
   return CapsuleModel(p);

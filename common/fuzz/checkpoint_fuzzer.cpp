@@ -11,8 +11,10 @@
 #include <cstdlib>
 #include <string>
 
+#include "axisym/config.hpp"
 #include "common/checkpoint.hpp"
 #include "common/config.hpp"
+#include "threed/config.hpp"
 
 namespace {
 
@@ -30,7 +32,10 @@ void read_as_a_restart_would(const std::string& bytes) {
     std::abort();
   }
   try {
-    (void)parse_config(c.config_toml, "fuzz-input:config", {}, c.solver);
+    if (c.solver == SolverKind::axisym)
+      (void)parse_saved_config<axisym::Params>(c.config_toml, "fuzz-input:config");
+    else
+      (void)parse_saved_config<threed::Params>(c.config_toml, "fuzz-input:config");
   } catch (const ConfigError&) {
   }
 }

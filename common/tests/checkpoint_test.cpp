@@ -200,18 +200,16 @@ TEST(Checkpoint, AHeaderThatDisagreesWithThePayloadIsRefused) {
 }
 
 TEST(RestartConflicts, NameEveryKeyThatMayNotChange) {
-  const RunParams a = parse_config("[bending]\nmodulus = 1.0\n", "a.toml", {}, SolverKind::threed);
-  RunParams b = a;
-  EXPECT_TRUE(restart_conflicts(a, b).empty());
-  b.time.t_end = 10.0;
-  b.time.volume_change_limit = 0.2;
-  b.output.every = 0.5;
-  b.output.checkpoint_every = 1.0;
-  b.output.vtk = false;
-  EXPECT_TRUE(restart_conflicts(a, b).empty()) << "only t_end, volume_change_limit and output.* changed";
-  b.discretization.level = 2;
-  b.time.dt = 1e-4;
-  const std::vector<std::string> c = restart_conflicts(a, b);
+  EXPECT_TRUE(restart_conflicts({}).empty());
+  std::vector<ConfigDifference> d = {{"time.t_end", "0.75", "10.0"},
+                                     {"time.volume_change_limit", "0.05", "0.2"},
+                                     {"output.every", "0.01", "0.5"},
+                                     {"output.checkpoint_every", "0.0", "1.0"},
+                                     {"output.vtk", "true", "false"}};
+  EXPECT_TRUE(restart_conflicts(d).empty()) << "only t_end, volume_change_limit and output.* changed";
+  d.push_back({"discretization.level", "3", "2"});
+  d.push_back({"time.dt", "5e-04", "1e-04"});
+  const std::vector<std::string> c = restart_conflicts(d);
   ASSERT_EQ(c.size(), 2u);
   EXPECT_EQ(c[0], "discretization.level (checkpoint 3, now 2)");
   EXPECT_EQ(c[1], "time.dt (checkpoint 5e-04, now 1e-04)");

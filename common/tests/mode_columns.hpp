@@ -12,8 +12,10 @@
 
 namespace bendcap::test {
 
-inline RunParams bending_modes(std::vector<ShapeMode> modes) {
-  RunParams p;
+/// In the parameters P of either solver.
+template <class P>
+P bending_modes(std::vector<ShapeMode> modes) {
+  P p;
   p.membrane.law = MembraneLawKind::none;
   p.bending.modulus = 1.0;
   p.shape.kind = ShapeKind::modes;

@@ -63,8 +63,12 @@ class ToyModel {
   mutable long evaluations_ = 0;
 };
 
+/// The configuration text a checkpoint of the toy runs carries (the time loop stores, never reads it).
+constexpr const char* kToyConfig = "[bending]\nmodulus = 1.0\n";
+
 RunParams toy_params(IntegratorKind integrator, long steps) {
-  RunParams p = parse_config("[bending]\nmodulus = 1.0\n", "toy.toml", {}, SolverKind::axisym);
+  RunParams p;
+  p.bending.modulus = 1.0;
   p.time.integrator = integrator;
   p.time.dt = 1.0 / 64.0;  // exact in binary: any t_end = k dt keeps the step
   p.time.t_end = double(steps) / 64.0;
@@ -76,7 +80,7 @@ RunParams toy_params(IntegratorKind integrator, long steps) {
 TimeLoopReport run(const ToyModel& model, const RunParams& p, const fs::path& dir, const RunCheckpoint* resume = nullptr) {
   install_interrupt_handlers();  // clears an earlier request
   fs::create_directories(dir);
-  return run_time_loop(model, p, TimeLoopSetup{dir, true, SolverKind::axisym, to_toml(p), resume});
+  return run_time_loop(model, p, TimeLoopSetup{dir, true, SolverKind::axisym, kToyConfig, resume});
 }
 
 class TimeLoopRestart : public ::testing::TestWithParam<IntegratorKind> {};
@@ -187,7 +191,7 @@ TEST(TimeLoopTrouble, VolumeBeyondTheConfiguredLimitFails) {
     ShapeDiagnostics diagnostics(const Eigen::VectorXd& y) const { return {y(0), 2.0, y(0), y(1), y(2)}; }
   };
   p.time.volume_change_limit = 0.05;  // V = y0 = exp(-t) loses 5 % at t = 0.051: step 4
-  const TimeLoopReport r = run_time_loop(Shrinking(), p, TimeLoopSetup{dir, true, SolverKind::axisym, to_toml(p)});
+  const TimeLoopReport r = run_time_loop(Shrinking(), p, TimeLoopSetup{dir, true, SolverKind::axisym, kToyConfig});
   EXPECT_EQ(r.status, RunStatus::failed);
   EXPECT_NE(r.trouble.find("step 4 "), std::string::npos) << r.trouble;
   EXPECT_NE(r.trouble.find("runaway volume change"), std::string::npos) << r.trouble;
@@ -261,7 +265,7 @@ TEST(TimeLoopCheckpoints, AWallClockIntervalWritesCheckpointsDuringTheRun) {
     install_interrupt_handlers();
     fs::create_directories(out);
     Watching model(out / "checkpoint.bin");
-    TimeLoopSetup setup{out, true, SolverKind::axisym, to_toml(p), nullptr};
+    TimeLoopSetup setup{out, true, SolverKind::axisym, kToyConfig, nullptr};
     setup.checkpoint_wall_seconds = wall_seconds;
     const TimeLoopReport report = run_time_loop(model, p, setup);
     return std::pair{report, model.seen};

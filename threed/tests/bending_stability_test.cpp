@@ -27,8 +27,8 @@ namespace bendcap::threed {
 namespace {
 
 // The sphere with bending alone (flat reference, E_s = 0, lambda = 1) at a level and operator.
-RunParams bending_sphere(int level, BendingOperator op) {
-  RunParams p;
+Params bending_sphere(int level, BendingOperator op) {
+  Params p;
   p.shape.kind = ShapeKind::sphere;
   p.membrane.law = MembraneLawKind::none;
   p.bending.modulus = 1.0;
@@ -107,7 +107,7 @@ TEST(ThreedStability, SpectralOperatorHasNoGrowingModeAboutTheSphereAndLambsRate
 // the node-wise operator has growing modes.
 TEST(ThreedStability, SpectralElasticOperatorHasNoGrowingModeAboutTheSphere) {
   const auto rightmost = [](BendingOperator op) {
-    RunParams p;
+    Params p;
     p.shape.kind = ShapeKind::sphere;
     p.membrane.law = MembraneLawKind::pozrikidis2001;
     p.membrane.elastic_modulus = 1.0;
@@ -128,7 +128,7 @@ TEST(ThreedStability, SpectralElasticOperatorHasNoGrowingModeAboutTheSphere) {
 // b = 1.0018, D = 4.5e-4, volume change -6.5e-4 (the full capsule: the same to 1e-4, volume
 // -7.2e-4); axisym (data/cases/axisym/fig2_spheroid.toml, dt = 0.01): 0.99933, 1.00030, 4.8e-4.
 TEST(ThreedStabilitySlow, WeakOperatorCarriesTheFigure2SpheroidToTheSphere) {
-  RunParams p;
+  Params p;
   p.shape.kind = ShapeKind::spheroid;
   p.shape.axes = {1.0, 2.0, 2.0};
   p.membrane.law = MembraneLawKind::none;
@@ -165,7 +165,7 @@ struct StiffShearRun {
   double D_at_4 = 0.0, D_at_5 = 0.0, volume_change = 0.0;
 };
 StiffShearRun stiffest_figure3_run(BendingOperator op, int smoothing) {
-  RunParams p;
+  Params p;
   p.shape.kind = ShapeKind::sphere;
   p.membrane.law = MembraneLawKind::pozrikidis2001;
   p.membrane.elastic_modulus = 5.0;  // G = 0.2

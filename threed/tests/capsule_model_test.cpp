@@ -30,7 +30,7 @@ using test::shear_history;
 
 // node_motion = normal: each node moves with (n . u) n of the fluid velocity u of evaluate().
 TEST(ThreedNodeMotion, NormalMotionKeepsTheNormalPartOfTheFluidVelocity) {
-  RunParams p = drop_params(1.0, 2);
+  Params p = drop_params(1.0, 2);
   p.shape.axes = {1.0, 2.0, 2.0};
   p.discretization.node_motion = NodeMotion::normal;
   const CapsuleModel model(p);
@@ -51,7 +51,7 @@ TEST(ThreedNodeMotion, NormalMotionKeepsTheNormalPartOfTheFluidVelocity) {
 // makes a half revolution in pi / omega, so 4 pi / (k T) = 2 omega / k from then on, 0 before;
 // tt_frequency_orbit, from the turn of all trace points between rows, is the same from the second row.
 TEST(ThreedTankTreading, FrequencyOfARigidRotationIsTwiceItsAngularVelocityOverTheShearRate) {
-  RunParams p = drop_params(1.0, 1);
+  Params p = drop_params(1.0, 1);
   p.shape.axes = {1.0, 2.0, 2.0};
   p.flow.kind = FlowKind::simple_shear;
   p.flow.rate = 0.5;
@@ -78,7 +78,7 @@ TEST(ThreedTankTreading, FrequencyOfARigidRotationIsTwiceItsAngularVelocityOverT
 TEST(ThreedIdentities, SphereUnderUniformTensionStaysStillToDiscretisationAccuracy) {
   double previous = 0.0;
   for (int level = 1; level <= 3; ++level) {
-    RunParams p;
+    Params p;
     p.shape.kind = ShapeKind::sphere;
     p.membrane.law = MembraneLawKind::none;
     p.membrane.surface_tension = 1.0;
@@ -98,7 +98,7 @@ TEST(ThreedIdentities, SphereUnderUniformTensionStaysStillToDiscretisationAccura
 // the velocity of a tense 1:2:3 ellipsoid (level 2) converges as they rise, against 8 points
 // (measured gaps, relative to the largest velocity: 1.3e-2, 3.8e-4, 1.1e-5 at 2, 4, 6 points).
 TEST(ThreedQuadrature, SingularGaussPointsOfTheConfigurationConverge) {
-  RunParams p;
+  Params p;
   p.shape.kind = ShapeKind::spheroid;
   p.shape.axes = {1.0, 2.0, 3.0};
   p.membrane.law = MembraneLawKind::none;
@@ -128,7 +128,7 @@ TEST(ThreedQuadrature, SingularGaussPointsOfTheConfigurationConverge) {
 // tolerance 1e-10 at lambda != 1 (measured 5e-12).
 TEST(ThreedSymmetry, MirroredHalfComputationMatchesTheFullOne) {
   for (double lambda : {1.0, 3.0}) {
-    RunParams p;
+    Params p;
     p.shape.kind = ShapeKind::spheroid;
     p.shape.axes = {1.3, 1.0, 0.9};
     p.shape.rotation = {0.0, 0.0, 30.0};
@@ -160,7 +160,7 @@ TEST(ThreedSymmetry, MirroredHalfComputationMatchesTheFullOne) {
 // by themselves. Measured, in units of the largest load: two sweeps change the load by 0.70 and
 // alone raise its torque from 3.1e-3 to 4.4e-2; with the restoration it stays at 3.1e-3 to rounding.
 TEST(ThreedLoadSmoothing, KeepsTheNetForceAndTorqueOfTheLoad) {
-  RunParams p;
+  Params p;
   p.shape.kind = ShapeKind::biconcave;
   p.shape.rotation = {10.0, 0.0, -45.0};
   p.membrane.law = MembraneLawKind::pozrikidis2001;
@@ -210,7 +210,7 @@ TEST(ThreedRelaxationSlow, DropL2RateWithinTwoPercentAtLevel3) {
 // docs/bending_mode_theory.md within 2 % (measured -1.27 %, the node-wise scheme -0.8 %; the
 // nonlinear shift at eps = 0.02 is about -0.8 %).
 TEST(ThreedRelaxationSlow, BendingL2RateWithinTwoPercentAtLevel3) {
-  RunParams p = drop_params(1.0, 3);
+  Params p = drop_params(1.0, 3);
   p.membrane.surface_tension = 0.0;
   p.bending.modulus = 1.0;
   const double rate = decay_rate(CapsuleModel(p), IntegratorKind::rkc, 0.1, 25);

@@ -15,8 +15,8 @@
 namespace bendcap::threed::test {
 
 /// A 1.02:1:1 prolate drop under surface tension 1 (E_s = 0), viscosity ratio lambda.
-inline RunParams drop_params(double lambda, int level) {
-  RunParams p;
+inline Params drop_params(double lambda, int level) {
+  Params p;
   p.shape.kind = ShapeKind::spheroid;
   p.shape.axes = {1.02, 1.0, 1.0};  // eps = 0.02: well above the level-3 discretisation noise
   p.membrane.law = MembraneLawKind::none;
@@ -39,7 +39,7 @@ double decay_rate(const Model& model, IntegratorKind integrator, double t_end, i
 
 /// D_xy(kt) of a spherical capsule in simple shear (law 4.5, no bending, lambda = 1).
 inline std::vector<std::pair<double, double>> shear_history(double G, int level, double t_end, double dt) {
-  RunParams p;
+  Params p;
   p.shape.kind = ShapeKind::sphere;
   p.membrane.law = MembraneLawKind::pozrikidis2001;
   p.membrane.elastic_modulus = 1.0 / G;

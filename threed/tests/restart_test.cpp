@@ -15,6 +15,7 @@
 #include "common/tests/scratch_files.hpp"
 #include "common/time_loop.hpp"
 #include "threed/capsule_model.hpp"
+#include "threed/config.hpp"
 
 namespace bendcap::threed {
 namespace {
@@ -22,8 +23,8 @@ namespace {
 namespace fs = std::filesystem;
 
 /// The figure-2 spheroid at level 2 under bending in simple shear, rkc with steps of 0.025, to step `steps`.
-RunParams relaxation(long steps) {
-  RunParams p;
+Params relaxation(long steps) {
+  Params p;
   p.shape.kind = ShapeKind::spheroid;
   p.shape.axes = {1.0, 2.0, 2.0};
   p.membrane.law = MembraneLawKind::none;
@@ -36,11 +37,11 @@ RunParams relaxation(long steps) {
   p.time.t_end = 0.025 * double(steps);
   p.output.every = p.time.dt;
   p.output.snapshots = {};
-  p.output.vtk = false;
+  p.vtk = false;
   return p;
 }
 
-TimeLoopReport run(const CapsuleModel& model, const RunParams& p, const fs::path& dir,
+TimeLoopReport run(const CapsuleModel& model, const Params& p, const fs::path& dir,
                    const RunCheckpoint* resume = nullptr) {
   install_interrupt_handlers();
   fs::create_directories(dir);

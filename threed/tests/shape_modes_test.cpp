@@ -18,7 +18,7 @@ using test::initial_column;
 TEST(ShapeModeColumns, ThreedFindsTheGivenAmplitudeAboveTheContentOfItsMesh) {
   // Level 3: the octahedral mesh of a sphere has degree-4 and 6 content of 2.5e-5 and 1.8e-5
   // (cubic symmetry) and none of degree 2, 3 or 5 (1e-15).
-  RunParams sphere;
+  threed::Params sphere;
   sphere.shape.kind = ShapeKind::sphere;
   sphere.shape.axes = ShapeParams{}.axes;
   sphere.bending.modulus = 1.0;
@@ -29,7 +29,7 @@ TEST(ShapeModeColumns, ThreedFindsTheGivenAmplitudeAboveTheContentOfItsMesh) {
   // One mode of 5e-3: found within 2.4e-4, 7.3e-4 and 1.6e-3 relative for l = 2, 3, 4 (l = 4 on
   // top of the mesh's own degree-4 content, 0.5 % of 5e-3); 5e-3 is what the mesh content allows.
   for (const ShapeMode& mode : {ShapeMode{2, 0, 5e-3}, ShapeMode{3, 2, 5e-3}, ShapeMode{4, -1, 5e-3}}) {
-    RunParams p = bending_modes({mode});
+    threed::Params p = bending_modes<threed::Params>({mode});
     p.discretization.level = 3;
     const threed::CapsuleModel model(p);
     EXPECT_NEAR(initial_column(model, "mode_" + std::to_string(mode.degree)) / mode.amplitude, 1.0, 5e-3)

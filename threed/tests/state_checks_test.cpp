@@ -10,8 +10,8 @@
 namespace bendcap::threed {
 namespace {
 
-RunParams spheroid_params(double lambda) {
-  RunParams p;
+Params spheroid_params(double lambda) {
+  Params p;
   p.bending.modulus = 1.0;
   p.fluid.viscosity_ratio = lambda;
   p.discretization.level = 1;

@@ -13,7 +13,7 @@ namespace {
 // from the secant: at h = 1e-3 it starts about 1e-3 closer, and GMRES gains about a factor 10 per
 // iteration here, so it saves at least 2. Both solve to the same tolerance: the velocities agree to it.
 TEST(VelocitySolver, SecantInitialGuessSavesIterationsAlongAPathOfStates) {
-  RunParams p;
+  Params p;
   p.fluid.viscosity_ratio = 5.0;
   p.flow.kind = FlowKind::simple_shear;
   ShapeParams shape;  // the 1:2:2 spheroid

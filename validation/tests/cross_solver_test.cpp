@@ -25,7 +25,8 @@ using threed::test::shear_history;
 // errors 2.2e-3, 8.0e-5, 1.4e-5 at levels 2, 3, 4 (the node-wise scheme: 0.15, 1.9e-2, 2.7e-3);
 // D_xy 0.20233, 0.20262, 0.20264.
 TEST(CrossSolverSlow, ThreedRelaxationAndShearConvergeFromLevel2To4) {
-  RunParams axi = drop_params(1.0, 0);
+  axisym::Params axi;
+  static_cast<RunParams&>(axi) = drop_params(1.0, 0);  // the same physics
   axi.discretization.elements = 32;
   const double reference = decay_rate(axisym::CapsuleModel(axi), IntegratorKind::rk4, 1.0, 10);
   std::vector<double> rate_error, shear;

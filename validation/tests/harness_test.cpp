@@ -11,6 +11,7 @@
 #include "common/config.hpp"
 #include "common/output.hpp"
 #include "common/tests/scratch_files.hpp"
+#include "threed/config.hpp"
 #include "validation/checks.hpp"
 #include "validation/report.hpp"
 #include "validation/study.hpp"
@@ -257,9 +258,8 @@ TEST(HarnessData, CsvAndInterpolation) {
 TEST(HarnessData, RunOutputsAreReadByTheirFormatsParsers) {
   const fs::path d = temp_dir("run");
   write(d / "timeseries.csv", "t,volume,area,a,b,D\n0,4.18,12.5,1,1,0\n");
-  RunParams p = parse_config("[membrane]\nelastic_modulus = 2.0\n[bending]\nmodulus = 0.1\n[flow]\nkind = \"simple_shear\"\n"
-                             "rate = 0.5\n",
-                             "test", {}, SolverKind::threed);
+  const auto p = parse_config<threed::Params>(
+      "[membrane]\nelastic_modulus = 2.0\n[bending]\nmodulus = 0.1\n[flow]\nkind = \"simple_shear\"\nrate = 0.5\n", "test");
   write(d / "config.toml", to_toml(p));
   write(d / "summary.json",
         "{\"error\": \"a \\\"wall_seconds\\\": 7 in a string\", \"provenance\": {\"wall_seconds\": 99, \"version\": \"x\"},\n"

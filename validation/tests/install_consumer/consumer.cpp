@@ -4,16 +4,17 @@
 #include <cstdio>
 
 #include "axisym/capsule_model.hpp"
-#include "common/config.hpp"
+#include "axisym/config.hpp"
 #include "threed/capsule_model.hpp"
+#include "threed/config.hpp"
 
 int main() {
   using namespace bendcap;
   const char* spheroid = "[shape]\nkind = \"spheroid\"\naxes = [1.0, 2.0, 2.0]\n[bending]\nmodulus = 1.0\n";
-  RunParams a = parse_config(spheroid, "consumer", {"discretization.elements=16"}, SolverKind::axisym);
+  const auto a = parse_config<axisym::Params>(spheroid, "consumer", {"discretization.elements=16"});
   const axisym::CapsuleModel axisym_model(a);
   const Eigen::VectorXd u_axisym = axisym_model.velocity(axisym_model.initial_state());
-  RunParams t = parse_config(spheroid, "consumer", {"discretization.level=1"}, SolverKind::threed);
+  const auto t = parse_config<threed::Params>(spheroid, "consumer", {"discretization.level=1"});
   const threed::CapsuleModel threed_model(t);
   const Eigen::VectorXd u_threed = threed_model.velocity(threed_model.initial_state());
   std::printf("consumer: |u| axisym %.6g (%ld unknowns), 3D %.6g (%ld unknowns)\n", u_axisym.norm(),

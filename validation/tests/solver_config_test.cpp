@@ -1,12 +1,15 @@
-// Tests of common/config: TOML -> RunParams, overrides, strict errors (with the corpus
-// data/cases/bad/*.toml), TOML/JSON output, enum spellings; and derived_groups.
-
-#include "common/config.hpp"
+// Tests of the configuration reader (common/config.hpp) with the two solvers' schemas
+// (axisym/config.hpp, threed/config.hpp): TOML -> parameters, overrides, strict errors (with the
+// corpus data/cases/bad/*.toml), TOML/JSON output, enum spellings, the configurations of earlier
+// versions; and derived_groups.
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "axisym/config.hpp"
+#include "common/config.hpp"
 #include "common/tests/scratch_files.hpp"
+#include "threed/config.hpp"
 
 #include <sys/stat.h>
 
@@ -22,8 +25,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// Expects every field of `a` and `b` to be equal.
-void expect_same(const RunParams& a, const RunParams& b) {
+/// Expects every shared field of `a` and `b` to be equal.
+void expect_same_shared(const RunParams& a, const RunParams& b) {
   EXPECT_EQ(a.fluid.viscosity, b.fluid.viscosity);
   EXPECT_EQ(a.fluid.viscosity_ratio, b.fluid.viscosity_ratio);
   EXPECT_EQ(a.shape.kind, b.shape.kind);
@@ -41,33 +44,50 @@ void expect_same(const RunParams& a, const RunParams& b) {
   EXPECT_EQ(a.bending.poisson_ratio, b.bending.poisson_ratio);
   EXPECT_EQ(a.flow.kind, b.flow.kind);
   EXPECT_EQ(a.flow.rate, b.flow.rate);
-  EXPECT_EQ(a.discretization.level, b.discretization.level);
-  EXPECT_EQ(a.discretization.elements, b.discretization.elements);
-  EXPECT_EQ(a.discretization.quadrature_points, b.discretization.quadrature_points);
-  EXPECT_EQ(a.discretization.filter, b.discretization.filter);
   EXPECT_EQ(a.time.integrator, b.time.integrator);
   EXPECT_EQ(a.time.dt, b.time.dt);
   EXPECT_EQ(a.time.t_end, b.time.t_end);
   EXPECT_EQ(a.output.every, b.output.every);
   EXPECT_EQ(a.output.snapshots, b.output.snapshots);
-  EXPECT_EQ(a.output.vtk, b.output.vtk);
   EXPECT_EQ(a.time.volume_change_limit, b.time.volume_change_limit);
   EXPECT_EQ(a.output.checkpoint_every, b.output.checkpoint_every);
 }
 
+/// Expects every field of `a` and `b` to be equal.
+void expect_same(const axisym::Params& a, const axisym::Params& b) {
+  expect_same_shared(a, b);
+  EXPECT_EQ(a.discretization.elements, b.discretization.elements);
+  EXPECT_EQ(a.discretization.quadrature_points, b.discretization.quadrature_points);
+  EXPECT_EQ(a.discretization.filter, b.discretization.filter);
+  EXPECT_EQ(a.discretization.elliptic_integrals, b.discretization.elliptic_integrals);
+}
+void expect_same(const threed::Params& a, const threed::Params& b) {
+  expect_same_shared(a, b);
+  EXPECT_EQ(a.discretization.level, b.discretization.level);
+  EXPECT_EQ(a.discretization.quadrature_points, b.discretization.quadrature_points);
+  EXPECT_EQ(a.discretization.linear_solver, b.discretization.linear_solver);
+  EXPECT_EQ(a.discretization.symmetry, b.discretization.symmetry);
+  EXPECT_EQ(a.discretization.node_motion, b.discretization.node_motion);
+  EXPECT_EQ(a.discretization.bending_operator, b.discretization.bending_operator);
+  EXPECT_EQ(a.discretization.harmonic_degree, b.discretization.harmonic_degree);
+  EXPECT_EQ(a.discretization.load_smoothing, b.discretization.load_smoothing);
+  EXPECT_EQ(a.vtk, b.vtk);
+}
+
 /// The defaults plus a bending modulus: figure 2 of the paper. (The bare defaults are rejected:
 /// with E_s = kappa_B = gamma = 0 and no flow nothing would happen.)
-RunParams figure2() {
-  RunParams p;
+template <class P>
+P figure2() {
+  P p;
   p.bending.modulus = 1.0;
   return p;
 }
 
-/// The ConfigError message of parse_config(text, "case.toml", overrides, solver), or "" if none.
-std::string error_of(std::string_view text, const std::vector<std::string>& overrides,
-                     SolverKind solver = SolverKind::axisym) {
+/// The ConfigError message of parse_config<P>(text, "case.toml", overrides), or "" if none.
+template <class P = axisym::Params>
+std::string error_of(std::string_view text, const std::vector<std::string>& overrides) {
   try {
-    parse_config(text, "case.toml", overrides, solver);
+    parse_config<P>(text, "case.toml", overrides);
   } catch (const ConfigError& e) {
     return e.what();
   }
@@ -77,7 +97,8 @@ std::string error_of(std::string_view text, const std::vector<std::string>& over
 /// A fresh, empty directory for this test, removed when it ends.
 fs::path scratch_dir() { return testing_support::scratch_dir("config_test"); }
 
-const char* const every_key_toml = R"(
+// Every shared key, then each solver's [discretization].
+const std::string shared_keys_toml = R"(
 [fluid]
 viscosity = 2.5
 viscosity_ratio = 5.0
@@ -104,12 +125,6 @@ poisson_ratio = 0.3
 kind = "uniaxial_extension"
 rate = 2
 
-[discretization]
-level = 2
-elements = 128
-quadrature_points = 12
-filter = 0.0
-
 [time]
 integrator = "rk4"
 dt = 1e-4
@@ -118,11 +133,33 @@ t_end = 1.5
 [output]
 every = 0.05
 snapshots = [1.0, 0.5]
-vtk = false
+)";
+const std::string every_axisym_key_toml = shared_keys_toml + R"(
+[discretization]
+elements = 128
+quadrature_points = 12
+filter = 0.0
+elliptic_integrals = "gsl"
+)";
+const std::string every_threed_key_toml = shared_keys_toml + R"(vtk = false
+
+[discretization]
+level = 2
+quadrature_points = 4
+linear_solver = "successive_substitution"
+symmetry = "z0"
+node_motion = "normal"
+bending_operator = "nodal"
+load_smoothing = 3
 )";
 
+// The shared keys would be refused by the 3D solver (an axisym law, the initial reference) or with
+// its normal node motion (elastic tensions): these overrides make them a 3D configuration.
+const std::vector<std::string> threed_overrides = {"bending.reference=flat", "bending.law=cartesian",
+                                                   "membrane.elastic_modulus=0.0"};
+
 TEST(ConfigParse, EverySectionAndKeyIsRead) {
-  const RunParams p = parse_config(every_key_toml, "every.toml", {}, SolverKind::axisym);
+  const axisym::Params p = parse_config<axisym::Params>(every_axisym_key_toml, "every.toml");
   EXPECT_EQ(p.fluid.viscosity, 2.5);
   EXPECT_EQ(p.fluid.viscosity_ratio, 5.0);
   EXPECT_EQ(p.shape.kind, ShapeKind::spheroid);
@@ -138,64 +175,102 @@ TEST(ConfigParse, EverySectionAndKeyIsRead) {
   EXPECT_EQ(p.bending.poisson_ratio, 0.3);
   EXPECT_EQ(p.flow.kind, FlowKind::uniaxial_extension);
   EXPECT_EQ(p.flow.rate, 2.0);  // an integer where a float is expected
-  EXPECT_EQ(p.discretization.level, 2);
   EXPECT_EQ(p.discretization.elements, 128);
   EXPECT_EQ(p.discretization.quadrature_points, 12);
   EXPECT_EQ(p.discretization.filter, 0.0);
+  EXPECT_EQ(p.discretization.elliptic_integrals, axisym::EllipticIntegrals::gsl);
   EXPECT_EQ(p.time.integrator, IntegratorKind::rk4);
   EXPECT_EQ(p.time.dt, 1e-4);
   EXPECT_EQ(p.time.t_end, 1.5);
   EXPECT_EQ(p.output.every, 0.05);
   EXPECT_EQ(p.output.snapshots, (std::vector<double>{0.5, 1.0}));  // sorted
-  EXPECT_FALSE(p.output.vtk);
+
+  const threed::Params t = parse_config<threed::Params>(every_threed_key_toml, "every.toml", threed_overrides);
+  EXPECT_EQ(t.discretization.level, 2);
+  EXPECT_EQ(t.discretization.quadrature_points, 4);
+  EXPECT_EQ(t.discretization.linear_solver, threed::LinearSolverKind::successive_substitution);
+  EXPECT_EQ(t.discretization.symmetry, threed::SymmetryKind::z0);
+  EXPECT_EQ(t.discretization.node_motion, threed::NodeMotion::normal);
+  EXPECT_EQ(t.discretization.bending_operator, threed::BendingOperator::nodal);
+  EXPECT_EQ(t.discretization.load_smoothing, 3);
+  EXPECT_FALSE(t.vtk);
+  EXPECT_EQ(t.fluid.viscosity, 2.5);
 }
 
 TEST(ConfigParse, MissingKeysKeepTheirDefaults) {
-  const RunParams p = parse_config("[bending]\nmodulus = 1.0\n", "case.toml", {}, SolverKind::threed);
-  expect_same(p, figure2());
+  expect_same(parse_config<threed::Params>("[bending]\nmodulus = 1.0\n", "case.toml"), figure2<threed::Params>());
+  expect_same(parse_config<axisym::Params>("[bending]\nmodulus = 1.0\n", "case.toml"), figure2<axisym::Params>());
+}
+
+// Each solver reads only its own keys: the other's [discretization] keys are unknown to it.
+TEST(ConfigParse, EachSolverRefusesTheOthersDiscretizationKeys) {
+  EXPECT_EQ(error_of<axisym::Params>("[bending]\nmodulus = 1.0\n[discretization]\nlevel = 2\n", {}),
+            "case.toml:4: discretization.level: unknown key (expected one of elements, quadrature_points, filter, "
+            "elliptic_integrals)");
+  EXPECT_EQ(error_of<threed::Params>("[bending]\nmodulus = 1.0\n", {"discretization.elements=32"}),
+            "--set: discretization.elements: unknown key (expected one of level, quadrature_points, linear_solver, "
+            "symmetry, node_motion, bending_operator, load_smoothing, harmonic_degree)");
+  EXPECT_EQ(error_of<axisym::Params>("[bending]\nmodulus = 1.0\n[output]\nvtk = true\n", {}),
+            "case.toml:4: output.vtk: unknown key (expected one of every, snapshots, checkpoint_every)");
+}
+
+// A config.toml or checkpoint of an earlier version holds the keys of both solvers: what bendcap
+// wrote reads back (parse_saved_config), what a user writes does not (parse_config).
+TEST(ConfigParse, ConfigurationsOfEarlierVersionsReadBack) {
+  const std::string written = std::string("[bending]\nmodulus = 1.0\n[discretization]\nlevel = 3\nelements = 48\n") +
+                              "filter = 36.0\nelliptic_integrals = \"agm\"\nsymmetry = \"none\"\n[output]\nvtk = true\n";
+  const axisym::Params a = parse_saved_config<axisym::Params>(written, "config.toml");
+  EXPECT_EQ(a.discretization.elements, 48);
+  const threed::Params t = parse_saved_config<threed::Params>(written, "config.toml");
+  EXPECT_EQ(t.discretization.level, 3);
+  EXPECT_NE(error_of<axisym::Params>(written, {}).find("discretization.level: unknown key"), std::string::npos);
+  EXPECT_NE(error_of<threed::Params>(written, {}).find("discretization.elements: unknown key"), std::string::npos);
 }
 
 TEST(ConfigRoundTrip, DefaultsSurviveToTomlAndBack) {
-  const RunParams p = figure2();
-  expect_same(parse_config(to_toml(p), "resolved.toml", {}, SolverKind::axisym), p);
+  const auto a = figure2<axisym::Params>();
+  expect_same(parse_config<axisym::Params>(to_toml(a), "resolved.toml"), a);
+  const auto t = figure2<threed::Params>();
+  expect_same(parse_config<threed::Params>(to_toml(t), "resolved.toml"), t);
 }
 
 TEST(ConfigRoundTrip, NonDefaultValuesSurviveToTomlAndBack) {
   // Awkward doubles on purpose: the text must read back bit for bit.
-  RunParams a = parse_config(every_key_toml, "every.toml", {}, SolverKind::axisym);
+  axisym::Params a = parse_config<axisym::Params>(every_axisym_key_toml, "every.toml");
   a.fluid.viscosity = 0.1 + 0.2;
   a.time.dt = 1.0 / 3.0;
   a.time.volume_change_limit = 0.1 + 0.7;
   a.output.checkpoint_every = 1.0 / 7.0;
-  expect_same(parse_config(to_toml(a), "resolved.toml", {}, SolverKind::axisym), a);
+  a.discretization.filter = 1.0 / 3.0;
+  expect_same(parse_config<axisym::Params>(to_toml(a), "resolved.toml"), a);
 
-  RunParams t = figure2();
-  t.shape.rotation = {10.0, -20.5, 1e-7};
+  threed::Params t = parse_config<threed::Params>(every_threed_key_toml, "every.toml", threed_overrides);
+  t.shape.rotation = {0.0, 0.0, 0.1 + 0.2};  // about z only: the case has symmetry z0
   t.shape.axes = {1.0, 2.0, 3.0};
   t.flow.kind = FlowKind::simple_shear;
   t.output.snapshots = {};
-  expect_same(parse_config(to_toml(t), "resolved.toml", {}, SolverKind::threed), t);
+  expect_same(parse_config<threed::Params>(to_toml(t), "resolved.toml"), t);
 }
 
 TEST(ConfigModes, ReadAsTriplesAndSurviveToTomlAndBack) {
-  const RunParams p = parse_config("[bending]\nmodulus = 1.0\n[shape]\nkind = \"modes\"\n"
-                                   "modes = [[2, 0, 0.01], [5, -3, -1e-3]]\n",
-                                   "modes.toml", {}, SolverKind::threed);
+  const auto p = parse_config<threed::Params>("[bending]\nmodulus = 1.0\n[shape]\nkind = \"modes\"\n"
+                                              "modes = [[2, 0, 0.01], [5, -3, -1e-3]]\n",
+                                              "modes.toml");
   ASSERT_EQ(p.shape.modes.size(), 2u);
   EXPECT_EQ(p.shape.modes[1], (ShapeMode{5, -3, -1e-3}));
-  RunParams q = p;
+  threed::Params q = p;
   q.shape.modes[0].amplitude = 0.1 + 0.2;  // must read back bit for bit
   EXPECT_NE(to_toml(q).find("modes = [[2, 0, 0.30000000000000004], [5, -3, -0.001]]"), std::string::npos) << to_toml(q);
-  expect_same(parse_config(to_toml(q), "resolved.toml", {}, SolverKind::threed), q);
+  expect_same(parse_config<threed::Params>(to_toml(q), "resolved.toml"), q);
   EXPECT_EQ(to_json(q)["shape"]["modes"], Json::parse("[[2, 0, 0.30000000000000004], [5, -3, -0.001]]"));
   // --set takes the same text.
-  const RunParams r = parse_config("[bending]\nmodulus = 1.0\n[shape]\nkind = \"modes\"\nmodes = [[2, 0, 0.01]]\n",
-                                   "modes.toml", {"shape.modes=[[4, 0, 0.002]]"}, SolverKind::axisym);
+  const auto r = parse_config<axisym::Params>("[bending]\nmodulus = 1.0\n[shape]\nkind = \"modes\"\nmodes = [[2, 0, 0.01]]\n",
+                                              "modes.toml", {"shape.modes=[[4, 0, 0.002]]"});
   EXPECT_EQ(r.shape.modes, (std::vector<ShapeMode>{{4, 0, 0.002}}));
 }
 
 TEST(ConfigRoundTrip, ToTomlWritesEverySectionInSchemaOrder) {
-  const std::string text = to_toml(figure2());
+  const std::string text = to_toml(figure2<threed::Params>());
   const std::vector<std::string> sections = {"[fluid]", "[shape]", "[membrane]", "[bending]",
                                              "[flow]", "[discretization]", "[time]", "[output]"};
   std::size_t last = 0;
@@ -207,17 +282,20 @@ TEST(ConfigRoundTrip, ToTomlWritesEverySectionInSchemaOrder) {
   }
   EXPECT_NE(text.find("kind = \"spheroid\""), std::string::npos);
   EXPECT_NE(text.find("snapshots = [0.25, 0.5, 0.75]"), std::string::npos);
+  EXPECT_NE(text.find("checkpoint_every = 0.0\nvtk = true\n"), std::string::npos);  // the solver's key at its section's end
 }
 
 TEST(ConfigJson, ToJsonNestsSectionsAndSpellsEnums) {
-  const Json j = to_json(figure2());
+  const Json j = to_json(figure2<threed::Params>());
   EXPECT_EQ(j.begin().key(), "fluid");  // the sections in the schema's order
   EXPECT_EQ(j["fluid"]["viscosity"].get<double>(), 1.0);
   EXPECT_EQ(j["shape"]["kind"], "spheroid");
   EXPECT_EQ(j["shape"]["axes"], Json::parse("[1.0, 2.0, 2.0]"));
   EXPECT_TRUE(j["discretization"]["level"].is_number_integer());
   EXPECT_EQ(j["discretization"]["level"], 3);
+  EXPECT_EQ(j["discretization"]["bending_operator"], "spectral");
   EXPECT_EQ(j["output"]["vtk"], true);
+  EXPECT_EQ(to_json(figure2<axisym::Params>())["discretization"]["elements"], 64);
 }
 
 TEST(ConfigNames, EnumsAreSpelledAsTheirEnumerators) {
@@ -228,29 +306,28 @@ TEST(ConfigNames, EnumsAreSpelledAsTheirEnumerators) {
   EXPECT_EQ(name_of(FlowKind::simple_shear), "simple_shear");
   EXPECT_EQ(name_of(IntegratorKind::rk2), "rk2");
   EXPECT_EQ(name_of(SolverKind::threed), "threed");
+  EXPECT_EQ(name_of(axisym::EllipticIntegrals::gsl), "gsl");
+  EXPECT_EQ(name_of(threed::NodeMotion::normal), "normal");
 }
 
 TEST(ConfigOverrides, SetValuesReplaceFileValues) {
-  const RunParams p = parse_config("[bending]\nmodulus = 1.0\n[fluid]\nviscosity_ratio = 2.0\n",
-                                   "case.toml",
-                                   {"fluid.viscosity_ratio=5", "shape.kind=sphere",
-                                    "output.snapshots=[0.2, 0.1]", "output.vtk = false"},
-                                   SolverKind::axisym);
+  const auto p = parse_config<threed::Params>("[bending]\nmodulus = 1.0\n[fluid]\nviscosity_ratio = 2.0\n", "case.toml",
+                                              {"fluid.viscosity_ratio=5", "shape.kind=sphere",
+                                               "output.snapshots=[0.2, 0.1]", "output.vtk = false"});
   EXPECT_EQ(p.fluid.viscosity_ratio, 5.0);
   EXPECT_EQ(p.shape.kind, ShapeKind::sphere);  // a bare word is a string
   EXPECT_EQ(p.output.snapshots, (std::vector<double>{0.1, 0.2}));
-  EXPECT_FALSE(p.output.vtk);
+  EXPECT_FALSE(p.vtk);
 }
 
 TEST(ConfigOverrides, LaterSetWins) {
-  const RunParams p = parse_config("[bending]\nmodulus = 1.0\n", "case.toml",
-                                   {"flow.rate=0.5", "flow.rate=0.25"}, SolverKind::axisym);
+  const auto p = parse_config<axisym::Params>("[bending]\nmodulus = 1.0\n", "case.toml", {"flow.rate=0.5", "flow.rate=0.25"});
   EXPECT_EQ(p.flow.rate, 0.25);
 }
 
 TEST(ConfigOverrides, SetCanRepairAnOutOfRangeFileValue) {
-  const RunParams p = parse_config("[bending]\nmodulus = 1.0\n[fluid]\nviscosity = -1.0\n", "case.toml",
-                                   {"fluid.viscosity=2"}, SolverKind::axisym);
+  const auto p = parse_config<axisym::Params>("[bending]\nmodulus = 1.0\n[fluid]\nviscosity = -1.0\n", "case.toml",
+                                              {"fluid.viscosity=2"});
   EXPECT_EQ(p.fluid.viscosity, 2.0);
 }
 
@@ -264,7 +341,7 @@ TEST(ConfigOverrides, UnknownKeyIsAnErrorWithSuggestion) {
 TEST(ConfigOverrides, WrongTypeIsAnErrorQuotingTheValue) {
   EXPECT_EQ(error_of("[bending]\nmodulus = 1.0\n", {"fluid.viscosity=one"}),
             "--set: fluid.viscosity: wrong type (got \"one\", expected a number)");
-  EXPECT_EQ(error_of("[bending]\nmodulus = 1.0\n", {"discretization.level=2.5"}),
+  EXPECT_EQ(error_of<threed::Params>("[bending]\nmodulus = 1.0\n", {"discretization.level=2.5"}),
             "--set: discretization.level: wrong type (got 2.5, expected an integer)");
 }
 
@@ -281,37 +358,36 @@ TEST(ConfigOverrides, MalformedSetIsAnError) {
 }
 
 TEST(ConfigCombinations, ElasticLawWithZeroModulusIsAllowed) {
-  const RunParams p = parse_config("[membrane]\nlaw = \"neo_hookean\"\nelastic_modulus = 0\n"
-                                   "[bending]\nmodulus = 1.0\n",
-                                   "case.toml", {}, SolverKind::threed);
+  const auto p = parse_config<threed::Params>("[membrane]\nlaw = \"neo_hookean\"\nelastic_modulus = 0\n"
+                                              "[bending]\nmodulus = 1.0\n",
+                                              "case.toml");
   EXPECT_EQ(p.membrane.law, MembraneLawKind::neo_hookean);
   EXPECT_EQ(p.membrane.elastic_modulus, 0.0);
 }
 
 TEST(ConfigCombinations, QuadratureLimitDependsOnTheSolver) {
   const std::string text = "[bending]\nmodulus = 1.0\n[discretization]\nquadrature_points = 12\n";
-  EXPECT_EQ(parse_config(text, "case.toml", {}, SolverKind::axisym).discretization.quadrature_points, 12);
-  EXPECT_NE(error_of(text, {}, SolverKind::threed).find("case.toml:4: discretization.quadrature_points"),
-            std::string::npos);
+  EXPECT_EQ(parse_config<axisym::Params>(text, "case.toml").discretization.quadrature_points, 12);
+  EXPECT_NE(error_of<threed::Params>(text, {}).find("case.toml:4: discretization.quadrature_points"), std::string::npos);
 }
 
 TEST(ConfigValidate, ReportsWithoutLocationAndFormatsTheValue) {
-  RunParams p = figure2();
+  auto p = figure2<axisym::Params>();
   p.fluid.viscosity = -1.0;
   try {
-    validate(p, SolverKind::axisym);
+    validate(p);
     FAIL() << "accepted a negative viscosity";
   } catch (const ConfigError& e) {
     EXPECT_EQ(std::string(e.what()), "fluid.viscosity: out of range (got -1.0, expected a number > 0)");
   }
-  EXPECT_NO_THROW(validate(figure2(), SolverKind::threed));
-  EXPECT_THROW(validate(RunParams{}, SolverKind::threed), ConfigError);  // nothing drives it
+  EXPECT_NO_THROW(validate(figure2<threed::Params>()));
+  EXPECT_THROW(validate(threed::Params{}), ConfigError);  // nothing drives it
 }
 
 TEST(ConfigFile, MissingFileIsAnErrorNamingThePath) {
   const fs::path missing = scratch_dir() / "no_such.toml";
   try {
-    load_config(missing, {}, SolverKind::axisym);
+    load_config<axisym::Params>(missing);
     FAIL() << "loaded a missing file";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find(missing.string()), std::string::npos) << e.what();
@@ -321,10 +397,10 @@ TEST(ConfigFile, MissingFileIsAnErrorNamingThePath) {
 TEST(ConfigFile, LoadConfigReadsTheFileAndNamesItInErrors) {
   const fs::path file = scratch_dir() / "case.toml";
   std::ofstream(file) << "[bending]\nmodulus = 2.0\n";
-  EXPECT_EQ(load_config(file, {}, SolverKind::axisym).bending.modulus, 2.0);
+  EXPECT_EQ(load_config<axisym::Params>(file).bending.modulus, 2.0);
   std::ofstream(file) << "[bending]\nmodulus = 2.0\nmodulos = 1\n";
   try {
-    load_config(file, {}, SolverKind::axisym);
+    load_config<axisym::Params>(file);
     FAIL() << "accepted an unknown key";
   } catch (const ConfigError& e) {
     EXPECT_EQ(std::string(e.what()), file.string() +
@@ -340,7 +416,7 @@ TEST(ConfigFile, NonRegularFilesAreRefusedUnopened) {
   fs::create_symlink("/dev/zero", dir / "zero_link.toml");
   for (const fs::path& file : {fs::path("/dev/null"), fs::path("/dev/zero"), fifo, dir / "zero_link.toml"}) {
     try {
-      load_config(file, {}, SolverKind::axisym);
+      load_config<axisym::Params>(file);
       ADD_FAILURE() << "accepted " << file;
     } catch (const ConfigError& e) {
       EXPECT_EQ(std::string(e.what()),
@@ -349,7 +425,7 @@ TEST(ConfigFile, NonRegularFilesAreRefusedUnopened) {
   }
   std::ofstream(dir / "case.toml") << "[bending]\nmodulus = 2.0\n";
   fs::create_symlink(dir / "case.toml", dir / "link.toml");  // a link to a regular file is fine
-  EXPECT_EQ(load_config(dir / "link.toml", {}, SolverKind::axisym).bending.modulus, 2.0);
+  EXPECT_EQ(load_config<axisym::Params>(dir / "link.toml").bending.modulus, 2.0);
   fs::remove_all(dir);
 }
 
@@ -357,10 +433,10 @@ TEST(ConfigFile, FilesOverOneMebibyteAreRefused) {
   const fs::path dir = scratch_dir();
   const std::string body = "[bending]\nmodulus = 2.0\n# ";
   std::ofstream(dir / "fits.toml") << body << std::string(kMaxConfigBytes - body.size(), 'x');
-  EXPECT_EQ(load_config(dir / "fits.toml", {}, SolverKind::axisym).bending.modulus, 2.0);
+  EXPECT_EQ(load_config<axisym::Params>(dir / "fits.toml").bending.modulus, 2.0);
   std::ofstream(dir / "big.toml") << body << std::string(kMaxConfigBytes - body.size() + 1, 'x');
   try {
-    load_config(dir / "big.toml", {}, SolverKind::axisym);
+    load_config<axisym::Params>(dir / "big.toml");
     ADD_FAILURE() << "accepted a file over 1 MiB";
   } catch (const ConfigError& e) {
     EXPECT_EQ(std::string(e.what()), (dir / "big.toml").string() + ": larger than 1 MiB, too large for a configuration file");
@@ -432,9 +508,11 @@ TEST_P(BadConfig, IsRejectedWithTheExpectedLocatedMessage) {
   const std::string line = header_value(file, "line");
   ASSERT_FALSE(expect.empty()) << "no '# expect:' header";
   ASSERT_TRUE(solver_name == "axisym" || solver_name == "threed") << "bad '# solver:' header";
-  const SolverKind solver = solver_name == "axisym" ? SolverKind::axisym : SolverKind::threed;
   try {
-    load_config(file, {}, solver);
+    if (solver_name == "axisym")
+      load_config<axisym::Params>(file);
+    else
+      load_config<threed::Params>(file);
     FAIL() << "accepted";
   } catch (const ConfigError& e) {
     const std::string message = e.what();
@@ -476,9 +554,9 @@ TEST(DerivedGroups, VanishingDenominatorGivesInfinity) {
 // config_differences: nothing for equal configurations; each changed key once, in schema order,
 // with both values as to_toml writes them.
 TEST(ConfigDifferences, NamesEachChangedKeyWithBothValues) {
-  const RunParams a = parse_config("[bending]\nmodulus = 1.0\n", "a.toml", {}, SolverKind::threed);
+  const auto a = parse_config<threed::Params>("[bending]\nmodulus = 1.0\n", "a.toml");
   EXPECT_TRUE(config_differences(a, a).empty());
-  const RunParams b = parse_config("[bending]\nmodulus = 1.0\n", "b.toml", {"time.dt=0.01", "fluid.viscosity_ratio=5"}, SolverKind::threed);
+  const auto b = parse_config<threed::Params>("[bending]\nmodulus = 1.0\n", "b.toml", {"time.dt=0.01", "fluid.viscosity_ratio=5"});
   const std::vector<ConfigDifference> d = config_differences(a, b);
   ASSERT_EQ(d.size(), 2u);
   EXPECT_EQ(d[0].key, "fluid.viscosity_ratio");

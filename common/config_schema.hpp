@@ -65,7 +65,8 @@ FieldTarget field_target(T& member) {
 namespace config_detail {
 
 /// The sections in the order to_toml writes them; a solver's keys join their section's end.
-inline constexpr std::string_view kSectionOrder[] = {"fluid", "shape", "membrane", "bending", "flow", "discretization", "time", "output"};
+inline constexpr std::string_view kSectionOrder[] = {"fluid", "shape",          "membrane", "bending",
+                                                     "flow",  "discretization", "time",     "output"};
 
 /// The keys of RunParams, bound to p, in the order of parameters.hpp.
 std::vector<ConfigField> shared_fields(RunParams& p);

@@ -71,12 +71,12 @@ inline constexpr std::string_view kSectionOrder[] = {"fluid", "shape",          
 /// The keys of RunParams, bound to p, in the order of parameters.hpp.
 std::vector<ConfigField> shared_fields(RunParams& p);
 
-/// The shared checks (common/config_validate.cpp), in the order a solver's first_problem calls
-/// them: physics, then the solver's discretization, time and output, the solver's combinations,
-/// and last that something moves the capsule.
-void check_physics(const RunParams& p, Checker& c);
-void check_time_and_output(const RunParams& p, Checker& c);
-void check_something_moves(const RunParams& p, Checker& c);
+/// The first failed check of a solver's parameters p, if any: the shared checks
+/// (common/config_validate.cpp) around the solver's own, in this order: physics, the solver's
+/// `discretization` checks, time and output, the solver's `combination` checks, and last that
+/// something moves the capsule.
+std::optional<Problem> first_problem(const RunParams& p, const std::function<void(Checker&)>& discretization,
+                                     const std::function<void(Checker&)>& combination);
 
 }  // namespace config_detail
 }  // namespace bendcap

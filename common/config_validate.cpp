@@ -19,8 +19,6 @@ constexpr double kMinAxis = 1e-3, kMaxAxis = 1e3, kMaxAxisRatio = 1e3;
 constexpr double kMinRadius = 1e-6, kMaxRadius = 1e6;
 constexpr int kMaxModeDegree = 16;  // shape.modes: finer than any level-5 mesh resolves
 
-}  // namespace
-
 void check_physics(const RunParams& p, Checker& c) {
   c.in_range(positive(p.fluid.viscosity), "fluid.viscosity", p.fluid.viscosity, "a number > 0");
   c.in_range(positive(p.fluid.viscosity_ratio), "fluid.viscosity_ratio", p.fluid.viscosity_ratio,
@@ -120,6 +118,19 @@ void check_something_moves(const RunParams& p, Checker& c) {
   c.require(driven || restored, "flow.kind", toml_text(flow), "nothing drives or restores the capsule",
             "a flow with rate > 0, or a restoring force: membrane.elastic_modulus > 0 (with a "
             "membrane.law), bending.modulus > 0 or membrane.surface_tension > 0");
+}
+
+}  // namespace
+
+std::optional<Problem> first_problem(const RunParams& p, const std::function<void(Checker&)>& discretization,
+                                     const std::function<void(Checker&)>& combination) {
+  Checker c;
+  check_physics(p, c);
+  discretization(c);
+  check_time_and_output(p, c);
+  combination(c);
+  check_something_moves(p, c);
+  return c.first();
 }
 
 }  // namespace config_detail

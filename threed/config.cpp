@@ -72,13 +72,8 @@ std::vector<ConfigField> config_fields(Params& p) {
 }
 
 std::optional<config_detail::Problem> first_problem(const Params& p) {
-  Checker c;
-  config_detail::check_physics(p, c);
-  check_discretization(p.discretization, c);
-  config_detail::check_time_and_output(p, c);
-  check_combination(p, c);
-  config_detail::check_something_moves(p, c);
-  return c.first();
+  return config_detail::first_problem(
+      p, [&p](Checker& c) { check_discretization(p.discretization, c); }, [&p](Checker& c) { check_combination(p, c); });
 }
 
 std::span<const std::string_view> former_keys(const Params&) {

@@ -2,6 +2,8 @@
 // The axisymmetric solver's parameters: the shared physics and plumbing (common/parameters.hpp)
 // and its own [discretization]. axisym/config.hpp reads and checks them.
 
+#include <string_view>
+
 #include "common/parameters.hpp"
 
 namespace bendcap::axisym {
@@ -25,6 +27,7 @@ struct Discretization {
 /// The resolved configuration of an axisymmetric run.
 struct Params : RunParams {
   static constexpr SolverKind solver = SolverKind::axisym;
+  static constexpr std::string_view resolution_key = "discretization.elements";
   Discretization discretization;
 };
 

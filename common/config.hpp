@@ -7,7 +7,8 @@
 // types, out-of-range values and combinations that make no sense for the solver are
 // ConfigErrors; nothing is silently ignored or clamped.
 //
-// A solver's parameters P provide, beside P (found by argument-dependent lookup):
+// A solver's parameters P name their solver (P::solver) and the key that refines their mesh
+// (P::resolution_key), and provide, beside P (found by argument-dependent lookup):
 //   std::vector<ConfigField> config_fields(P&)              every key, bound (config_schema.hpp)
 //   std::optional<config_detail::Problem> first_problem(const P&)   the range and combination checks
 //   std::span<const std::string_view> former_keys(const P&)  keys that bendcap versions before the
@@ -53,6 +54,7 @@ inline constexpr std::size_t kMaxConfigBytes = std::size_t{1} << 20;
 template <class P>
 concept SolverParams = std::derived_from<P, RunParams> && std::default_initializable<P> && requires(P& p, const P& c) {
   { P::solver } -> std::convertible_to<SolverKind>;
+  { P::resolution_key } -> std::convertible_to<std::string_view>;
   { config_fields(p) } -> std::same_as<std::vector<ConfigField>>;
   { first_problem(c) } -> std::same_as<std::optional<config_detail::Problem>>;
   { former_keys(c) } -> std::convertible_to<std::span<const std::string_view>>;

@@ -141,8 +141,8 @@ int solver_main(int argc, const char* const* argv, std::string_view program, std
     write_file_atomic(cli->out / "config.toml", to_toml(params));
     write_file_atomic(cli->out / "summary.json", provisional_summary_json(params, solver, to_json(params), "running"));
     running = params;
-    const TimeLoopSetup setup{cli->out, cli->quiet, solver, to_toml(params), resume ? &*resume : nullptr,
-                              cli->progress_every};
+    TimeLoopSetup setup{cli->out, cli->quiet, solver, to_toml(params), resume ? &*resume : nullptr, cli->progress_every};
+    setup.resolution_key = P::resolution_key;
     const TimeLoopReport report = run_time_loop(model, params, setup);
     write_file_atomic(cli->out / "summary.json", run_summary_json(params, solver, to_json(params), report));
     return report_outcome(report, program, cli->out, cli->quiet);

@@ -27,13 +27,14 @@ std::string duration_text(double seconds) {
 }  // namespace
 
 std::string trouble_message(long step, double t, const std::string& check, long good_step, double dt,
-                            const std::filesystem::path& good_checkpoint, const std::filesystem::path& good_shape) {
+                            const std::filesystem::path& good_checkpoint, const std::filesystem::path& good_shape,
+                            const std::string& resolution_key) {
   return "step " + std::to_string(step) + " (t = " + time_text(t) + ") failed the check: " + check +
          "\n  last good state (step " + std::to_string(good_step) + ", t = " + time_text(good_step * dt) +
          "): " + good_checkpoint.string() + " (restartable with --restart), its shape in " + good_shape.string() +
          "/\n  likely cure: a smaller time.dt (now " + time_text(dt) +
          "), time.integrator = \"rkc\" for stiff (bending-dominated) runs, or a finer mesh "
-         "(discretization.elements / discretization.level) for shapes the mesh no longer resolves";
+         "(" + resolution_key + ") for shapes the mesh no longer resolves";
 }
 
 std::string progress_line(double t, double t_end, long step, long steps, double dt, int stages, double D,

@@ -71,11 +71,14 @@ struct TimeLoopSetup {
   /// output.checkpoint_every says: a run killed without warning (SIGKILL, a lost node) loses at
   /// most this much. Ten minutes: at level 5 a checkpoint takes well under a second to write.
   double checkpoint_wall_seconds = 600.0;
+  /// The key that refines the solver's mesh, named in the cure of a failed step.
+  std::string resolution_key = "the discretization";
 };
 
 /// The message of a failed step: the step, the time, the check, the last good state, the cure.
 std::string trouble_message(long step, double t, const std::string& check, long good_step, double dt,
-                            const std::filesystem::path& good_checkpoint, const std::filesystem::path& good_shape);
+                            const std::filesystem::path& good_checkpoint, const std::filesystem::path& good_shape,
+                            const std::string& resolution_key);
 
 /// The progress line: time, step, step size and rkc stages, D, and the estimated time left.
 std::string progress_line(double t, double t_end, long step, long steps, double dt, int stages, double D,
@@ -186,8 +189,9 @@ std::string take_step(const M& model, TimeStepper& stepper, ThreadGovernor& gove
 /// After a failed step: the last good state (the checkpoint `good`) as DIR/last_good_checkpoint.bin
 /// and its shape in DIR/last_good/; the report says what failed, where, and the cure.
 template <Model M>
-void keep_last_good(const M& model, const RunCheckpoint& good, const std::filesystem::path& out_dir,
-                    const std::string& trouble, TimeLoopReport& report) {
+void keep_last_good(const M& model, const RunCheckpoint& good, const TimeLoopSetup& setup, const std::string& trouble,
+                    TimeLoopReport& report) {
+  const std::filesystem::path& out_dir = setup.out_dir;
   report.status = RunStatus::failed;
   report.checkpoint = out_dir / "last_good_checkpoint.bin";
   const std::filesystem::path shape_dir = out_dir / "last_good";
@@ -196,7 +200,8 @@ void keep_last_good(const M& model, const RunCheckpoint& good, const std::filesy
   const InterruptsDeferred deferred;
   model.write_snapshot(shape_dir, good.step * report.dt, good.state);
   const long step = good.step + 1;
-  report.trouble = trouble_message(step, step * report.dt, trouble, good.step, report.dt, report.checkpoint, shape_dir);
+  report.trouble = trouble_message(step, step * report.dt, trouble, good.step, report.dt, report.checkpoint, shape_dir,
+                                   setup.resolution_key);
 }
 
 template <Model M>
@@ -272,7 +277,7 @@ TimeLoopReport run_time_loop(const M& model, const RunParams& params, const Time
       trouble = volume_trouble(now.volume, report.initial.volume, time.volume_change_limit);
     }
     if (!trouble.empty()) {
-      keep_last_good(model, checkpoint(step - 1, good), out_dir, trouble, report);
+      keep_last_good(model, checkpoint(step - 1, good), setup, trouble, report);
       state = good.state;
       break;
     }

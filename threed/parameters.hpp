@@ -2,6 +2,8 @@
 // The 3D solver's parameters: the shared physics and plumbing (common/parameters.hpp), its own
 // [discretization] and output.vtk. threed/config.hpp reads and checks them.
 
+#include <string_view>
+
 #include "common/parameters.hpp"
 
 namespace bendcap::threed {
@@ -64,6 +66,7 @@ struct Discretization {
 /// The resolved configuration of a 3D run.
 struct Params : RunParams {
   static constexpr SolverKind solver = SolverKind::threed;
+  static constexpr std::string_view resolution_key = "discretization.level";
   Discretization discretization;
   bool vtk = true;  ///< [output] vtk: also write .vtu snapshots
 };

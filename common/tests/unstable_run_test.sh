@@ -3,7 +3,7 @@
 # 3 and a diagnosis naming the step, the time, the failed check, the last good state and the
 # likely cure; summary.json says "failed"; the last good state is a checkpoint that --restart
 # accepts (continuing it reproduces the same failure at the same step: bit for bit) plus a
-# readable shape snapshot.
+# readable shape snapshot. The cure names the solver's own resolution key.
 #   unstable_run_test.sh BINARY CASE_FILE -- --set OVERRIDES...
 set -u
 bin="$1" case_file="$2"
@@ -13,8 +13,13 @@ source "$(dirname "${BASH_SOURCE[0]}")/solver_test_lib.sh"
 "$bin" "$case_file" "${overrides[@]}" --out "$work/run" --quiet 2> "$work/err"
 rc=$?
 [ $rc -eq 3 ] || fail "expected exit code 3, got $rc: $(cat "$work/err")"
+case "$bin" in
+  *axisym) resolution_key="discretization.elements" ;;
+  *) resolution_key="discretization.level" ;;
+esac
 for text in "numerical trouble: step " "(t = " "failed the check: " "last good state (step " \
-            "$work/run/last_good_checkpoint.bin" "likely cure: a smaller time.dt" "rkc" "finer mesh"; do
+            "$work/run/last_good_checkpoint.bin" "likely cure: a smaller time.dt" "rkc" \
+            "finer mesh ($resolution_key)"; do
   grep -qF "$text" "$work/err" || fail "the message lacks '$text': $(cat "$work/err")"
 done
 grep -q '"status": "failed"' "$work/run/summary.json" || fail "summary.json is not marked failed"

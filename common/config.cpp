@@ -184,17 +184,6 @@ decltype(auto) visit_member(const ConfigField& field, F&& f) {
       field.target);
 }
 
-void read_field(const toml::node& n, const ConfigField& field) {
-  std::visit(
-      [&](const auto& target) {
-        if constexpr (std::is_same_v<std::decay_t<decltype(target)>, EnumField>)
-          read_value(n, target);
-        else
-          read_value(n, *target);
-      },
-      field.target);
-}
-
 // ---------------------------------------------------------------------------------------------
 // The schema: the fields a solver binds (config_fields), in its order.
 
@@ -438,7 +427,7 @@ void read_config(std::string_view toml_text, std::string_view source_name, const
     const auto [node, doc] = it->second;
     const Origin origin{where(*doc, node->source()), as_written(doc->text, node->source())};
     try {
-      read_field(*node, *f);
+      visit_member(*f, [node](auto& member) { read_value(*node, member); });
     } catch (Problem& pr) {
       pr.key = f->path();
       pr.got = origin.written;

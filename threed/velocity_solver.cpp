@@ -1,6 +1,7 @@
 #include "threed/velocity_solver.hpp"
 
 #include <chrono>
+#include <span>
 
 #include "common/imposed_flow.hpp"
 #include "threed/successive_substitution.hpp"
@@ -114,29 +115,26 @@ void VelocitySolver::restore(const ModelHistory& history, const TriangleMesh& me
   if ((!u.empty() && u.size() != 3 * symmetry.targets().size()) || solve.size() != 3) {
     throw CheckpointError("the checkpoint's 3D model history does not fit this mesh");
   }
-  // Checkpoints written before the layout was kept have none: the first evaluation builds one.
-  const auto layout = history.find("quadrature_layout_nodes");
-  if (layout != history.end() && !layout->second.empty()) {
-    if (layout->second.size() != 3 * static_cast<size_t>(mesh.node_count()))
-      throw CheckpointError("the checkpoint's 3D model history does not fit this mesh");
-    layers_.emplace(integral_.at(Eigen::Map<const Eigen::Matrix3Xd>(layout->second.data(), 3, mesh.node_count()), symmetry.targets()));
-  }
-  last_velocity_ = Eigen::Map<const Eigen::VectorXd>(u.data(), static_cast<Eigen::Index>(u.size()));
-  last_solve_ = {static_cast<int>(solve[0]), solve[1], solve[2] != 0.0};
-  // The secant's states and its earlier solution; checkpoints written before the secant guess have
-  // none, and the first solve then starts from the last velocity.
-  const auto optional_entry = [&](const std::string& name, std::size_t size) -> std::vector<double> {
+  // Entries that checkpoints of earlier versions lack: empty then, and what they hold is rebuilt.
+  const auto optional_entry = [&](const std::string& name, std::size_t size) -> std::span<const double> {
     const auto it = history.find(name);
-    if (it == history.end()) return {};
-    if (!it->second.empty() && it->second.size() != size)
-      throw CheckpointError("the checkpoint's 3D model history does not fit this mesh");
+    if (it == history.end() || it->second.empty()) return {};
+    if (it->second.size() != size) throw CheckpointError("the checkpoint's 3D model history does not fit this mesh");
     return it->second;
   };
   const std::size_t n = 3 * static_cast<std::size_t>(mesh.node_count());
-  const std::vector<double> x1 = optional_entry("last_nodes", n), x0 = optional_entry("previous_nodes", n);
-  const std::vector<double> u0 = optional_entry("previous_velocity", u.size());
-  last_nodes_ = Eigen::Map<const Eigen::Matrix3Xd>(x1.data(), 3, static_cast<Eigen::Index>(x1.size() / 3));
-  previous_nodes_ = Eigen::Map<const Eigen::Matrix3Xd>(x0.data(), 3, static_cast<Eigen::Index>(x0.size() / 3));
+  const auto nodes_of = [](std::span<const double> v) {
+    return Eigen::Map<const Eigen::Matrix3Xd>(v.data(), 3, static_cast<Eigen::Index>(v.size() / 3));
+  };
+  // Without the layout the first evaluation builds one.
+  if (const std::span<const double> layout = optional_entry("quadrature_layout_nodes", n); !layout.empty())
+    layers_.emplace(integral_.at(nodes_of(layout), symmetry.targets()));
+  last_velocity_ = Eigen::Map<const Eigen::VectorXd>(u.data(), static_cast<Eigen::Index>(u.size()));
+  last_solve_ = {static_cast<int>(solve[0]), solve[1], solve[2] != 0.0};
+  // Without the secant's states and earlier solution the first solve starts from the last velocity.
+  last_nodes_ = nodes_of(optional_entry("last_nodes", n));
+  previous_nodes_ = nodes_of(optional_entry("previous_nodes", n));
+  const std::span<const double> u0 = optional_entry("previous_velocity", u.size());
   previous_velocity_ = Eigen::Map<const Eigen::VectorXd>(u0.data(), static_cast<Eigen::Index>(u0.size()));
 }
 

@@ -40,10 +40,12 @@
 #include "threed/linear_stability.hpp"
 #include "validation/contention_bench.hpp"
 #include "validation/dense_eigenvalues.hpp"
+#include "validation/median.hpp"
 #include "validation/viscosity_ratio_bench.hpp"
 
 namespace {
 
+using bendcap::median;
 using clock_type = std::chrono::steady_clock;
 
 /// The figure-2 spheroid under bending alone, in the parameters of either solver.
@@ -64,11 +66,6 @@ void set_threads(int threads) {
 #else
   (void)threads;
 #endif
-}
-
-double median(std::vector<double> v) {
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
 }
 
 /// Repeats `step` at least `minimum` times and for at most `budget_s` seconds (200 at most).

@@ -4,7 +4,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
@@ -14,6 +13,7 @@
 #include <vector>
 
 #include "common/json.hpp"
+#include "validation/median.hpp"
 #include "validation/solver_process.hpp"
 
 namespace bendcap {
@@ -39,11 +39,6 @@ class BusyCore {
  private:
   pid_t pid_;
 };
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
 
 struct Case {
   std::string solver, label;

@@ -2,12 +2,12 @@
 
 #include <unistd.h>
 
-#include <algorithm>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "validation/median.hpp"
 #include "validation/solver_process.hpp"
 
 namespace bendcap {
@@ -38,8 +38,7 @@ void viscosity_ratio_bench(const std::filesystem::path& bin_dir, const std::file
         evaluations[i] = run.summary.at("velocity_evaluations").get<long>();
         ms.push_back(1e3 * run.summary.at("wall_seconds").get<double>() / double(evaluations[i]));
       }
-      std::sort(ms.begin(), ms.end());
-      per_evaluation[i] = ms[ms.size() / 2];
+      per_evaluation[i] = median(ms);
     }
     std::printf("%5d %6s %6.1f %11ld %14.2f\n", level, t_end, 1.0, evaluations[0], per_evaluation[0]);
     std::printf("%5d %6s %6.1f %11ld %14.2f %10.2f\n", level, t_end, 5.0, evaluations[1], per_evaluation[1],

@@ -7,7 +7,8 @@ if(BENDCAP_FUZZ)
   return()  # a fuzzing build needs only the configuration
 endif()
 add_library(bendcap_axisym STATIC
-  ring_kernels.cpp meridian_basis.cpp meridian_quadrature.cpp membrane_mechanics.cpp boundary_integral.cpp
+  ring_kernels.cpp meridian_basis.cpp meridian_quadrature.cpp membrane_mechanics.cpp double_layer_operator.cpp
+  boundary_integral.cpp
   capsule_model.cpp)
 add_library(bendcap::axisym ALIAS bendcap_axisym)
 target_link_libraries(bendcap_axisym PUBLIC bendcap::common bendcap::axisym_config PRIVATE Boost::headers bendcap::warnings)

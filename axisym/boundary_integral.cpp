@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 #include "axisym/ring_kernels.hpp"
-#include "common/row_block_product.hpp"
 
 namespace bendcap::axisym {
 namespace {
@@ -94,7 +94,7 @@ Eigen::VectorXd BoundaryIntegral::single_layer(const Eigen::VectorXd& x, const E
   return S;
 }
 
-Eigen::MatrixXd BoundaryIntegral::double_layer_operator(const Eigen::VectorXd& x, const Eigen::VectorXd& sigma) const {
+DoubleLayerOperator BoundaryIntegral::double_layer(const Eigen::VectorXd& x, const Eigen::VectorXd& sigma) const {
   const int n = intervals_ + 1;
   const PointSet* const sets[] = {&coarse_, &fine_};
   const std::vector<SourcePoints> at = source_points(sets, x, sigma);
@@ -103,12 +103,13 @@ Eigen::MatrixXd BoundaryIntegral::double_layer_operator(const Eigen::VectorXd& x
   const Eigen::VectorXd w_coarse = Eigen::Map<const Eigen::VectorXd>(coarse_.weight.data(), coarse_.size()).cwiseProduct(coarse.s_t);
   const Eigen::VectorXd w_fine = Eigen::Map<const Eigen::VectorXd>(fine_.weight.data(), fine_.size()).cwiseProduct(fine.s_t);
   const int Q = coarse_.per_element, F = fine_.per_element;
-  // Far field: weights W [2n x 2P] of the coarse points, then A = W * (interpolation to the points).
+  // [Near | Far] (double_layer_operator.hpp): columns [0, 2n) act on the marker values, [2n, 2n + P)
+  // on u_x at the coarse points, [2n + P, 2n + 2P) on u_sigma there. Row-major: each thread fills
+  // whole rows (targets), so threads never share cache lines.
   const int P = coarse_.size();
-  // Row-major: each thread fills whole rows (targets), so threads never share cache lines.
-  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  RowMajor W(2 * n, 2 * P);
-  RowMajor A = RowMajor::Zero(2 * n, 2 * n);
+  const int far = 2 * n;  // first column of Far
+  DoubleLayerOperator::RowMajorMatrix M(2 * n, 2 * n + 2 * P);
+  M.leftCols(2 * n).setZero();
 #pragma omp parallel
   {
     Eigen::Matrix<double, Eigen::Dynamic, 4> D_fine(F, 4);  // columns xx, xs, sx, ss
@@ -116,33 +117,30 @@ Eigen::MatrixXd BoundaryIntegral::double_layer_operator(const Eigen::VectorXd& x
     for (int i = 0; i < n; ++i) {
       const Eigen::Vector2d x0(x(i), sigma(i));
       // Every element by its coarse points; the near ones then trade them for their fine points.
-      ring_double_layer_row(x0, view(coarse), w_coarse.data(), 0, P, {&W(i, 0), &W(i, P), &W(n + i, 0), &W(n + i, P)},
-                            elliptic_);
+      ring_double_layer_row(x0, view(coarse), w_coarse.data(), 0, P,
+                            {&M(i, far), &M(i, far + P), &M(n + i, far), &M(n + i, far + P)}, elliptic_);
       Eigen::Vector2d translation = Eigen::Vector2d::Zero();  // int D_{a x} dl, for the subtraction of u_x(x_i)
       for (int e = 0; e < intervals_; ++e) {
         if (treatment(i, e, x, sigma) == Treatment::far) continue;
-        for (const int row : {i, n + i}) W.row(row).segment(e * Q, Q).setZero(), W.row(row).segment(P + e * Q, Q).setZero();
+        for (const int row : {i, n + i})
+          M.row(row).segment(far + e * Q, Q).setZero(), M.row(row).segment(far + P + e * Q, Q).setZero();
         ring_double_layer_row(x0, view(fine), w_fine.data(), e * F, (e + 1) * F,
                               {D_fine.col(0).data(), D_fine.col(1).data(), D_fine.col(2).data(), D_fine.col(3).data()},
                               elliptic_);
         const auto even = fine_.even.middleRows(e * F, F), odd = fine_.odd.middleRows(e * F, F);
-        A.row(i).head(n).noalias() += D_fine.col(0).transpose() * even;
-        A.row(i).tail(n).noalias() += D_fine.col(1).transpose() * odd;
-        A.row(n + i).head(n).noalias() += D_fine.col(2).transpose() * even;
-        A.row(n + i).tail(n).noalias() += D_fine.col(3).transpose() * odd;
+        M.row(i).head(n).noalias() += D_fine.col(0).transpose() * even;
+        M.row(i).segment(n, n).noalias() += D_fine.col(1).transpose() * odd;
+        M.row(n + i).head(n).noalias() += D_fine.col(2).transpose() * even;
+        M.row(n + i).segment(n, n).noalias() += D_fine.col(3).transpose() * odd;
         translation += Eigen::Vector2d(D_fine.col(0).sum(), D_fine.col(2).sum());
       }
-      translation += Eigen::Vector2d(W.row(i).head(P).sum(), W.row(n + i).head(P).sum());
+      translation += Eigen::Vector2d(M.row(i).segment(far, P).sum(), M.row(n + i).segment(far, P).sum());
       // int D_{a x} (u_x - u_x(x_i)) dl - 4 pi delta_{a x} u_x(x_i): the x-translation identity.
-      A(i, i) -= translation(0) + 4.0 * std::numbers::pi;
-      A(n + i, i) -= translation(1);
+      M(i, i) -= translation(0) + 4.0 * std::numbers::pi;
+      M(n + i, i) -= translation(1);
     }
   }
-  // Columns [0, P) of W act on u_x at the points (even), [P, 2P) on u_sigma (odd): the largest
-  // product of the evaluation.
-  add_row_block_product(A.leftCols(n), W.leftCols(P), coarse_.even, 32);
-  add_row_block_product(A.rightCols(n), W.rightCols(P), coarse_.odd, 32);
-  return Eigen::MatrixXd(A);
+  return DoubleLayerOperator(std::move(M), coarse_.even, coarse_.odd);
 }
 
 }  // namespace bendcap::axisym

@@ -18,6 +18,7 @@
 
 #include <Eigen/Core>
 
+#include "axisym/double_layer_operator.hpp"
 #include "axisym/meridian_quadrature.hpp"
 #include "axisym/parameters.hpp"
 
@@ -32,8 +33,9 @@ class BoundaryIntegral {
   Eigen::VectorXd single_layer(const Eigen::VectorXd& x, const Eigen::VectorXd& sigma,
                                const Eigen::VectorXd& df_x, const Eigen::VectorXd& df_sigma) const;
 
-  /// The double-layer operator A [2(N+1) x 2(N+1)] acting on marker velocities.
-  Eigen::MatrixXd double_layer_operator(const Eigen::VectorXd& x, const Eigen::VectorXd& sigma) const;
+  /// The double-layer operator A [2(N+1) x 2(N+1)] acting on marker velocities, in factors
+  /// (axisym/double_layer_operator.hpp); it refers to this BoundaryIntegral, which must outlive it.
+  DoubleLayerOperator double_layer(const Eigen::VectorXd& x, const Eigen::VectorXd& sigma) const;
 
  private:
   enum class Treatment { far, near, holds_target };

@@ -1,6 +1,5 @@
 #include "axisym/capsule_model.hpp"
 
-#include <Eigen/LU>
 #include <boost/math/tools/minima.hpp>
 #include <cmath>
 #include <cstdint>
@@ -9,6 +8,7 @@
 #include <numbers>
 #include <string>
 
+#include "common/gmres.hpp"
 #include "common/imposed_flow.hpp"
 #include "common/output.hpp"
 #include "common/reference_shapes.hpp"
@@ -83,17 +83,19 @@ CapsuleEvaluation CapsuleModel::evaluate(const Eigen::VectorXd& state) const {
   if (equation.explicit_velocity()) {
     out.velocity = equation.single_layer_velocity(u_inf, S);  // eq. (2.2), lambda = 1
   } else {
-    // Eq. (2.2), (I - K) u = rhs: the system is small and dense, LU. The radial velocity of the
-    // poles is zero by symmetry.
-    Eigen::MatrixXd system = Eigen::MatrixXd::Identity(2 * n, 2 * n) -
-                             equation.double_layer_factor() * integral_.double_layer_operator(x, sigma);
+    // Eq. (2.2), (I - c A) u = rhs, by GMRES on the factored A (axisym/double_layer_operator.hpp),
+    // from u = rhs. The radial velocity of the poles is zero by symmetry: their rows are the identity.
+    const DoubleLayerOperator A = integral_.double_layer(x, sigma);
+    const double c = equation.double_layer_factor();
+    const auto system = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
+      Eigen::VectorXd Lv = v - c * A(v);
+      for (int pole : {n, 2 * n - 1}) Lv(pole) = v(pole);
+      return Lv;
+    };
     Eigen::VectorXd rhs = equation.right_hand_side(u_inf, S);
-    for (int pole : {n, 2 * n - 1}) {
-      system.row(pole).setZero();
-      system(pole, pole) = 1.0;
-      rhs(pole) = 0.0;
-    }
-    out.velocity = system.partialPivLu().solve(rhs);
+    for (int pole : {n, 2 * n - 1}) rhs(pole) = 0.0;
+    out.velocity = rhs;
+    last_solve_ = gmres(system, rhs, out.velocity, GmresOptions{.tolerance = kSolveTolerance});
   }
   out.velocity(n) = out.velocity(2 * n - 1) = 0.0;
   return out;
@@ -185,6 +187,8 @@ void CapsuleModel::write_snapshot(const std::filesystem::path& dir, double t, co
 void CapsuleModel::restore_history(const ModelHistory& history) {
   if (!history.empty()) throw CheckpointError("the checkpoint holds a model history the axisym model does not keep");
 }
+
+std::string CapsuleModel::evaluation_trouble() const { return solve_trouble(last_solve_, "GMRES"); }
 
 std::string CapsuleModel::state_trouble(const Eigen::VectorXd& state) const {
   const int n = basis_.nodes();

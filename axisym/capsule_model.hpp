@@ -13,6 +13,7 @@
 #include "axisym/meridian_basis.hpp"
 #include "common/checkpoint.hpp"
 #include "common/diagnostics.hpp"
+#include "common/gmres.hpp"
 #include "common/model.hpp"
 #include "axisym/parameters.hpp"
 #include "common/shape_modes.hpp"
@@ -60,6 +61,7 @@ class CapsuleModel {
   BendingLaw bending_;
   MembraneReference reference_;
   Eigen::VectorXd initial_state_;
+  mutable SolveReport last_solve_{0, 0.0, true};  // of the last evaluation (lambda = 1: none)
 
  public:
   // For the time loop's checkpoints and checks (common/time_loop.hpp).
@@ -73,8 +75,12 @@ class CapsuleModel {
   /// (sigma <= 0), two neighbouring markers collapsed to below kMinSpacingRatio of their initial
   /// spacing, or two non-neighbouring marker intervals crossing.
   std::string state_trouble(const Eigen::VectorXd& state) const;
-  /// Always "": the dense system of eq. (2.2) is solved by LU, whose failure shows in the state.
-  std::string evaluation_trouble() const { return ""; }
+  /// "" or, at lambda != 1, that GMRES did not solve eq. (2.2) of the last evaluation.
+  std::string evaluation_trouble() const;
+  /// GMRES's relative residual for eq. (2.2) at lambda != 1: 7-8 iterations from u = rhs (64-256
+  /// elements, the figure-2 spheroid), the velocity within 1e-13 of an LU solve of the same
+  /// system, as close as the LU's own rounding.
+  static constexpr double kSolveTolerance = 1e-12;
   /// Neighbouring markers this much closer than at t = 0 no longer resolve the meridian.
   static constexpr double kMinSpacingRatio = 1e-4;
 };

@@ -195,12 +195,8 @@ std::string CapsuleModel::state_trouble(const Eigen::VectorXd& state) const {
 
 std::string CapsuleModel::evaluation_trouble() const {
   if (!refusal_.empty()) return refusal_;
-  const SolveReport& last = solver_.last_solve();
-  if (last.converged) return "";
   const bool gmres = params_.discretization.linear_solver == LinearSolverKind::gmres;
-  return std::string("linear solve failed: ") + (gmres ? "GMRES" : "successive substitution") +
-         " did not converge for eq. (2.2) (" + std::to_string(last.iterations) + " iterations, residual " +
-         std::to_string(last.residual) + ")";
+  return solve_trouble(solver_.last_solve(), gmres ? "GMRES" : "successive substitution");
 }
 
 }  // namespace bendcap::threed

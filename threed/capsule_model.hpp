@@ -15,7 +15,7 @@
 #include "common/model.hpp"
 #include "threed/parameters.hpp"
 #include "threed/boundary_integral.hpp"
-#include "threed/gmres.hpp"
+#include "common/gmres.hpp"
 #include "threed/membrane_mechanics.hpp"
 #include "threed/mesh.hpp"
 #include "threed/mirror_symmetry.hpp"

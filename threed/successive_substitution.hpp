@@ -2,11 +2,11 @@
 // Successive substitution for the second-kind equation (2.2) of [Pozrikidis2001], the paper's
 // method for lambda != 1 (section 5): u <- b + K u, written for the system (I - K) u = b.
 // It converges when the spectral radius of K is below 1, which holds for eq. (2.2) except for the
-// rigid-motion eigenvalue at lambda -> 0 (bubbles); GMRES (threed/gmres.hpp) converges much faster.
+// rigid-motion eigenvalue at lambda -> 0 (bubbles); GMRES (common/gmres.hpp) converges much faster.
 
 #include <Eigen/Core>
 
-#include "threed/gmres.hpp"
+#include "common/gmres.hpp"
 
 namespace bendcap::threed {
 

@@ -14,7 +14,7 @@
 #include "threed/parameters.hpp"
 #include "common/velocity_equation.hpp"
 #include "threed/boundary_integral.hpp"
-#include "threed/gmres.hpp"
+#include "common/gmres.hpp"
 #include "threed/mirror_symmetry.hpp"
 
 namespace bendcap::threed {

@@ -1,12 +1,45 @@
-// The velocity solver of eq. (2.2) at lambda != 1: its secant initial guess.
+// The velocity solver of eq. (2.2) at lambda != 1: GMRES on the second-kind equation, its secant initial guess.
 
 #include <gtest/gtest.h>
 
+#include <numbers>
+
+#include "common/gmres.hpp"
+#include "threed/boundary_integral.hpp"
 #include "threed/mesh.hpp"
 #include "threed/velocity_solver.hpp"
 
 namespace bendcap::threed {
 namespace {
+
+TEST(VelocitySolver, GmresSolvesTheSecondKindEquationOfACapsuleWithViscosityRatioFive) {
+  // u - (1 - lambda)/(1 + lambda) (1/4 pi) A u = rhs, eq. (2.2): the spectrum of A/(4 pi) lies in
+  // [-1, 1], so the operator's eigenvalues lie in [1 - |c|, 1 + |c|] and GMRES converges quickly.
+  constexpr double kLambda = 5.0;
+  constexpr int kMaxExpectedIterations = 30;
+  ShapeParams shape;
+  shape.axes = {1.0, 2.0, 3.0};
+  const TriangleMesh mesh = capsule_mesh(shape, 2);
+  const BoundaryIntegral integral(mesh);
+  const LayerPotentials layers = integral.at(mesh.nodes);
+  const double c = (1.0 - kLambda) / (1.0 + kLambda) / (4.0 * std::numbers::pi);
+  const LinearOperator L = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
+    const Eigen::Matrix3Xd Av = layers.double_layer(v.reshaped(3, v.size() / 3));
+    return v - c * Av.reshaped();
+  };
+  Eigen::Matrix3Xd u_exact(3, mesh.node_count());  // a shear-like field
+  u_exact.row(0) = mesh.nodes.row(1);
+  u_exact.row(1).setZero();
+  u_exact.row(2) = 0.5 * mesh.nodes.row(0);
+  const Eigen::VectorXd rhs = L(u_exact.reshaped());
+  Eigen::VectorXd u;
+  const SolveReport report = gmres(L, rhs, u);
+  RecordProperty("iterations", report.iterations);
+  EXPECT_TRUE(report.converged);
+  EXPECT_LT(report.iterations, kMaxExpectedIterations);
+  // |u - u_exact| <= cond * residual: cond < 10 for these eigenvalues (within [1 - |c|, 1 + |c|]).
+  EXPECT_LT((u - u_exact.reshaped()).cwiseAbs().maxCoeff(), 1e-9);
+}
 
 // States along a line, x_k = x_0 + k h w: the secant through the solutions at x_0 and x_1 predicts
 // the velocity at x_2 to O(h^2), the last solution alone to O(h), so GMRES needs fewer iterations

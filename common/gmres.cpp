@@ -1,4 +1,4 @@
-#include "threed/gmres.hpp"
+#include "common/gmres.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -6,7 +6,7 @@
 
 #include "common/interrupt.hpp"
 
-namespace bendcap::threed {
+namespace bendcap {
 
 void GmresOptions::validate() const {
   if (restart < 1) throw std::invalid_argument("gmres.restart must be >= 1 (got " + std::to_string(restart) + ")");
@@ -81,6 +81,12 @@ SolveReport gmres(const LinearOperator& A, const Eigen::VectorXd& b, Eigen::Vect
   return {iterations, residual, residual <= options.tolerance};
 }
 
+std::string solve_trouble(const SolveReport& report, const std::string& method) {
+  if (report.converged) return "";
+  return "linear solve failed: " + method + " did not converge for eq. (2.2) (" + std::to_string(report.iterations) +
+         " iterations, residual " + std::to_string(report.residual) + ")";
+}
+
 SolveReport gmres(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, Eigen::VectorXd& x, const GmresOptions& options) {
   if (A.rows() != A.cols() || A.rows() != b.size())
     throw std::invalid_argument("gmres: the matrix must be square and match b (got " + std::to_string(A.rows()) + " x " +
@@ -88,4 +94,4 @@ SolveReport gmres(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, Eigen::Vec
   return gmres([&A](const Eigen::VectorXd& v) -> Eigen::VectorXd { return A * v; }, b, x, options);
 }
 
-}  // namespace bendcap::threed
+}  // namespace bendcap

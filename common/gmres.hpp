@@ -5,8 +5,9 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <string>
 
-namespace bendcap::threed {
+namespace bendcap {
 
 struct GmresOptions {
   int restart = 50;           ///< Krylov dimension before a restart
@@ -26,6 +27,10 @@ struct SolveReport {
   bool converged;   ///< residual <= tolerance
 };
 
+/// "" when the solve converged, else "linear solve failed: METHOD did not converge for eq. (2.2)
+/// (N iterations, residual R)": an evaluation's trouble (common/model.hpp).
+std::string solve_trouble(const SolveReport& report, const std::string& method);
+
 /// y = A x for a vector of the problem's size.
 using LinearOperator = std::function<Eigen::VectorXd(const Eigen::VectorXd&)>;
 
@@ -38,4 +43,4 @@ SolveReport gmres(const LinearOperator& A, const Eigen::VectorXd& b, Eigen::Vect
 SolveReport gmres(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
                   const GmresOptions& options = {});
 
-}  // namespace bendcap::threed
+}  // namespace bendcap

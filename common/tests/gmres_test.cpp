@@ -1,4 +1,4 @@
-#include "threed/gmres.hpp"
+#include "common/gmres.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,9 +7,7 @@
 #include <cstdlib>
 #include <numbers>
 
-#include "threed/boundary_integral.hpp"
-
-namespace bendcap::threed {
+namespace bendcap {
 namespace {
 
 // The solver's own stopping test: relative residual 1e-10 (the default), checked on the error too.
@@ -110,33 +108,5 @@ TEST(Gmres, RejectsBadOptions) {
   EXPECT_THROW(gmres(A, Eigen::VectorXd::Ones(4), x), std::invalid_argument);
 }
 
-TEST(Gmres, SolvesTheSecondKindEquationOfACapsuleWithViscosityRatioFive) {
-  // u - (1 - lambda)/(1 + lambda) (1/4 pi) A u = rhs, eq. (2.2): the spectrum of A/(4 pi) lies in
-  // [-1, 1], so the operator's eigenvalues lie in [1 - |c|, 1 + |c|] and GMRES converges quickly.
-  constexpr double kLambda = 5.0;
-  constexpr int kMaxExpectedIterations = 30;
-  ShapeParams shape;
-  shape.axes = {1.0, 2.0, 3.0};
-  const TriangleMesh mesh = capsule_mesh(shape, 2);
-  const BoundaryIntegral integral(mesh);
-  const LayerPotentials layers = integral.at(mesh.nodes);
-  const double c = (1.0 - kLambda) / (1.0 + kLambda) / (4.0 * std::numbers::pi);
-  const LinearOperator L = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
-    const Eigen::Matrix3Xd Av = layers.double_layer(v.reshaped(3, v.size() / 3));
-    return v - c * Av.reshaped();
-  };
-  Eigen::Matrix3Xd u_exact(3, mesh.node_count());  // a shear-like field
-  u_exact.row(0) = mesh.nodes.row(1);
-  u_exact.row(1).setZero();
-  u_exact.row(2) = 0.5 * mesh.nodes.row(0);
-  const Eigen::VectorXd rhs = L(u_exact.reshaped());
-  Eigen::VectorXd u;
-  const SolveReport report = gmres(L, rhs, u);
-  RecordProperty("iterations", report.iterations);
-  EXPECT_TRUE(report.converged);
-  EXPECT_LT(report.iterations, kMaxExpectedIterations);
-  EXPECT_LT((u - u_exact.reshaped()).cwiseAbs().maxCoeff(), kErrorTol);
-}
-
 }  // namespace
-}  // namespace bendcap::threed
+}  // namespace bendcap

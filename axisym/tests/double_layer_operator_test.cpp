@@ -1,0 +1,83 @@
+// The double-layer operator in factors (axisym/double_layer_operator.hpp) and the GMRES solve of
+// eq. (2.2) at lambda != 1 built on it.
+
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <cmath>
+#include <cstdlib>
+#include <numbers>
+
+#include "axisym/boundary_integral.hpp"
+#include "axisym/capsule_model.hpp"
+#include "common/velocity_equation.hpp"
+
+namespace bendcap::axisym {
+namespace {
+
+Params spheroid_params(double lambda) {
+  Params p;  // the 1:2:2 spheroid of figure 2 under bending alone
+  p.shape.axes = {1.0, 2.0, 2.0};
+  p.membrane.law = MembraneLawKind::none;
+  p.bending.modulus = 1.0;
+  p.fluid.viscosity_ratio = lambda;
+  p.discretization.elements = 32;
+  return p;
+}
+
+// The factors applied one after the other and their product formed once differ by rounding only:
+// sums of ~400 terms of size |A| ~ 10, so 1e-12 of the largest entry.
+TEST(AxisymDoubleLayerOperator, AppliedInFactorsEqualsTheFormedMatrix) {
+  const Params p = spheroid_params(5.0);
+  const CapsuleModel model(p);
+  const MeridianBasis basis(p.discretization.elements, p.discretization.filter);
+  const BoundaryIntegral integral(basis, p.discretization.quadrature_points, p.discretization.elliptic_integrals);
+  const int n = basis.nodes();
+  const Eigen::VectorXd state = model.initial_state();
+  const DoubleLayerOperator A = integral.double_layer(state.head(n), state.tail(n));
+  ASSERT_EQ(A.size(), 2 * n);
+  std::srand(3);
+  const Eigen::VectorXd u = Eigen::VectorXd::Random(2 * n);
+  const Eigen::MatrixXd dense = A.dense();
+  const Eigen::VectorXd factored = A(u), formed = dense * u;
+  EXPECT_LT((factored - formed).cwiseAbs().maxCoeff(), 1e-12 * dense.cwiseAbs().maxCoeff() * u.size());
+
+  // A uniform translation along the axis is a rigid motion: A u = -4 pi u, exact by the
+  // singularity subtraction of the x-column (the discretization error of PV int K = -4 pi I does
+  // not enter).
+  Eigen::VectorXd translation = Eigen::VectorXd::Zero(2 * n);
+  translation.head(n).setOnes();
+  EXPECT_LT((A(translation) + 4.0 * std::numbers::pi * translation).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+// GMRES stops at the relative residual kSolveTolerance; the error is at most cond(I - cA) times it
+// (in the 2-norm). The spectrum of A / (4 pi) lies in [-1, 1], so that of I - cA in [1/3, 5/3] at
+// lambda = 5: cond about 5.
+TEST(AxisymDoubleLayerOperator, GmresVelocityAgreesWithALuSolveOfTheFormedSystem) {
+  const Params p = spheroid_params(5.0);
+  const CapsuleModel model(p);
+  const MeridianBasis basis(p.discretization.elements, p.discretization.filter);
+  const BoundaryIntegral integral(basis, p.discretization.quadrature_points, p.discretization.elliptic_integrals);
+  const int n = basis.nodes();
+  const Eigen::VectorXd state = model.initial_state();
+  const CapsuleEvaluation ev = model.evaluate(state);
+  EXPECT_EQ(model.evaluation_trouble(), "");
+
+  const VelocityEquation equation{p.fluid.viscosity, p.fluid.viscosity_ratio};
+  const Eigen::VectorXd S = integral.single_layer(state.head(n), state.tail(n), ev.loads.df_x, ev.loads.df_sigma);
+  Eigen::MatrixXd system = Eigen::MatrixXd::Identity(2 * n, 2 * n) -
+                           equation.double_layer_factor() * integral.double_layer(state.head(n), state.tail(n)).dense();
+  Eigen::VectorXd rhs = equation.right_hand_side(Eigen::VectorXd(Eigen::VectorXd::Zero(2 * n)), S);  // quiescent
+  for (int pole : {n, 2 * n - 1}) {
+    system.row(pole).setZero();
+    system(pole, pole) = 1.0;
+    rhs(pole) = 0.0;
+  }
+  const Eigen::VectorXd lu = system.partialPivLu().solve(rhs);
+  const double scale = lu.cwiseAbs().maxCoeff();
+  ASSERT_GT(scale, 0.1);  // the spheroid relaxes at a velocity of order one
+  EXPECT_LT((ev.velocity - lu).cwiseAbs().maxCoeff(), 5.0 * CapsuleModel::kSolveTolerance * scale * std::sqrt(2.0 * n));
+}
+
+}  // namespace
+}  // namespace bendcap::axisym

@@ -317,6 +317,7 @@ void membrane_loads(int last_level) {
   for (int level = 2; level <= last_level; ++level) {
     bendcap::threed::Params p = figure2<bendcap::threed::Params>(1.0);
     p.discretization.level = level;
+    p.discretization.bending_operator = bendcap::threed::BendingOperator::nodal;
     const bendcap::threed::CapsuleModel nodal(p);
     p.discretization.bending_operator = bendcap::threed::BendingOperator::spectral;
     const auto setup_start = clock_type::now();

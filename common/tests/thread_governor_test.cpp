@@ -54,8 +54,8 @@ TEST(ThreadGovernor, OneThreadHasNothingToChoose) {
   EXPECT_EQ(governor.evaluations_with_one(), 100);
 }
 
-// A run shorter than the warm-up (178 evaluations of 1 ms, the axisym case of docs/performance.md's
-// contention table) runs on one thread throughout, whatever the machine.
+// A run shorter than the warm-up (178 evaluations of 1 ms: an axisym near-sphere under bending at
+// 64 elements, rkc dt = 1e-3 to t = 0.02) runs on one thread throughout, whatever the machine.
 TEST(ThreadGovernor, ShortRunsStayOnOneThread) {
   for (double all_over_one : {0.5, 2.0}) {
     ThreadGovernor governor(kAll);

@@ -15,25 +15,30 @@
 namespace bendcap::axisym {
 namespace {
 
-Params spheroid_params(double lambda) {
-  Params p;  // the 1:2:2 spheroid of figure 2 under bending alone
-  p.shape.axes = {1.0, 2.0, 2.0};
-  p.membrane.law = MembraneLawKind::none;
-  p.bending.modulus = 1.0;
-  p.fluid.viscosity_ratio = lambda;
-  p.discretization.elements = 32;
-  return p;
-}
+// The 1:2:2 spheroid of figure 2 under bending alone at lambda = 5, 32 elements, at its initial
+// state, with a BoundaryIntegral of the model's settings.
+class AxisymDoubleLayerOperator : public ::testing::Test {
+ protected:
+  static Params spheroid_params() {
+    Params p;
+    p.shape.axes = {1.0, 2.0, 2.0};
+    p.membrane.law = MembraneLawKind::none;
+    p.bending.modulus = 1.0;
+    p.fluid.viscosity_ratio = 5.0;
+    p.discretization.elements = 32;
+    return p;
+  }
+  const Params p = spheroid_params();
+  const CapsuleModel model{p};
+  const MeridianBasis basis{p.discretization.elements, p.discretization.filter};
+  const BoundaryIntegral integral{basis, p.discretization.quadrature_points, p.discretization.elliptic_integrals};
+  const int n = basis.nodes();
+  const Eigen::VectorXd state = model.initial_state();
+};
 
 // The factors applied one after the other and their product formed once differ by rounding only:
 // sums of ~400 terms of size |A| ~ 10, so 1e-12 of the largest entry.
-TEST(AxisymDoubleLayerOperator, AppliedInFactorsEqualsTheFormedMatrix) {
-  const Params p = spheroid_params(5.0);
-  const CapsuleModel model(p);
-  const MeridianBasis basis(p.discretization.elements, p.discretization.filter);
-  const BoundaryIntegral integral(basis, p.discretization.quadrature_points, p.discretization.elliptic_integrals);
-  const int n = basis.nodes();
-  const Eigen::VectorXd state = model.initial_state();
+TEST_F(AxisymDoubleLayerOperator, AppliedInFactorsEqualsTheFormedMatrix) {
   const DoubleLayerOperator A = integral.double_layer(state.head(n), state.tail(n));
   ASSERT_EQ(A.size(), 2 * n);
   std::srand(3);
@@ -53,13 +58,7 @@ TEST(AxisymDoubleLayerOperator, AppliedInFactorsEqualsTheFormedMatrix) {
 // GMRES stops at the relative residual kSolveTolerance; the error is at most cond(I - cA) times it
 // (in the 2-norm). The spectrum of A / (4 pi) lies in [-1, 1], so that of I - cA in [1/3, 5/3] at
 // lambda = 5: cond about 5.
-TEST(AxisymDoubleLayerOperator, GmresVelocityAgreesWithALuSolveOfTheFormedSystem) {
-  const Params p = spheroid_params(5.0);
-  const CapsuleModel model(p);
-  const MeridianBasis basis(p.discretization.elements, p.discretization.filter);
-  const BoundaryIntegral integral(basis, p.discretization.quadrature_points, p.discretization.elliptic_integrals);
-  const int n = basis.nodes();
-  const Eigen::VectorXd state = model.initial_state();
+TEST_F(AxisymDoubleLayerOperator, GmresVelocityAgreesWithALuSolveOfTheFormedSystem) {
   const CapsuleEvaluation ev = model.evaluate(state);
   EXPECT_EQ(model.evaluation_trouble(), "");
 

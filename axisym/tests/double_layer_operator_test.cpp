@@ -36,8 +36,9 @@ class AxisymDoubleLayerOperator : public ::testing::Test {
   const Eigen::VectorXd state = model.initial_state();
 };
 
-// The factors applied one after the other and their product formed once differ by rounding only:
-// sums of ~400 terms of size |A| ~ 10, so 1e-12 of the largest entry.
+// The factors applied one after the other and their product formed once differ by rounding only
+// (about 1e-16 of |A| per term summed): the bound, 1e-12 |A|_max per entry of u, is far above that
+// and far below any missing or misplaced term of the quadrature.
 TEST_F(AxisymDoubleLayerOperator, AppliedInFactorsEqualsTheFormedMatrix) {
   const DoubleLayerOperator A = integral.double_layer(state.head(n), state.tail(n));
   ASSERT_EQ(A.size(), 2 * n);

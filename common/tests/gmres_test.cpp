@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <numbers>
+#include <string>
 
 namespace bendcap {
 namespace {
@@ -97,6 +98,15 @@ TEST(Gmres, AcceptsAMatrixFreeOperatorAndAnInitialGuess) {
   x.resize(0);
   EXPECT_TRUE(gmres(A, b, x).converged);
   EXPECT_LT((x - b.cwiseQuotient(diagonal)).cwiseAbs().maxCoeff(), kErrorTol);
+}
+
+// An evaluation's trouble names the method, the iterations and the residual of a failed solve only.
+TEST(Gmres, SolveTroubleDescribesAFailedSolveOnly) {
+  EXPECT_EQ(solve_trouble({12, 1e-13, true}, "GMRES"), "");
+  const std::string failed = solve_trouble({1000, 3e-4, false}, "GMRES");
+  EXPECT_NE(failed.find("linear solve failed: GMRES did not converge for eq. (2.2) (1000 iterations"), std::string::npos)
+      << failed;
+  EXPECT_NE(failed.find("residual 0.0003"), std::string::npos) << failed;
 }
 
 TEST(Gmres, RejectsBadOptions) {

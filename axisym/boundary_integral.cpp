@@ -107,7 +107,7 @@ DoubleLayerOperator BoundaryIntegral::double_layer(const Eigen::VectorXd& x, con
   // on u_x at the coarse points, [2n + P, 2n + 2P) on u_sigma there. Row-major: each thread fills
   // whole rows (targets), so threads never share cache lines.
   const int P = coarse_.size();
-  const int far = 2 * n;  // first column of Far
+  const int far_x = 2 * n, far_sigma = 2 * n + P;  // the first columns of Far on u_x and on u_sigma
   DoubleLayerOperator::RowMajorMatrix M(2 * n, 2 * n + 2 * P);
   M.leftCols(2 * n).setZero();
 #pragma omp parallel
@@ -118,12 +118,12 @@ DoubleLayerOperator BoundaryIntegral::double_layer(const Eigen::VectorXd& x, con
       const Eigen::Vector2d x0(x(i), sigma(i));
       // Every element by its coarse points; the near ones then trade them for their fine points.
       ring_double_layer_row(x0, view(coarse), w_coarse.data(), 0, P,
-                            {&M(i, far), &M(i, far + P), &M(n + i, far), &M(n + i, far + P)}, elliptic_);
+                            {&M(i, far_x), &M(i, far_sigma), &M(n + i, far_x), &M(n + i, far_sigma)}, elliptic_);
       Eigen::Vector2d translation = Eigen::Vector2d::Zero();  // int D_{a x} dl, for the subtraction of u_x(x_i)
       for (int e = 0; e < intervals_; ++e) {
         if (treatment(i, e, x, sigma) == Treatment::far) continue;
         for (const int row : {i, n + i})
-          M.row(row).segment(far + e * Q, Q).setZero(), M.row(row).segment(far + P + e * Q, Q).setZero();
+          M.row(row).segment(far_x + e * Q, Q).setZero(), M.row(row).segment(far_sigma + e * Q, Q).setZero();
         ring_double_layer_row(x0, view(fine), w_fine.data(), e * F, (e + 1) * F,
                               {D_fine.col(0).data(), D_fine.col(1).data(), D_fine.col(2).data(), D_fine.col(3).data()},
                               elliptic_);
@@ -134,7 +134,7 @@ DoubleLayerOperator BoundaryIntegral::double_layer(const Eigen::VectorXd& x, con
         M.row(n + i).segment(n, n).noalias() += D_fine.col(3).transpose() * odd;
         translation += Eigen::Vector2d(D_fine.col(0).sum(), D_fine.col(2).sum());
       }
-      translation += Eigen::Vector2d(M.row(i).segment(far, P).sum(), M.row(n + i).segment(far, P).sum());
+      translation += Eigen::Vector2d(M.row(i).segment(far_x, P).sum(), M.row(n + i).segment(far_x, P).sum());
       // int D_{a x} (u_x - u_x(x_i)) dl - 4 pi delta_{a x} u_x(x_i): the x-translation identity.
       M(i, i) -= translation(0) + 4.0 * std::numbers::pi;
       M(n + i, i) -= translation(1);

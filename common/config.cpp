@@ -427,7 +427,7 @@ void read_config(std::string_view toml_text, std::string_view source_name, const
     const auto [node, doc] = it->second;
     const Origin origin{where(*doc, node->source()), as_written(doc->text, node->source())};
     try {
-      visit_member(*f, [node](auto& member) { read_value(*node, member); });
+      visit_member(*f, [node = node](auto& member) { read_value(*node, member); });
     } catch (Problem& pr) {
       pr.key = f->path();
       pr.got = origin.written;

@@ -47,7 +47,7 @@ VelocitySolver::Outcome VelocitySolver::solve(const Eigen::Matrix3Xd& nodes, con
     return out;
   }
   // Eq. (2.2), (I - K) u = rhs, with the double layer A of K applied matrix-free to the velocity at
-  // the targets (carried to all nodes), from the secant initial guess.
+  // the targets (carried to all nodes), from rhs plus the secant guess of the correction K u.
   const double c = equation_.double_layer_factor();
   const auto K = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
     const Eigen::Matrix3Xd Av = layers.double_layer(symmetry.to_all_nodes(Eigen::Map<const Eigen::Matrix3Xd>(v.data(), 3, T)));
@@ -55,7 +55,7 @@ VelocitySolver::Outcome VelocitySolver::solve(const Eigen::Matrix3Xd& nodes, con
   };
   const Eigen::Matrix3Xd rhs = equation_.right_hand_side(u_inf, S);
   const Eigen::Map<const Eigen::VectorXd> b(rhs.data(), rhs.size());
-  Eigen::VectorXd u = initial_guess(nodes, 3 * T);
+  Eigen::VectorXd u = initial_guess(nodes, b);
   if (linear_solver_ == LinearSolverKind::successive_substitution) {
     out.solve = successive_substitution(K, b, u);
   } else {
@@ -63,24 +63,25 @@ VelocitySolver::Outcome VelocitySolver::solve(const Eigen::Matrix3Xd& nodes, con
                       GmresOptions{.tolerance = kTolerance});
   }
   lap(out.timings.solve);
-  previous_velocity_ = std::move(last_velocity_);
+  previous_correction_ = std::move(last_correction_);
   previous_nodes_ = std::move(last_nodes_);
-  last_velocity_ = u;
+  last_correction_ = u - b;
   last_nodes_ = nodes;
   last_solve_ = out.solve;
   out.at_targets = Eigen::Map<const Eigen::Matrix3Xd>(u.data(), 3, T);
   return out;
 }
 
-Eigen::VectorXd VelocitySolver::initial_guess(const Eigen::Matrix3Xd& nodes, Eigen::Index size) const {
-  if (last_velocity_.size() != size) return Eigen::VectorXd::Zero(size);
-  if (previous_velocity_.size() != size || last_nodes_.cols() != nodes.cols() || previous_nodes_.cols() != nodes.cols())
-    return last_velocity_;
+Eigen::VectorXd VelocitySolver::initial_guess(const Eigen::Matrix3Xd& nodes, const Eigen::VectorXd& rhs) const {
+  const Eigen::Index size = rhs.size();
+  if (last_correction_.size() != size) return rhs;
+  if (previous_correction_.size() != size || last_nodes_.cols() != nodes.cols() || previous_nodes_.cols() != nodes.cols())
+    return rhs + last_correction_;
   const Eigen::Matrix3Xd step = last_nodes_ - previous_nodes_;
   const double step_squared = step.squaredNorm();
-  if (step_squared == 0.0) return last_velocity_;
+  if (step_squared == 0.0) return rhs + last_correction_;
   const double s = (nodes - last_nodes_).cwiseProduct(step).sum() / step_squared;
-  return last_velocity_ + s * (last_velocity_ - previous_velocity_);
+  return rhs + last_correction_ + s * (last_correction_ - previous_correction_);
 }
 
 namespace {
@@ -94,9 +95,9 @@ std::vector<double> as_list(const Dense& m) {
 }  // namespace
 
 void VelocitySolver::save(ModelHistory& h) const {
-  h["last_velocity"] = as_list(last_velocity_);
+  h["last_correction"] = as_list(last_correction_);
   h["last_nodes"] = as_list(last_nodes_);
-  h["previous_velocity"] = as_list(previous_velocity_);
+  h["previous_correction"] = as_list(previous_correction_);
   h["previous_nodes"] = as_list(previous_nodes_);
   h["last_solve"] = {double(last_solve_.iterations), last_solve_.residual, last_solve_.converged ? 1.0 : 0.0};
   // The state the quadrature layout was built for: a restart rebuilds it there (LayerPotentials::update).
@@ -110,11 +111,8 @@ void VelocitySolver::restore(const ModelHistory& history, const TriangleMesh& me
     if (it == history.end()) throw CheckpointError("the checkpoint holds no 3D model history '" + name + "'");
     return it->second;
   };
-  const std::vector<double>& u = entry("last_velocity");
   const std::vector<double>& solve = entry("last_solve");
-  if ((!u.empty() && u.size() != 3 * symmetry.targets().size()) || solve.size() != 3) {
-    throw CheckpointError("the checkpoint's 3D model history does not fit this mesh");
-  }
+  if (solve.size() != 3) throw CheckpointError("the checkpoint's 3D model history does not fit this mesh");
   // Entries that checkpoints of earlier versions lack: empty then, and what they hold is rebuilt.
   const auto optional_entry = [&](const std::string& name, std::size_t size) -> std::span<const double> {
     const auto it = history.find(name);
@@ -129,13 +127,17 @@ void VelocitySolver::restore(const ModelHistory& history, const TriangleMesh& me
   // Without the layout the first evaluation builds one.
   if (const std::span<const double> layout = optional_entry("quadrature_layout_nodes", n); !layout.empty())
     layers_.emplace(integral_.at(nodes_of(layout), symmetry.targets()));
-  last_velocity_ = Eigen::Map<const Eigen::VectorXd>(u.data(), static_cast<Eigen::Index>(u.size()));
   last_solve_ = {static_cast<int>(solve[0]), solve[1], solve[2] != 0.0};
-  // Without the secant's states and earlier solution the first solve starts from the last velocity.
+  // Without the corrections (a checkpoint of an earlier version, which kept whole solutions) the
+  // first solve starts from its right-hand side, as the run's first did.
+  const std::size_t unknowns = 3 * symmetry.targets().size();
+  const auto vector_of = [](std::span<const double> v) {
+    return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+  };
+  last_correction_ = vector_of(optional_entry("last_correction", unknowns));
+  previous_correction_ = vector_of(optional_entry("previous_correction", unknowns));
   last_nodes_ = nodes_of(optional_entry("last_nodes", n));
   previous_nodes_ = nodes_of(optional_entry("previous_nodes", n));
-  const std::span<const double> u0 = optional_entry("previous_velocity", u.size());
-  previous_velocity_ = Eigen::Map<const Eigen::VectorXd>(u0.data(), static_cast<Eigen::Index>(u0.size()));
 }
 
 }  // namespace bendcap::threed

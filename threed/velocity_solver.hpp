@@ -3,8 +3,9 @@
 // targets of the mirror symmetry from the traction jump. The quadrature of the boundary
 // integrals (LayerPotentials) is rebuilt in place for every state; at lambda != 1 the double
 // layer is solved for, matrix-free, by restarted GMRES or the paper's successive substitution,
-// from a secant initial guess through the last two solutions (initial_guess). That state between
-// evaluations is what a checkpoint must carry for a restart to continue bit for bit.
+// from the right-hand side plus a secant guess of the double layer's part of the solution
+// (initial_guess). That state between evaluations is what a checkpoint must carry for a restart
+// to continue bit for bit.
 
 #include <Eigen/Core>
 #include <optional>
@@ -52,8 +53,8 @@ class VelocitySolver {
   /// (docs/notes/gmres_deflation_measured.md).
   static constexpr double kTolerance = 1e-8;
 
-  /// Into / from a model history: "last_velocity", "last_nodes", "previous_velocity",
-  /// "previous_nodes" (the secant's two solutions and their states), "last_solve",
+  /// Into / from a model history: "last_correction", "last_nodes", "previous_correction",
+  /// "previous_nodes" (the secant's two corrections and their states), "last_solve",
   /// "quadrature_layout_nodes" (the state the quadrature layout was built for). restore throws
   /// CheckpointError for a history that does not fit.
   void save(ModelHistory& history) const;
@@ -64,15 +65,19 @@ class VelocitySolver {
   FlowParams flow_;
   LinearSolverKind linear_solver_;
   BoundaryIntegral integral_;
-  /// The initial guess for the state `nodes`: the secant through the last two solutions,
-  /// u1 + s (u1 - u0) with s = <x - x1, x1 - x0> / |x1 - x0|^2 (x the node positions), which
-  /// follows the velocity along the path of the states (rkc's stages lie nearly on a line);
-  /// the last solution while there is only one, zero before the first.
-  Eigen::VectorXd initial_guess(const Eigen::Matrix3Xd& nodes, Eigen::Index size) const;
+  /// The initial guess of (I - K) u = rhs for the state `nodes`: rhs + w, with w the secant
+  /// through the corrections w_k = u_k - rhs_k = K u_k of the last two solutions,
+  /// w1 + s (w1 - w0), s = <x - x1, x1 - x0> / |x1 - x0|^2 (x the node positions), which follows
+  /// them along the path of the states (rkc's stages lie nearly on a line); w1 while there is only
+  /// one, zero before the first. The right-hand side (the single layer) carries the stiff,
+  /// mesh-scale part of the velocity, exact at every state; the double layer smooths, so the part
+  /// that is extrapolated is smooth: 18 % fewer iterations than the secant through the solutions
+  /// themselves (docs/performance.md, "Viscosity ratio").
+  Eigen::VectorXd initial_guess(const Eigen::Matrix3Xd& nodes, const Eigen::VectorXd& rhs) const;
 
   std::optional<LayerPotentials> layers_;  // the quadrature of the last state, rebuilt in place
-  Eigen::VectorXd last_velocity_, previous_velocity_;  // the last two solutions [3 T]
-  Eigen::Matrix3Xd last_nodes_, previous_nodes_;       // the states they solve for
+  Eigen::VectorXd last_correction_, previous_correction_;  // u - rhs of the last two solutions [3 T]
+  Eigen::Matrix3Xd last_nodes_, previous_nodes_;           // the states they solve for
   SolveReport last_solve_{0, 0.0, true};
 };
 

@@ -1,11 +1,13 @@
-// The velocity solver of eq. (2.2) at lambda != 1: GMRES on the second-kind equation, its secant initial guess.
+// The velocity solver of eq. (2.2) at lambda != 1: GMRES on the second-kind equation, its initial guess.
 
 #include <gtest/gtest.h>
 
 #include <numbers>
+#include <vector>
 
 #include "common/gmres.hpp"
 #include "threed/boundary_integral.hpp"
+#include "threed/capsule_model.hpp"
 #include "threed/mesh.hpp"
 #include "threed/velocity_solver.hpp"
 
@@ -75,6 +77,51 @@ TEST(VelocitySolver, SecantInitialGuessSavesIterationsAlongAPathOfStates) {
   // Each within kTolerance of the solution in residual; the operator's condition number is below
   // 3 (eigenvalues in [1 - 2/3, 1 + 2/3]), so the two differ by a few kTolerance at most.
   EXPECT_LE((secant.at_targets - last.at_targets).norm(), 10 * VelocitySolver::kTolerance * last.at_targets.norm());
+}
+
+// Along explicit steps near their stability limit, as rkc's stages are, the stiff bending modes
+// of the load flip sign from one state to the next. The right-hand side (the single layer) carries
+// them exactly at every state, and only the double layer's part K u of the solution, which K
+// smooths, is extrapolated; the secant through the whole solutions extrapolates the flipping
+// modes too. From the solver's guess GMRES needs fewer iterations than from the latter on the same
+// operators and right-hand sides (the figure-6 runs at lambda = 5: 18 % fewer, docs/performance.md).
+TEST(VelocitySolver, GuessFromTheDoubleLayersPartSavesIterationsAlongStiffSteps) {
+  Params p;  // the 1:2:2 spheroid relaxing under bending, as in figure 2
+  p.membrane.law = MembraneLawKind::none;
+  p.bending.modulus = 1.0;
+  p.fluid.viscosity_ratio = 5.0;
+  p.discretization.level = 2;
+  const CapsuleModel model(p);
+  const BoundaryIntegral integral(model.mesh());
+  const double c = (1.0 - p.fluid.viscosity_ratio) / (1.0 + p.fluid.viscosity_ratio) / (4.0 * std::numbers::pi);
+  // Euler steps of h rho = 1.6: the spectral radius rho at lambda = 5 is about a third of lambda =
+  // 1's 324 (bending rates ~ l^3 / (2 (1 + lambda)) at high degree), so the stiffest modes change
+  // by a factor of about -0.6 a step.
+  constexpr double h = 0.015;
+  constexpr int kSteps = 12;
+  std::vector<Eigen::VectorXd> x{model.initial_state()}, u;
+  int from_corrections = 0, from_solutions = 0;
+  for (int k = 0; k < kSteps; ++k) {
+    const CapsuleEvaluation e = model.evaluate(x[k]);
+    ASSERT_TRUE(e.solve.converged);
+    u.push_back(e.velocity.reshaped());
+    x.push_back(x[k] + h * u[k]);
+    if (k < 2) continue;
+    from_corrections += e.solve.iterations;
+    const LayerPotentials layers = integral.at(CapsuleModel::as_nodes(x[k]));
+    const LinearOperator L = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
+      return v - c * layers.double_layer(v.reshaped(3, v.size() / 3)).reshaped();
+    };
+    const Eigen::VectorXd step = x[k - 1] - x[k - 2];
+    const double s = (x[k] - x[k - 1]).dot(step) / step.squaredNorm();
+    Eigen::VectorXd guess = u[k - 1] + s * (u[k - 1] - u[k - 2]);
+    const SolveReport r = gmres(L, L(u[k]), guess, GmresOptions{.tolerance = VelocitySolver::kTolerance});
+    ASSERT_TRUE(r.converged);
+    from_solutions += r.iterations;
+  }
+  RecordProperty("iterations_from_corrections", from_corrections);
+  RecordProperty("iterations_from_solutions", from_solutions);
+  EXPECT_LT(from_corrections, 0.9 * from_solutions) << from_corrections << " against " << from_solutions;
 }
 
 }  // namespace

@@ -72,7 +72,7 @@ VelocitySolver::Outcome VelocitySolver::solve(const Eigen::Matrix3Xd& nodes, con
   return out;
 }
 
-Eigen::VectorXd VelocitySolver::initial_guess(const Eigen::Matrix3Xd& nodes, const Eigen::VectorXd& rhs) const {
+Eigen::VectorXd VelocitySolver::initial_guess(const Eigen::Matrix3Xd& nodes, const Eigen::Ref<const Eigen::VectorXd>& rhs) const {
   const Eigen::Index size = rhs.size();
   if (last_correction_.size() != size) return rhs;
   if (previous_correction_.size() != size || last_nodes_.cols() != nodes.cols() || previous_nodes_.cols() != nodes.cols())

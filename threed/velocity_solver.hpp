@@ -73,7 +73,7 @@ class VelocitySolver {
   /// mesh-scale part of the velocity, exact at every state; the double layer smooths, so the part
   /// that is extrapolated is smooth: 18 % fewer iterations than the secant through the solutions
   /// themselves (docs/performance.md, "Viscosity ratio").
-  Eigen::VectorXd initial_guess(const Eigen::Matrix3Xd& nodes, const Eigen::VectorXd& rhs) const;
+  Eigen::VectorXd initial_guess(const Eigen::Matrix3Xd& nodes, const Eigen::Ref<const Eigen::VectorXd>& rhs) const;
 
   std::optional<LayerPotentials> layers_;  // the quadrature of the last state, rebuilt in place
   Eigen::VectorXd last_correction_, previous_correction_;  // u - rhs of the last two solutions [3 T]

@@ -14,9 +14,19 @@
 namespace bendcap::threed {
 namespace {
 
+/// The operator of eq. (2.2) at viscosity ratio lambda, u - (1 - lambda)/(1 + lambda) (1/4 pi) A u,
+/// on the double layer A of `layers` (all nodes are targets).
+LinearOperator second_kind_operator(const LayerPotentials& layers, double lambda) {
+  const double c = (1.0 - lambda) / (1.0 + lambda) / (4.0 * std::numbers::pi);
+  return [&layers, c](const Eigen::VectorXd& v) -> Eigen::VectorXd {
+    return v - c * layers.double_layer(v.reshaped(3, v.size() / 3)).reshaped();
+  };
+}
+
 TEST(VelocitySolver, GmresSolvesTheSecondKindEquationOfACapsuleWithViscosityRatioFive) {
   // u - (1 - lambda)/(1 + lambda) (1/4 pi) A u = rhs, eq. (2.2): the spectrum of A/(4 pi) lies in
-  // [-1, 1], so the operator's eigenvalues lie in [1 - |c|, 1 + |c|] and GMRES converges quickly.
+  // [-1, 1], so the operator's eigenvalues lie in [1 - |c|, 1 + |c|] (c = -2/3) and GMRES converges
+  // quickly.
   constexpr double kLambda = 5.0;
   constexpr int kMaxExpectedIterations = 30;
   ShapeParams shape;
@@ -24,11 +34,7 @@ TEST(VelocitySolver, GmresSolvesTheSecondKindEquationOfACapsuleWithViscosityRati
   const TriangleMesh mesh = capsule_mesh(shape, 2);
   const BoundaryIntegral integral(mesh);
   const LayerPotentials layers = integral.at(mesh.nodes);
-  const double c = (1.0 - kLambda) / (1.0 + kLambda) / (4.0 * std::numbers::pi);
-  const LinearOperator L = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
-    const Eigen::Matrix3Xd Av = layers.double_layer(v.reshaped(3, v.size() / 3));
-    return v - c * Av.reshaped();
-  };
+  const LinearOperator L = second_kind_operator(layers, kLambda);
   Eigen::Matrix3Xd u_exact(3, mesh.node_count());  // a shear-like field
   u_exact.row(0) = mesh.nodes.row(1);
   u_exact.row(1).setZero();
@@ -93,7 +99,6 @@ TEST(VelocitySolver, GuessFromTheDoubleLayersPartSavesIterationsAlongStiffSteps)
   p.discretization.level = 2;
   const CapsuleModel model(p);
   const BoundaryIntegral integral(model.mesh());
-  const double c = (1.0 - p.fluid.viscosity_ratio) / (1.0 + p.fluid.viscosity_ratio) / (4.0 * std::numbers::pi);
   // Euler steps of h rho = 1.6: the spectral radius rho at lambda = 5 is about a third of lambda =
   // 1's 324 (bending rates ~ l^3 / (2 (1 + lambda)) at high degree), so the stiffest modes change
   // by a factor of about -0.6 a step.
@@ -109,9 +114,7 @@ TEST(VelocitySolver, GuessFromTheDoubleLayersPartSavesIterationsAlongStiffSteps)
     if (k < 2) continue;
     from_corrections += e.solve.iterations;
     const LayerPotentials layers = integral.at(CapsuleModel::as_nodes(x[k]));
-    const LinearOperator L = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
-      return v - c * layers.double_layer(v.reshaped(3, v.size() / 3)).reshaped();
-    };
+    const LinearOperator L = second_kind_operator(layers, p.fluid.viscosity_ratio);
     const Eigen::VectorXd step = x[k - 1] - x[k - 2];
     const double s = (x[k] - x[k - 1]).dot(step) / step.squaredNorm();
     Eigen::VectorXd guess = u[k - 1] + s * (u[k - 1] - u[k - 2]);

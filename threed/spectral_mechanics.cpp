@@ -80,7 +80,9 @@ int SpectralMechanics::default_degree(int node_count) {
 
 SpectralMechanics::SpectralMechanics(const Eigen::Matrix3Xd& material, const Eigen::Matrix3Xd& reference, int degree,
                                      double kappa_m_reference)
-    : harmonics_(degree), basis_(harmonics_.basis_at(material)), kappa_m_reference_(kappa_m_reference) {
+    : harmonics_(degree),
+      curvature_harmonics_(3 * degree / 2, degree),
+      basis_(harmonics_.basis_at(material)), kappa_m_reference_(kappa_m_reference) {
   if (harmonics_.size() > material.cols())
     throw std::invalid_argument("the spherical-harmonic degree " + std::to_string(degree) + " needs " +
                                 std::to_string(harmonics_.size()) + " coefficients, more than the " +
@@ -166,9 +168,9 @@ MembraneLoads SpectralMechanics::loads(const Eigen::Matrix3Xd& nodes, const Memb
   }
 
   // q = kappa_B grad_s(2 kappa_m) = kappa_B (x^theta d_theta + x^phi d_phi)(2 kappa_m).
-  const Eigen::MatrixXd kappa_series = sh.analyze(twice_kappa, Derivative::value);
-  const Eigen::MatrixXd k_t = sh.synthesize(kappa_series, Derivative::theta),
-                        k_p = sh.synthesize(kappa_series, Derivative::phi);
+  const Eigen::MatrixXd kappa_series = curvature_harmonics_.analyze(twice_kappa, Derivative::value);
+  const Eigen::MatrixXd k_t = curvature_harmonics_.synthesize(kappa_series, Derivative::theta),
+                        k_p = curvature_harmonics_.synthesize(kappa_series, Derivative::phi);
   // The Galerkin weights of (3.9): T = tau + q n, W_a = h T^T x^a, against d_a Y_k.
   Eigen::MatrixXd W_t(Q, 3), W_p(Q, 3);
 #pragma omp parallel for schedule(static)

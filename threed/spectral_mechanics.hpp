@@ -11,7 +11,11 @@
 //  * F^S = x_a X^a against the reference series X(s) (4.1), V^2 = G^ab x_a x_b (4.2) and
 //    tau = a P + b V^2 (4.3) from the shared membrane laws;
 //  * q = kappa_B grad_s(2 kappa_m): (3.10) with the moments (4.6) (uniform kappa_m^R) and
-//    Codazzi's identity, 2 kappa_m projected onto degree L and differentiated as a series;
+//    Codazzi's identity, 2 kappa_m projected onto degree 3L/2 on the same grid and differentiated
+//    as a series. Not onto degree L: a tangential displacement of degree L moves 2 kappa_m by
+//    t . grad(2 kappa_m), of degree above L where the curvature varies, and a projection that
+//    cuts that part off makes the loads change under a mere reparametrisation; at a non-spherical
+//    state that is a growing mode whose rate grows with L (docs/bending_stability.md);
 //  * the traction jump (3.9) in Galerkin form: for every Y_k e_j,
 //      int Delta f . Y_k e_j dA = int (tau + q n) : grad_s(Y_k e_j) dA
 //    (the divergence theorem on the closed surface), which gives the series of Delta f h with
@@ -58,6 +62,7 @@ class SpectralMechanics {
 
  private:
   SphericalHarmonics harmonics_;
+  SphericalHarmonics curvature_harmonics_;  // degree 3L/2 on harmonics_'s grid: the series of 2 kappa_m
   Eigen::MatrixXd basis_;                 // [n x size]: Y_k at the material labels
   Eigen::LLT<Eigen::MatrixXd> gram_;      // of basis_^T basis_ (the least-squares normal equations)
   Eigen::MatrixXd reference_inverse_metric_;  // [grid x 3]: G^tt, G^tp, G^pp of the reference series

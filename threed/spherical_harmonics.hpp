@@ -26,6 +26,10 @@ class SphericalHarmonics {
   enum class Derivative { value, theta, phi, theta_theta, theta_phi, phi_phi };
 
   explicit SphericalHarmonics(int degree);
+  /// Degree `degree` on the grid of degree `grid_degree`: a series of higher degree than the grid's
+  /// own on the same points (analyze() is then exact for fields of degree up to
+  /// 2 N_theta - 1 - degree).
+  SphericalHarmonics(int degree, int grid_degree);
 
   int degree() const { return L_; }
   /// (L + 1)^2 coefficients.

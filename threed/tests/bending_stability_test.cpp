@@ -122,6 +122,46 @@ TEST(ThreedStability, SpectralElasticOperatorHasNoGrowingModeAboutTheSphere) {
   EXPECT_GT(nodal_max, kMaxRealPart);  // measured +1.7e-3 at level 2, growing with the level
 }
 
+// Away from an equilibrium: the figure-2 spheroid (1:2:2, bending alone, flat reference, lambda =
+// 1) at t = 0, the full velocity Jacobian frozen there. Its rightmost eigenvalue is a growth rate
+// of the spheroid's rim (highest curvature), positive and resolved from below as the mesh refines:
+// +3.46, +6.53, +7.32 at levels 2, 3, 4 (the level-4 estimate still rising at the end of its
+// integration). When 2 kappa_m was projected onto the series' degree L before its gradient was
+// taken, a tangential displacement of degree L lost the part of t . grad(2 kappa_m) above L, and a
+// mesh mode spread over the whole surface outgrew the rim: +5.28, +8.66, +16.95 at levels 2, 3, 4,
+// a rate proportional to L that no time step can follow implicitly (docs/bending_stability.md).
+// The rate by integrating dw/dt = J w (J w by differences of the velocity) with rkc from a fixed
+// random start to t = 1: measured +6.25 at level 3 (the old projection: +8.53); the bound is the
+// level-4 value, which a resolved rim mode approaches from below and the old mesh mode overshot.
+TEST(ThreedStability, SpectralOperatorHasNoMeshModeAtTheFigure2Spheroid) {
+  Params p;
+  p.shape.kind = ShapeKind::spheroid;
+  p.shape.axes = {1.0, 2.0, 2.0};
+  p.membrane.law = MembraneLawKind::none;
+  p.bending.modulus = 1.0;
+  p.discretization.level = 3;
+  const CapsuleModel model(p);
+  const Eigen::VectorXd x0 = model.initial_state(), u0 = model.velocity(x0);
+  const double step = 1e-7 * x0.norm();
+  const auto jacobian_times = [&](double, const Eigen::VectorXd& w) -> Eigen::VectorXd {
+    return (model.velocity(x0 + (step / w.norm()) * w) - u0) * (w.norm() / step);
+  };
+  std::srand(7);
+  Eigen::VectorXd w = Eigen::VectorXd::Random(x0.size()).normalized();
+  TimeStepper stepper(IntegratorKind::rkc);
+  constexpr double dt = 0.01;
+  double rate = 0.0;
+  for (int s = 0; s < 100; ++s) {
+    stepper.advance(w, s * dt, dt, jacobian_times);
+    rate = std::log(w.norm()) / dt;
+    w.normalize();
+  }
+  std::printf("    level 3: growth rate at the spheroid %+.3f (%ld evaluations)\n", rate, stepper.evaluations());
+  constexpr double kLevel4Rate = 7.3;
+  EXPECT_GT(rate, 0.0);  // the rim's growth is physical at this state; the estimate must see it
+  EXPECT_LT(rate, kLevel4Rate);
+}
+
 // Far from the sphere: the figure-2 spheroid of [Pozrikidis2001] (1:2:2, bending alone, flat
 // reference), which the nodal operator folds at t ~ 1.2 at level 3, relaxes with the weak operator
 // to the sphere at t = 3 (level 3, z = 0 symmetry, rkc dt = 0.025). Measured at t = 3: a = 1.0027,

@@ -22,6 +22,20 @@ TEST(SphericalHarmonics, GridQuadratureMakesTheBasisOrthonormal) {
   EXPECT_LT((gram - identity).cwiseAbs().maxCoeff(), 1e-13);
 }
 
+// A series of degree 3L/2 on the grid of degree L (what the spectral mechanics takes for the
+// series of 2 kappa_m): on the points of SphericalHarmonics(L), and orthonormal there, since its
+// 3(L + 1)/2 + 1 Gauss rings integrate exactly the degree-3L products of two such harmonics
+// (L = 12: 19 rings, exact to degree 37 >= 36; in phi, 38 points resolve the 36 of the products).
+TEST(SphericalHarmonics, ASeriesOfHigherDegreeOnAGivenGridIsOrthonormalThere) {
+  const SphericalHarmonics grid(12), finer(18, 12);
+  EXPECT_EQ(finer.grid_size(), grid.grid_size());
+  EXPECT_EQ(finer.rings(), grid.rings());
+  EXPECT_DOUBLE_EQ(finer.theta(grid.ring_points()), grid.theta(grid.ring_points()));
+  const Eigen::MatrixXd identity = Eigen::MatrixXd::Identity(finer.size(), finer.size());
+  const Eigen::MatrixXd gram = finer.analyze(finer.synthesize(identity, Derivative::value), Derivative::value);
+  EXPECT_LT((gram - identity).cwiseAbs().maxCoeff(), 1e-13);
+}
+
 TEST(SphericalHarmonics, NormalizedLegendreMatchesBoostSphericalHarmonics) {
   constexpr int L = 30;
   std::vector<double> P((L + 1) * (L + 2) / 2);

@@ -22,6 +22,7 @@
 #include "threed/capsule_model.hpp"
 #include "threed/linear_stability.hpp"
 #include "threed/surface_geometry.hpp"
+#include "threed/tests/capsule_runs.hpp"
 
 namespace bendcap::threed {
 namespace {
@@ -34,17 +35,6 @@ Params bending_sphere(int level, BendingOperator op) {
   p.bending.modulus = 1.0;
   p.discretization.level = level;
   p.discretization.bending_operator = op;
-  return p;
-}
-
-// The figure-2 spheroid of [Pozrikidis2001]: 1:2:2, bending alone, flat reference, lambda = 1.
-Params figure2_spheroid(int level) {
-  Params p;
-  p.shape.kind = ShapeKind::spheroid;
-  p.shape.axes = {1.0, 2.0, 2.0};
-  p.membrane.law = MembraneLawKind::none;
-  p.bending.modulus = 1.0;
-  p.discretization.level = level;
   return p;
 }
 
@@ -145,7 +135,7 @@ TEST(ThreedStability, SpectralElasticOperatorHasNoGrowingModeAboutTheSphere) {
 // random start to t = 1: measured +6.25 at level 3 (the old projection: +8.53); the bound is the
 // level-4 value, which a resolved rim mode approaches from below and the old mesh mode overshot.
 TEST(ThreedStability, SpectralOperatorHasNoMeshModeAtTheFigure2Spheroid) {
-  const CapsuleModel model(figure2_spheroid(3));
+  const CapsuleModel model(test::figure2_params(3));
   const Eigen::VectorXd x0 = model.initial_state(), u0 = model.velocity(x0);
   const double step = 1e-7 * x0.norm();
   const auto jacobian_times = [&](double, const Eigen::VectorXd& w) -> Eigen::VectorXd {
@@ -173,7 +163,7 @@ TEST(ThreedStability, SpectralOperatorHasNoMeshModeAtTheFigure2Spheroid) {
 // b = 1.0018, D = 4.5e-4, volume change -6.5e-4 (the full capsule: the same to 1e-4, volume
 // -7.2e-4); axisym (data/cases/axisym/fig2_spheroid.toml, dt = 0.01): 0.99933, 1.00030, 4.8e-4.
 TEST(ThreedStabilitySlow, WeakOperatorCarriesTheFigure2SpheroidToTheSphere) {
-  Params p = figure2_spheroid(3);
+  Params p = test::figure2_params(3);
   p.discretization.symmetry = SymmetryKind::z0;
   p.discretization.bending_operator = BendingOperator::weak;
   const CapsuleModel model(p);

@@ -1,6 +1,6 @@
 #pragma once
-// Runs of a capsule model for the tests: a near-spherical drop, the decay rate of its D, and the
-// D_xy history of a sphere in shear (threed/tests, and the cross-solver tests of validation/tests).
+// Runs of a capsule model for the tests: a near-spherical drop, the figure-2 spheroid, the decay
+// rate of D, and the D_xy history of a sphere in shear (threed/tests, and the cross-solver tests of validation/tests).
 
 #include <Eigen/Core>
 #include <cmath>
@@ -22,6 +22,18 @@ inline Params drop_params(double lambda, int level) {
   p.membrane.law = MembraneLawKind::none;
   p.membrane.surface_tension = 1.0;
   p.fluid.viscosity_ratio = lambda;
+  p.discretization.level = level;
+  return p;
+}
+
+/// The figure-2 spheroid of [Pozrikidis2001]: 1:2:2, bending alone (kappa_B = 1, E_s = 0), flat
+/// reference, lambda = 1, quiescent.
+inline Params figure2_params(int level) {
+  Params p;
+  p.shape.kind = ShapeKind::spheroid;
+  p.shape.axes = {1.0, 2.0, 2.0};
+  p.membrane.law = MembraneLawKind::none;
+  p.bending.modulus = 1.0;
   p.discretization.level = level;
   return p;
 }

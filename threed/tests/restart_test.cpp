@@ -16,6 +16,7 @@
 #include "common/time_loop.hpp"
 #include "threed/capsule_model.hpp"
 #include "threed/config.hpp"
+#include "threed/tests/capsule_runs.hpp"
 
 namespace bendcap::threed {
 namespace {
@@ -24,14 +25,9 @@ namespace fs = std::filesystem;
 
 /// The figure-2 spheroid at level 2 under bending in simple shear, rkc with steps of 0.025, to step `steps`.
 Params relaxation(long steps) {
-  Params p;
-  p.shape.kind = ShapeKind::spheroid;
-  p.shape.axes = {1.0, 2.0, 2.0};
-  p.membrane.law = MembraneLawKind::none;
-  p.bending.modulus = 1.0;
+  Params p = test::figure2_params(2);
   p.flow.kind = FlowKind::simple_shear;  // the trace turns: tt_frequency_orbit is not 0
   p.fluid.viscosity_ratio = 3.0;  // lambda != 1: the GMRES history matters too
-  p.discretization.level = 2;
   p.time.integrator = IntegratorKind::rkc;
   p.time.dt = 0.025;
   p.time.t_end = 0.025 * double(steps);

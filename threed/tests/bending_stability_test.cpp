@@ -130,7 +130,7 @@ TEST(ThreedStability, SpectralElasticOperatorHasNoGrowingModeAboutTheSphere) {
 // integration). When 2 kappa_m was projected onto the series' degree L before its gradient was
 // taken, a tangential displacement of degree L lost the part of t . grad(2 kappa_m) above L, and a
 // mesh mode spread over the whole surface outgrew the rim: +5.28, +8.66, +16.95 at levels 2, 3, 4,
-// a rate proportional to L that no time step can follow implicitly (docs/bending_stability.md).
+// a rate proportional to L, of the discretisation rather than the capsule (docs/bending_stability.md).
 // The rate by integrating dw/dt = J w (J w by differences of the velocity) with rkc from a fixed
 // random start to t = 1: measured +6.25 at level 3 (the old projection: +8.53); the bound is the
 // level-4 value, which a resolved rim mode approaches from below and the old mesh mode overshot.

@@ -1,6 +1,7 @@
 #pragma once
 // Runs of a capsule model for the tests: a near-spherical drop, the figure-2 spheroid, the decay
-// rate of D, and the D_xy history of a sphere in shear (threed/tests, and the cross-solver tests of validation/tests).
+// rate of D, and the D_xy history of a sphere in shear (threed/tests, and the cross-solver tests
+// of validation/tests).
 
 #include <Eigen/Core>
 #include <cmath>

@@ -57,12 +57,16 @@ void normalized_legendre(int L, double x, double s, double* out) {
 SphericalHarmonics::SphericalHarmonics(int degree) : SphericalHarmonics(degree, degree) {}
 
 SphericalHarmonics::SphericalHarmonics(int degree, int grid_degree) : L_(degree) {
-  if (degree < 1 || degree > 300)
-    throw std::invalid_argument("spherical harmonic degree must be in 1..300 (got " + std::to_string(degree) + ")");
   if (grid_degree < 1 || grid_degree > 200)
     throw std::invalid_argument("spherical harmonic grid degree must be in 1..200 (got " + std::to_string(grid_degree) + ")");
   n_theta_ = 3 * (grid_degree + 1) / 2 + 1;
   n_phi_ = 2 * n_theta_;
+  // N_theta Gauss rings integrate degree 2 N_theta - 1 exactly, so the products of two harmonics
+  // of degree L (and the 2N_theta points of a ring their frequencies up to 2L) while L < N_theta.
+  if (degree < 1 || degree >= n_theta_)
+    throw std::invalid_argument("spherical harmonic degree must be in 1.." + std::to_string(n_theta_ - 1) +
+                                " on the grid of degree " + std::to_string(grid_degree) + " (got " +
+                                std::to_string(degree) + ")");
   const QuadratureRule rule = gauss_legendre_unit(n_theta_);
   theta_.resize(n_theta_), weight_.resize(n_theta_);
   for (auto& tables : legendre_) {

@@ -28,7 +28,8 @@ class SphericalHarmonics {
   explicit SphericalHarmonics(int degree);
   /// Degree `degree` on the grid of degree `grid_degree`: a series of higher degree than the grid's
   /// own on the same points (analyze() is then exact for fields of degree up to
-  /// 2 N_theta - 1 - degree).
+  /// 2 N_theta - 1 - degree). std::invalid_argument unless 1 <= degree < N_theta, where the basis is
+  /// orthonormal on the grid.
   SphericalHarmonics(int degree, int grid_degree);
 
   int degree() const { return L_; }
@@ -53,7 +54,8 @@ class SphericalHarmonics {
 
   /// The adjoint of synthesize() under the grid quadrature: coefficient k of column c is
   ///   sum_q weight(q) f(q, c) (d Y_k)(q),
-  /// which for d = value is the L2 projection onto degree L (exact for fields of degree <= 2L).
+  /// which for d = value is the L2 projection onto degree L (exact for fields of degree up to
+  /// 2 N_theta - 1 - L: 2L + 3 and more on the grid of the series' own degree).
   /// values [grid_size x c], result [size x c].
   Eigen::MatrixXd analyze(const Eigen::MatrixXd& values, Derivative d) const;
 

@@ -6,6 +6,7 @@
 
 #include <boost/math/special_functions/spherical_harmonic.hpp>
 #include <cmath>
+#include <stdexcept>
 
 #include "threed/spherical_harmonics.hpp"
 
@@ -25,15 +26,20 @@ TEST(SphericalHarmonics, GridQuadratureMakesTheBasisOrthonormal) {
 // A series of degree 3L/2 on the grid of degree L (what the spectral mechanics takes for the
 // series of 2 kappa_m): on the points of SphericalHarmonics(L), and orthonormal there, since its
 // 3(L + 1)/2 + 1 Gauss rings integrate exactly the degree-3L products of two such harmonics
-// (L = 12: 19 rings, exact to degree 37 >= 36; in phi, 38 points resolve the 36 of the products).
+// (L = 12: 20 rings, exact to degree 39 >= 36; in phi, 40 points resolve the 36 of the products).
 TEST(SphericalHarmonics, ASeriesOfHigherDegreeOnAGivenGridIsOrthonormalThere) {
   const SphericalHarmonics grid(12), finer(18, 12);
-  EXPECT_EQ(finer.grid_size(), grid.grid_size());
-  EXPECT_EQ(finer.rings(), grid.rings());
-  EXPECT_DOUBLE_EQ(finer.theta(grid.ring_points()), grid.theta(grid.ring_points()));
-  const Eigen::MatrixXd identity = Eigen::MatrixXd::Identity(finer.size(), finer.size());
-  const Eigen::MatrixXd gram = finer.analyze(finer.synthesize(identity, Derivative::value), Derivative::value);
-  EXPECT_LT((gram - identity).cwiseAbs().maxCoeff(), 1e-13);
+  ASSERT_EQ(finer.grid_size(), grid.grid_size());
+  EXPECT_EQ((finer.grid_points() - grid.grid_points()).cwiseAbs().maxCoeff(), 0.0);
+  for (int q = 0; q < grid.grid_size(); q += grid.ring_points()) EXPECT_EQ(finer.weight(q), grid.weight(q));
+  const auto gram_error = [](const SphericalHarmonics& sh) {
+    const Eigen::MatrixXd identity = Eigen::MatrixXd::Identity(sh.size(), sh.size());
+    return (sh.analyze(sh.synthesize(identity, Derivative::value), Derivative::value) - identity).cwiseAbs().maxCoeff();
+  };
+  EXPECT_LT(gram_error(finer), 1e-13);
+  // The highest degree the grid allows, N_theta - 1 = 19, is still orthonormal; 20 is refused.
+  EXPECT_LT(gram_error(SphericalHarmonics(19, 12)), 1e-13);
+  EXPECT_THROW(SphericalHarmonics(20, 12), std::invalid_argument);
 }
 
 TEST(SphericalHarmonics, NormalizedLegendreMatchesBoostSphericalHarmonics) {

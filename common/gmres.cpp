@@ -16,7 +16,8 @@ void GmresOptions::validate() const {
     throw std::invalid_argument("gmres.tolerance must be > 0 (got " + std::to_string(tolerance) + ")");
 }
 
-SolveReport gmres(const LinearOperator& A, const Eigen::VectorXd& b, Eigen::VectorXd& x, const GmresOptions& options) {
+SolveReport gmres(const LinearOperator& A, const Eigen::VectorXd& b, Eigen::VectorXd& x, const GmresOptions& options,
+                  const LinearOperator& preconditioner) {
   options.validate();
   const Eigen::Index n = b.size();
   if (x.size() != n) x = Eigen::VectorXd::Zero(n);
@@ -27,6 +28,7 @@ SolveReport gmres(const LinearOperator& A, const Eigen::VectorXd& b, Eigen::Vect
   }
   const int m = options.restart;
   Eigen::MatrixXd V(n, m + 1);                          // Arnoldi basis
+  Eigen::MatrixXd Z(n, preconditioner ? m : 0);         // flexible: the preconditioned basis P V
   Eigen::MatrixXd H = Eigen::MatrixXd::Zero(m + 1, m);  // Hessenberg matrix, rotated to triangular
   Eigen::VectorXd cs(m), sn(m), g(m + 1);               // Givens rotations and rotated residual
   int iterations = 0;
@@ -41,7 +43,13 @@ SolveReport gmres(const LinearOperator& A, const Eigen::VectorXd& b, Eigen::Vect
     // Arnoldi steps until the cycle is full, the cap is hit, or the estimated residual is small.
     while (k < m && iterations < options.max_iterations) {
       stop_if_interrupted();  // a safe point per iteration: the solve is abandoned whole
-      Eigen::VectorXd w = A(V.col(k));
+      Eigen::VectorXd w;
+      if (preconditioner) {
+        Z.col(k) = preconditioner(V.col(k));
+        w = A(Z.col(k));
+      } else {
+        w = A(V.col(k));
+      }
       ++iterations;
       for (int j = 0; j <= k; ++j) {
         H(j, k) = V.col(j).dot(w);
@@ -66,9 +74,9 @@ SolveReport gmres(const LinearOperator& A, const Eigen::VectorXd& b, Eigen::Vect
       ++k;
       if (std::abs(g(k)) <= options.tolerance * b_norm) break;  // also after a happy breakdown (g(k) = 0)
     }
-    // x += V y with H y = g on the k x k triangle.
+    // x += V y (flexible: Z y) with H y = g on the k x k triangle.
     const Eigen::VectorXd y = H.topLeftCorner(k, k).triangularView<Eigen::Upper>().solve(g.head(k));
-    x += V.leftCols(k) * y;
+    x += (preconditioner ? Z : V).leftCols(k) * y;
     // |g(k)| is |b - A x| of the new x (the least-squares residual of the cycle): converged by it,
     // the solve ends without the operator application that recomputing the residual would cost.
     if (const double estimate = std::abs(g(k)) / b_norm; estimate <= options.tolerance) {

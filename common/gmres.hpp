@@ -1,6 +1,8 @@
 #pragma once
-// Restarted GMRES (Saad & Schultz 1986) for the second-kind system of eq. (2.2) when lambda != 1:
-// modified Gram-Schmidt Arnoldi, Givens rotations, restart after `restart` steps. Works on a dense
+// Restarted GMRES (Saad & Schultz 1986) for the second-kind system of eq. (2.2) when lambda != 1
+// and for the stages of the implicit step: modified Gram-Schmidt Arnoldi, Givens rotations, restart
+// after `restart` steps, optionally right-preconditioned in the flexible form (Saad 1993, SIAM J.
+// Sci. Comput. 14), which allows a preconditioner that is itself an iteration. Works on a dense
 // matrix or on any operator given as a function. Non-convergence is reported, not thrown.
 
 #include <Eigen/Core>
@@ -35,9 +37,10 @@ std::string solve_trouble(const SolveReport& report, const std::string& method);
 using LinearOperator = std::function<Eigen::VectorXd(const Eigen::VectorXd&)>;
 
 /// Solves A x = b. @param x on entry the initial guess (resized to zero if its size differs
-/// from b's), on exit the solution.
+/// from b's), on exit the solution. @param preconditioner P of the right-preconditioned system
+/// A P y = b, x = P y (none when empty); the residual is that of A x = b either way.
 SolveReport gmres(const LinearOperator& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
-                  const GmresOptions& options = {});
+                  const GmresOptions& options = {}, const LinearOperator& preconditioner = {});
 
 /// The same for a dense square matrix A [n x n].
 SolveReport gmres(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,

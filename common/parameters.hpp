@@ -89,9 +89,10 @@ struct FlowParams {
   double rate = 1.0;  ///< k, shear or extension rate [1/time]
 };
 
-enum class IntegratorKind { euler, rk2, rk4, rkc };
+enum class IntegratorKind { euler, rk2, rk4, rkc, ros2 };
 inline constexpr Spelling<IntegratorKind> integrators[] = {BENDCAP_SPELL(IntegratorKind, euler), BENDCAP_SPELL(IntegratorKind, rk2),
-                                                    BENDCAP_SPELL(IntegratorKind, rk4), BENDCAP_SPELL(IntegratorKind, rkc)};
+                                                    BENDCAP_SPELL(IntegratorKind, rk4), BENDCAP_SPELL(IntegratorKind, rkc),
+                                                    BENDCAP_SPELL(IntegratorKind, ros2)};
 constexpr std::span<const Spelling<IntegratorKind>> spellings(IntegratorKind) { return integrators; }
 
 struct TimeParams {

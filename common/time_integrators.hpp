@@ -1,5 +1,5 @@
 #pragma once
-// Explicit one-step time integrators for dy/dt = f(t, y) on an Eigen vector state:
+// One-step time integrators for dy/dt = f(t, y) on an Eigen vector state:
 //  * euler: explicit Euler, the paper's (section 5);
 //  * rk2:   Heun's second-order method;
 //  * rk4:   the classical fourth-order Runge-Kutta method;
@@ -17,6 +17,16 @@
 //           A step that would need more than kMaxStages stages is refused (y unchanged,
 //           trouble() says why): so many stages mean a dt far beyond what rkc is for, and the
 //           step would take as long as thousands of ordinary ones.
+//  * ros2:  the two-stage Rosenbrock method ROS2 (Verwer, Spee, Blom & Hundsdorfer 1999, SIAM J.
+//           Sci. Comput. 20), linearly implicit, second order and L-stable:
+//             (I - gamma dt J) k1 = f(y),  (I - gamma dt J) k2 = f(y + dt k1) - 2 k1,
+//             y += dt (3 k1 + k2) / 2,  gamma = 1 + 1/sqrt(2),
+//           J the Jacobian at y, applied as a one-sided difference of f (one evaluation a product),
+//           each stage solved by flexible GMRES (common/gmres.hpp) to kStageTolerance,
+//           right-preconditioned by the model's stage preconditioner when it has one (the 3D
+//           spectral mechanics: threed/stiffness_multigrid.hpp). Its cost per step is 2 + the GMRES
+//           iterations, which the preconditioner keeps from growing with the stiffness. A stage
+//           that does not converge in kStageIterations refuses the step.
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -24,28 +34,42 @@
 #include <cstdio>
 #include <string>
 
+#include "common/gmres.hpp"
 #include "common/parameters.hpp"
 
 namespace bendcap {
+
+/// The stage preconditioner of a model that has none (ros2 then solves its stages unpreconditioned).
+struct NoStagePreconditioner {
+  LinearOperator operator()(const Eigen::VectorXd&, double) const { return {}; }
+};
 
 class TimeStepper {
  public:
   explicit TimeStepper(IntegratorKind kind) : kind_(kind) {}
 
   /// Advances y from t to t + dt in place; rhs(t, y) returns dy/dt as an Eigen::VectorXd.
-  /// A step the integrator refuses (rkc: more than kMaxStages stages) leaves y unchanged and
-  /// trouble() non-empty until the next step.
-  template <class Rhs>
-  void advance(Eigen::VectorXd& y, double t, double dt, Rhs&& rhs);
+  /// preconditioner(y, gamma_dt) (ros2 only) returns an approximate inverse of I - gamma_dt J(y)
+  /// as a LinearOperator, or an empty one for none.
+  /// A step the integrator refuses (rkc: more than kMaxStages stages; ros2: a stage solve that did
+  /// not converge) leaves y unchanged and trouble() non-empty until the next step.
+  template <class Rhs, class StagePreconditioner = NoStagePreconditioner>
+  void advance(Eigen::VectorXd& y, double t, double dt, Rhs&& rhs, StagePreconditioner&& preconditioner = {});
 
   /// "" after a step taken, else why the last step was refused and what would cure it.
   const std::string& trouble() const { return trouble_; }
 
   /// rkc: the most stages of one step.
   static constexpr int kMaxStages = 500;
+  /// ros2: the relative residual of each stage solve. The stages' error enters the step like a
+  /// perturbation of J, which a Rosenbrock W-method tolerates to second order; in the figure-2
+  /// relaxation 1e-3 and 1e-5 give the same shape to 1e-5 (docs/notes/implicit_step_prototype.md).
+  static constexpr double kStageTolerance = 1e-3;
+  /// ros2: the most GMRES iterations of one stage (no restart before it).
+  static constexpr int kStageIterations = 200;
 
   long evaluations() const { return evaluations_; }  ///< rhs calls so far (power iterations included)
-  int last_stages() const { return stages_; }        ///< stages of the last step
+  int last_stages() const { return stages_; }        ///< stages of the last step (ros2: its evaluations)
   double spectral_radius() const { return rho_; }    ///< rkc: the current estimate of rho
 
   /// Everything the stepper carries from one step to the next: with it a run continues bit for
@@ -80,6 +104,8 @@ class TimeStepper {
   void estimate_spectral_radius(const Eigen::VectorXd& y, const Eigen::VectorXd& f_y, double t, Rhs& rhs);
   template <class Rhs>
   void advance_rkc(Eigen::VectorXd& y, double t, double dt, Rhs& rhs);
+  template <class Rhs, class StagePreconditioner>
+  void advance_ros2(Eigen::VectorXd& y, double t, double dt, Rhs& rhs, StagePreconditioner& preconditioner);
 
   static constexpr long kMaxRadiusRefresh = 25;  // the most steps between spectral-radius estimates
   static constexpr double kRadiusDrift = 0.1;    // relative change of rho that halves the interval
@@ -93,8 +119,8 @@ class TimeStepper {
   std::string trouble_;        // why the last step was refused ("" when it was taken)
 };
 
-template <class Rhs>
-void TimeStepper::advance(Eigen::VectorXd& y, double t, double dt, Rhs&& rhs) {
+template <class Rhs, class StagePreconditioner>
+void TimeStepper::advance(Eigen::VectorXd& y, double t, double dt, Rhs&& rhs, StagePreconditioner&& preconditioner) {
   trouble_.clear();
   switch (kind_) {
     case IntegratorKind::euler:
@@ -119,6 +145,9 @@ void TimeStepper::advance(Eigen::VectorXd& y, double t, double dt, Rhs&& rhs) {
     }
     case IntegratorKind::rkc:
       advance_rkc(y, t, dt, rhs);
+      return;
+    case IntegratorKind::ros2:
+      advance_ros2(y, t, dt, rhs, preconditioner);
       return;
   }
 }
@@ -219,6 +248,40 @@ void TimeStepper::advance_rkc(Eigen::VectorXd& y, double t, double dt, Rhs& rhs)
     c_prev = c_j;
   }
   y = std::move(y_prev);
+}
+
+template <class Rhs, class StagePreconditioner>
+void TimeStepper::advance_ros2(Eigen::VectorXd& y, double t, double dt, Rhs& rhs, StagePreconditioner& preconditioner) {
+  const double gamma = 1.0 + 1.0 / std::sqrt(2.0);
+  const long start = evaluations_;
+  const Eigen::VectorXd f0 = eval(rhs, t, y);
+  // (I - gamma dt J) v with J v = (f(y + eps v) - f(y)) / eps, |eps v| = sqrt(machine eps) max(1, |y|).
+  const double step = 1e-7 * std::max(1.0, y.norm());
+  const LinearOperator stage_matrix = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
+    const double norm = v.norm();
+    if (norm == 0.0) return v;
+    const double eps = step / norm;
+    return v - (gamma * dt / eps) * (eval(rhs, t, Eigen::VectorXd(y + eps * v)) - f0);
+  };
+  const LinearOperator P = preconditioner(y, gamma * dt);
+  GmresOptions options;
+  options.restart = options.max_iterations = kStageIterations;
+  options.tolerance = kStageTolerance;
+  auto refuse = [&](const SolveReport& report, int stage) {
+    char buf[384];
+    std::snprintf(buf, sizeof buf,
+                  "ros2 step refused: stage %d's linear solve did not converge (%d GMRES iterations, residual %.3g, "
+                  "tolerance %.3g); the cure: a smaller time.dt",
+                  stage, report.iterations, report.residual, kStageTolerance);
+    trouble_ = buf;
+  };
+  Eigen::VectorXd k1, k2;  // zero initial guesses
+  if (const SolveReport report = gmres(stage_matrix, f0, k1, options, P); !report.converged) return refuse(report, 1);
+  const Eigen::VectorXd f1 = eval(rhs, t + dt, Eigen::VectorXd(y + dt * k1));
+  if (const SolveReport report = gmres(stage_matrix, Eigen::VectorXd(f1 - 2.0 * k1), k2, options, P); !report.converged)
+    return refuse(report, 2);
+  y += dt * (1.5 * k1 + 0.5 * k2);
+  stages_ = static_cast<int>(evaluations_ - start);
 }
 
 }  // namespace bendcap

@@ -176,13 +176,21 @@ template <Model M>
 std::string take_step(const M& model, TimeStepper& stepper, ThreadGovernor& governor, Eigen::VectorXd& state,
                       double t, double dt) {
   std::string evaluation_trouble;
-  stepper.advance(state, t, dt, [&](double, const Eigen::VectorXd& y) {
+  auto velocity = [&](double, const Eigen::VectorXd& y) {
     stop_if_interrupted();
     governor.begin_evaluation();
     Eigen::VectorXd u = model.velocity(y);
     if (evaluation_trouble.empty()) evaluation_trouble = model.evaluation_trouble();
     return u;
-  });
+  };
+  // The implicit step's preconditioner, where the model has one (the 3D spectral mechanics).
+  auto preconditioner = [&](const Eigen::VectorXd& y, double gamma_dt) -> LinearOperator {
+    if constexpr (requires { model.stage_preconditioner(y, gamma_dt); })
+      return model.stage_preconditioner(y, gamma_dt);
+    else
+      return {};
+  };
+  stepper.advance(state, t, dt, velocity, preconditioner);
   return evaluation_trouble;
 }
 

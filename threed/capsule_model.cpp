@@ -39,7 +39,9 @@ CapsuleModel::CapsuleModel(const Params& params)
       symmetry_(mesh_, params.discretization.symmetry == SymmetryKind::z0),
       trace_nodes_(nodes_on_plane_z0(mesh_)),
       tank_treading_(mesh_, trace_nodes_, params.flow.rate, params.flow.kind == FlowKind::simple_shear),
-      solver_(mesh_, params) {
+      solver_(mesh_, params),
+      multigrid_(mechanics_.stiffness_multigrid(2.0 / ((1.0 + params.fluid.viscosity_ratio) * params.fluid.viscosity *
+                                                       params.shape.equivalent_radius))) {
   initial_area_elements_.resize(mesh_.element_count());
   for (int e = 0; e < mesh_.element_count(); ++e)
     for (int k = 0; k < 6; ++k) initial_area_elements_[e][k] = signed_area_element(element_nodes(mesh_, e), k);
@@ -74,6 +76,12 @@ CapsuleEvaluation CapsuleModel::evaluate(const Eigen::VectorXd& state) const {
   out.solve = solved.solve;
   out.velocity = symmetry_.node_velocities(solved.at_targets);
   return out;
+}
+
+LinearOperator CapsuleModel::stage_preconditioner(const Eigen::VectorXd& state, double gamma_dt) const {
+  if (!multigrid_) return {};
+  multigrid_->prepare(as_nodes(state), gamma_dt);
+  return [this](const Eigen::VectorXd& r) -> Eigen::VectorXd { return multigrid_->apply(r); };
 }
 
 Eigen::VectorXd CapsuleModel::velocity(const Eigen::VectorXd& state) const {

@@ -21,6 +21,7 @@
 #include "threed/mirror_symmetry.hpp"
 #include "threed/surface_geometry.hpp"
 #include "threed/tank_treading.hpp"
+#include "threed/stiffness_multigrid.hpp"
 #include "threed/traction_jump.hpp"
 #include "threed/velocity_solver.hpp"
 
@@ -52,6 +53,10 @@ class CapsuleModel {
   /// The node velocities as a state derivative: the fluid velocity of evaluate(), or its normal
   /// part with discretization.node_motion = normal.
   Eigen::VectorXd velocity(const Eigen::VectorXd& state) const;
+  /// The preconditioner of the implicit step's stage matrix I - gamma_dt J at `state`
+  /// (common/time_integrators.hpp): the multigrid of threed/stiffness_multigrid.hpp with the
+  /// spectral operator, set up at the state and valid until the next call; empty (none) otherwise.
+  LinearOperator stage_preconditioner(const Eigen::VectorXd& state, double gamma_dt) const;
 
   /// volume and area by quadrature on the curved elements; a = half the x extent, b = largest
   /// distance from the x-axis (over the nodes), D = |a - b| / (a + b).
@@ -88,6 +93,7 @@ class CapsuleModel {
   std::vector<std::array<double, 6>> initial_area_elements_;  // per element and local node, at t = 0
   mutable TankTreadingRecorder tank_treading_;  // fed by timeseries_row, which comes in time order
   mutable VelocitySolver solver_;  // eq. (2.2), with its warm start and quadrature between states
+  mutable std::optional<StiffnessMultigrid> multigrid_;  // with the spectral operator: stage_preconditioner
   /// diagnostics() of the nodes from their samples by the kDiagnosticsOrder rule, which the
   /// timeseries row shares with the mode amplitudes.
   static ShapeDiagnostics diagnostics_of(const Eigen::Matrix3Xd& nodes, const SurfaceSamples& samples);

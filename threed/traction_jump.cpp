@@ -43,4 +43,9 @@ MembraneLoads TractionJump::all_fields(const TriangleMesh& mesh, const Eigen::Ma
   return loads(mesh, nodes, SpectralMechanics::Fields::all);
 }
 
+std::optional<StiffnessMultigrid> TractionJump::stiffness_multigrid(double mobility) const {
+  if (!spectral_) return std::nullopt;
+  return StiffnessMultigrid(*spectral_, membrane_, bending_, mobility);
+}
+
 }  // namespace bendcap::threed

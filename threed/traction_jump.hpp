@@ -14,6 +14,7 @@
 #include "threed/membrane_mechanics.hpp"
 #include "threed/mesh.hpp"
 #include "threed/spectral_mechanics.hpp"
+#include "threed/stiffness_multigrid.hpp"
 
 namespace bendcap::threed {
 
@@ -28,6 +29,10 @@ class TractionJump {
   /// Every field of the mechanics (B, κ_m, m, q, τ, the principal tensions, Δf), unsmoothed: for
   /// the snapshots.
   MembraneLoads all_fields(const TriangleMesh& mesh, const Eigen::Matrix3Xd& nodes) const;
+  /// With bending_operator = spectral, the preconditioner of the implicit step on this mechanics
+  /// (threed/stiffness_multigrid.hpp; it refers to this object), for the mobility scale
+  /// 2 / ((1 + lambda) mu a); otherwise none.
+  std::optional<StiffnessMultigrid> stiffness_multigrid(double mobility) const;
 
  private:
   MembraneLoads loads(const TriangleMesh& mesh, const Eigen::Matrix3Xd& nodes, SpectralMechanics::Fields fields) const;

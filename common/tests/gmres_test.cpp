@@ -71,6 +71,46 @@ TEST(Gmres, RestartsAndStillConverges) {
   EXPECT_LE((b - A * x).norm() / b.norm(), kSolveTol);
 }
 
+// A = W D with W well conditioned and D diagonal over four decades: P = D^{-1} makes A P = W, so the
+// preconditioned solve takes W's iterations, and x = P y solves A x = b to the solver's tolerance.
+TEST(Gmres, RightPreconditioningSolvesTheOriginalSystemInTheIterationsOfThePreconditionedOne) {
+  constexpr int kSize = 150;
+  const Eigen::MatrixXd W = well_conditioned_matrix(kSize);
+  const Eigen::VectorXd d = Eigen::VectorXd::LinSpaced(kSize, 0.0, 4.0).unaryExpr([](double e) { return std::pow(10.0, e); });
+  const Eigen::MatrixXd A = W * d.asDiagonal();
+  const Eigen::VectorXd b = Eigen::VectorXd::Ones(kSize);
+  Eigen::VectorXd x_plain, x_scaled, x;
+  const SolveReport plain = gmres(A, b, x_plain);
+  const SolveReport scaled = gmres(W, b, x_scaled);
+  const SolveReport preconditioned =
+      gmres([&](const Eigen::VectorXd& v) -> Eigen::VectorXd { return A * v; }, b, x, {},
+            [&](const Eigen::VectorXd& v) -> Eigen::VectorXd { return v.cwiseQuotient(d); });
+  ASSERT_TRUE(preconditioned.converged);
+  EXPECT_EQ(preconditioned.iterations, scaled.iterations);
+  EXPECT_GT(plain.iterations, 2 * preconditioned.iterations);
+  EXPECT_LE((b - A * x).norm() / b.norm(), kSolveTol * (1 + 1e-3));
+}
+
+// A preconditioner that differs from one application to the next (as an inner iteration does) is
+// what the flexible form allows: the solve still converges to the true residual.
+TEST(Gmres, AFlexiblePreconditionerThatChangesFromCallToCallStillConverges) {
+  constexpr int kSize = 150;
+  const Eigen::MatrixXd W = well_conditioned_matrix(kSize);
+  const Eigen::VectorXd d = Eigen::VectorXd::LinSpaced(kSize, 0.0, 3.0).unaryExpr([](double e) { return std::pow(10.0, e); });
+  const Eigen::MatrixXd A = W * d.asDiagonal();
+  const Eigen::VectorXd b = Eigen::VectorXd::Ones(kSize);
+  int calls = 0;
+  Eigen::VectorXd x;
+  const SolveReport report =
+      gmres([&](const Eigen::VectorXd& v) -> Eigen::VectorXd { return A * v; }, b, x, {},
+            [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
+              const double scale = 1.0 + 0.5 * std::sin(++calls);  // between 0.5 and 1.5 of D^{-1}
+              return scale * v.cwiseQuotient(d);
+            });
+  ASSERT_TRUE(report.converged);
+  EXPECT_LE((b - A * x).norm() / b.norm(), kSolveTol * (1 + 1e-3));
+}
+
 TEST(Gmres, ReportsNonConvergenceWhenTheIterationCapIsHit) {
   constexpr int kSize = 100;
   const Eigen::MatrixXd A = well_conditioned_matrix(kSize);

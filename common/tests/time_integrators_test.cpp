@@ -1,4 +1,4 @@
-// Time integrators: convergence orders and RKC stability on a stiff linear problem.
+// Time integrators: convergence orders, and the stability of RKC and ROS2 on stiff linear problems.
 
 #include "common/time_integrators.hpp"
 
@@ -21,7 +21,8 @@ double error_at(IntegratorKind kind, int steps) {
 
 TEST(TimeIntegrators, ConvergeAtTheirOrder) {
   const std::pair<IntegratorKind, double> cases[] = {
-      {IntegratorKind::euler, 1.0}, {IntegratorKind::rk2, 2.0}, {IntegratorKind::rk4, 4.0}, {IntegratorKind::rkc, 2.0}};
+      {IntegratorKind::euler, 1.0}, {IntegratorKind::rk2, 2.0}, {IntegratorKind::rk4, 4.0}, {IntegratorKind::rkc, 2.0},
+      {IntegratorKind::ros2, 2.0}};
   for (auto [kind, order] : cases) {
     const double measured = std::log2(error_at(kind, 20) / error_at(kind, 40));
     EXPECT_NEAR(measured, order, 0.15) << "integrator " << int(kind);
@@ -90,6 +91,63 @@ TEST(TimeIntegrators, RkcRefusesAStepBeyondItsStageLimit) {
   EXPECT_EQ(rkc.trouble(), "");
   EXPECT_LE(rkc.last_stages(), TimeStepper::kMaxStages);
   EXPECT_LT(y.cwiseAbs().maxCoeff(), 1.0);
+}
+
+// Rates 1 .. 1e8 at dt = 0.01 (dt rho = 1e6, where rkc would need ~1 200 stages), from a state
+// with every mode at 1: ROS2, L-stable, removes the stiff modes either way. Unpreconditioned, a
+// stage takes up to one GMRES iteration per distinct rate, and its relative residual is dominated
+// by the stiff modes, so the first stages leave the slow mode 5e-3 off; with the exact inverse of
+// the stage matrix as preconditioner, one iteration a stage (a step costs 2 + 2 evaluations) and
+// the slow mode follows exp(-t) to its second-order error (~ dt^2 / 6 per unit time: 2e-5).
+TEST(TimeIntegrators, Ros2IsLStableAndItsStagesTakeThePreconditionersIterations) {
+  const int n = 30;
+  const Eigen::VectorXd rates = Eigen::VectorXd::LinSpaced(n, 0.0, 8.0).unaryExpr([](double e) { return std::pow(10.0, e); });
+  auto rhs = [&](double, const Eigen::VectorXd& v) { return Eigen::VectorXd(-rates.cwiseProduct(v)); };
+  auto exact_inverse = [&](const Eigen::VectorXd&, double gamma_dt) -> LinearOperator {
+    return [&rates, gamma_dt](const Eigen::VectorXd& v) -> Eigen::VectorXd {
+      return v.cwiseQuotient((1.0 + gamma_dt * rates.array()).matrix());
+    };
+  };
+  const double dt = 0.01;
+  const int steps = 100;
+  for (const bool preconditioned : {false, true}) {
+    Eigen::VectorXd y = Eigen::VectorXd::Ones(n);
+    TimeStepper ros2(IntegratorKind::ros2);
+    for (int s = 0; s < steps; ++s) {
+      if (preconditioned)
+        ros2.advance(y, s * dt, dt, rhs, exact_inverse);
+      else
+        ros2.advance(y, s * dt, dt, rhs);
+      ASSERT_EQ(ros2.trouble(), "");
+    }
+    EXPECT_LT(y.tail(n - 5).cwiseAbs().maxCoeff(), 1e-6) << "preconditioned " << preconditioned;
+    if (preconditioned) {
+      EXPECT_NEAR(y(0), std::exp(-1.0), 1e-4);
+      EXPECT_EQ(ros2.evaluations(), 4L * steps);
+    } else {
+      EXPECT_NEAR(y(0), std::exp(-1.0), 1e-2);
+      EXPECT_GT(ros2.evaluations(), 10L * steps);
+    }
+  }
+}
+
+// 400 distinct rates over twelve decades, no preconditioner, from the state whose velocity is
+// uniform (y_i = 1 / rate_i): GMRES would need about an iteration per rate and stops at
+// kStageIterations with the residual near 0.5. The step is refused, the state kept, and the message
+// names the cure.
+TEST(TimeIntegrators, Ros2RefusesAStepWhoseStageSolveDoesNotConverge) {
+  const int n = 400;
+  const Eigen::VectorXd rates = Eigen::VectorXd::LinSpaced(n, 0.0, 12.0).unaryExpr([](double e) { return std::pow(10.0, e); });
+  auto rhs = [&](double, const Eigen::VectorXd& v) { return Eigen::VectorXd(-rates.cwiseProduct(v)); };
+  const Eigen::VectorXd start = rates.cwiseInverse();
+  Eigen::VectorXd y = start;
+  TimeStepper ros2(IntegratorKind::ros2);
+  ros2.advance(y, 0.0, 0.01, rhs);
+  EXPECT_EQ(y, start);
+  const std::string& why = ros2.trouble();
+  EXPECT_NE(why.find("ros2 step refused: stage 1's linear solve did not converge (200 GMRES iterations"), std::string::npos)
+      << why;
+  EXPECT_NE(why.find("a smaller time.dt"), std::string::npos) << why;
 }
 
 }  // namespace

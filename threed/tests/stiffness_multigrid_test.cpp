@@ -1,0 +1,113 @@
+// The implicit step's preconditioner (threed/stiffness_multigrid.hpp) and the ros2 step it serves
+// (common/time_integrators.hpp) on the figure-2 spheroid of [Pozrikidis2001].
+
+#include "threed/stiffness_multigrid.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "common/gmres.hpp"
+#include "common/time_integrators.hpp"
+#include "threed/capsule_model.hpp"
+#include "threed/tests/capsule_runs.hpp"
+
+namespace bendcap::threed {
+namespace {
+
+constexpr double kDt = 0.025;  // the figure-2 case's step
+const double kGamma = 1.0 + 1.0 / std::sqrt(2.0);  // ROS2's
+
+SpectralMechanics figure2_mechanics(int level) {
+  const TriangleMesh mesh = capsule_mesh(test::figure2_params(level).shape, level);
+  return {unit_sphere_mesh(level).nodes, mesh.nodes, SpectralMechanics::default_degree(mesh.node_count()), 0.0};
+}
+
+TEST(StiffnessMultigrid, HalvesTheDegreeDownToTheCoarsestLevel) {
+  const Params p = test::figure2_params(3);
+  const SpectralMechanics fine = figure2_mechanics(3);
+  const StiffnessMultigrid multigrid(fine, MembraneLaw::from_params(p.membrane), BendingLaw::from_params(p.bending), 1.0);
+  EXPECT_EQ(multigrid.degrees(), (std::vector<int>{21, 10, 5}));
+}
+
+// At level 1 (degree 4) the finest level is the coarsest: the cycle is the dense solve of the
+// stage matrix, so M (cycle r) = r. Both sides are one-sided differences of the loads with steps of
+// 1e-7 relative, whose truncation error (about the step times the loads' second derivative over
+// the first) bounds the agreement: 1e-5 relative.
+TEST(StiffnessMultigrid, OneLevelIsTheExactInverseOfItsStageMatrix) {
+  const Params p = test::figure2_params(1);
+  const SpectralMechanics fine = figure2_mechanics(1);
+  StiffnessMultigrid multigrid(fine, MembraneLaw::from_params(p.membrane), BendingLaw::from_params(p.bending), 1.0);
+  ASSERT_EQ(multigrid.degrees(), std::vector<int>{4});
+  multigrid.prepare(capsule_mesh(p.shape, 1).nodes, kGamma * kDt);
+  std::srand(3);
+  const Eigen::MatrixXd r = Eigen::MatrixXd::Random(25, 3);
+  const Eigen::MatrixXd z = multigrid.cycle(r);
+  EXPECT_LT((multigrid.stage_product(0, z) - r).norm(), 1e-5 * r.norm());
+  EXPECT_GT((z - r).norm(), 0.1 * r.norm());  // the stage matrix is far from the identity here
+}
+
+// GMRES on the true stage matrix I - gamma dt J of the figure-2 spheroid at t = 0 (J v by
+// differences of the velocity), to ros2's tolerance, for the velocity as right-hand side. Without
+// a preconditioner the iterations grow about 3x a level (as rkc's stages do, with sqrt(rho)):
+// measured 10 and 31 at levels 2 and 3 (96 at level 4). With the multigrid: 6 and 8 (7 at level
+// 4); the bound 10 leaves room for the rounding of the differences, and the growth from level 2 to 3
+// is asserted to stay below a third of the unpreconditioned one.
+TEST(StiffnessMultigrid, KeepsTheStageIterationsOfTheFigure2SpheroidFromGrowingWithTheLevel) {
+  std::vector<int> plain, preconditioned;
+  for (const int level : {2, 3}) {
+    const CapsuleModel model(test::figure2_params(level));
+    const Eigen::VectorXd y = model.initial_state();
+    const Eigen::VectorXd F = model.velocity(y);
+    const LinearOperator A = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
+      if (v.norm() == 0.0) return v;
+      const double eps = 1e-7 * y.norm() / v.norm();
+      return v - kGamma * kDt * (model.velocity(Eigen::VectorXd(y + eps * v)) - F) / eps;
+    };
+    GmresOptions options;
+    options.tolerance = TimeStepper::kStageTolerance;
+    options.restart = options.max_iterations = TimeStepper::kStageIterations;
+    Eigen::VectorXd x;
+    const SolveReport bare = gmres(A, F, x, options);
+    x.resize(0);
+    const SolveReport cycled = gmres(A, F, x, options, model.stage_preconditioner(y, kGamma * kDt));
+    ASSERT_TRUE(bare.converged && cycled.converged) << "level " << level;
+    plain.push_back(bare.iterations);
+    preconditioned.push_back(cycled.iterations);
+  }
+  RecordProperty("plain", std::to_string(plain[0]) + ", " + std::to_string(plain[1]));
+  RecordProperty("preconditioned", std::to_string(preconditioned[0]) + ", " + std::to_string(preconditioned[1]));
+  EXPECT_LE(preconditioned[1], 10);
+  EXPECT_GE(plain[1], 3 * preconditioned[1]);
+  EXPECT_LT(preconditioned[1] - preconditioned[0], (plain[1] - plain[0]) / 3);
+}
+
+// The figure-2 relaxation at level 2 by ros2, against rkc at dt = 0.001 on the same mesh: at the
+// case's step a(0.25) is within the performance issue's 0.1 % (measured 0.068 %), and at an eighth
+// of it within 1e-4 (measured 2.7e-5): the same solution. In between the error is not monotone in
+// dt (-0.135 % at dt = 0.0125): it is made in the first steps, where the flat reference's stiff
+// transient meets ROS2's stability function at dt |lambda| of order 1-10, and carried after.
+TEST(StiffnessMultigrid, Ros2RelaxesTheFigure2SpheroidToTheConvergedShape) {
+  const CapsuleModel model(test::figure2_params(2));
+  auto a_at = [&](IntegratorKind kind, double dt, double t_end) {
+    Eigen::VectorXd y = model.initial_state();
+    TimeStepper stepper(kind);
+    const int steps = static_cast<int>(std::lround(t_end / dt));
+    for (int s = 0; s < steps; ++s) {
+      stepper.advance(y, s * dt, dt, [&](double, const Eigen::VectorXd& v) { return model.velocity(v); },
+                      [&](const Eigen::VectorXd& v, double gamma_dt) { return model.stage_preconditioner(v, gamma_dt); });
+      EXPECT_EQ(stepper.trouble(), "");
+    }
+    return model.diagnostics(y).a;
+  };
+  const double reference = a_at(IntegratorKind::rkc, 0.001, 0.25);
+  const double at_case_step = std::abs(a_at(IntegratorKind::ros2, kDt, 0.25) / reference - 1.0);
+  const double at_eighth = std::abs(a_at(IntegratorKind::ros2, kDt / 8, 0.25) / reference - 1.0);
+  RecordProperty("relative_errors", std::to_string(at_case_step) + ", " + std::to_string(at_eighth));
+  EXPECT_LT(at_case_step, 1e-3);
+  EXPECT_LT(at_eighth, 1e-4);
+}
+
+}  // namespace
+}  // namespace bendcap::threed

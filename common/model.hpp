@@ -10,6 +10,7 @@
 
 #include "common/checkpoint.hpp"
 #include "common/diagnostics.hpp"
+#include "common/gmres.hpp"
 
 namespace bendcap {
 
@@ -33,6 +34,14 @@ concept Model = requires(const M& model, M& restorable, const Eigen::VectorXd& s
   { model.state_trouble(state) } -> std::same_as<std::string>;
   /// "" or why the last velocity evaluation failed or was refused.
   { model.evaluation_trouble() } -> std::same_as<std::string>;
+};
+
+/// A model that gives the implicit step (time.integrator = ros2, common/time_integrators.hpp) a
+/// preconditioner of its stage matrix I - gamma_dt J at a state, valid until the next call; the time
+/// loop uses it where a model has one (an empty operator: none).
+template <class M>
+concept StagePreconditioned = requires(const M& model, const Eigen::VectorXd& state, double gamma_dt) {
+  { model.stage_preconditioner(state, gamma_dt) } -> std::convertible_to<LinearOperator>;
 };
 
 }  // namespace bendcap

@@ -61,9 +61,9 @@ class TimeStepper {
 
   /// rkc: the most stages of one step.
   static constexpr int kMaxStages = 500;
-  /// ros2: the relative residual of each stage solve. The stages' error enters the step like a
-  /// perturbation of J, which a Rosenbrock W-method tolerates to second order; in the figure-2
-  /// relaxation 1e-3 and 1e-5 give the same shape to 1e-5 (docs/notes/implicit_step_prototype.md).
+  /// ros2: the relative residual of each stage solve. Tighter buys nothing at the cases' steps: in
+  /// the figure-2 relaxation at level 2, 1e-3 and 1e-6 give a(0.25) to 4e-6, where the step's own
+  /// error is 5e-4 (docs/performance.md, "The implicit step").
   static constexpr double kStageTolerance = 1e-3;
   /// ros2: the most GMRES iterations of one stage (no restart before it).
   static constexpr int kStageIterations = 200;

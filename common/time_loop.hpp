@@ -185,7 +185,7 @@ std::string take_step(const M& model, TimeStepper& stepper, ThreadGovernor& gove
   };
   // The implicit step's preconditioner, where the model has one (the 3D spectral mechanics).
   auto preconditioner = [&](const Eigen::VectorXd& y, double gamma_dt) -> LinearOperator {
-    if constexpr (requires { model.stage_preconditioner(y, gamma_dt); })
+    if constexpr (StagePreconditioned<M>)
       return model.stage_preconditioner(y, gamma_dt);
     else
       return {};

@@ -40,8 +40,10 @@ CapsuleModel::CapsuleModel(const Params& params)
       trace_nodes_(nodes_on_plane_z0(mesh_)),
       tank_treading_(mesh_, trace_nodes_, params.flow.rate, params.flow.kind == FlowKind::simple_shear),
       solver_(mesh_, params),
-      multigrid_(mechanics_.stiffness_multigrid(2.0 / ((1.0 + params.fluid.viscosity_ratio) * params.fluid.viscosity *
-                                                       params.shape.equivalent_radius))) {
+      multigrid_(params.time.integrator != IntegratorKind::ros2
+                     ? std::nullopt
+                     : mechanics_.stiffness_multigrid(2.0 / ((1.0 + params.fluid.viscosity_ratio) *
+                                                             params.fluid.viscosity * params.shape.equivalent_radius))) {
   initial_area_elements_.resize(mesh_.element_count());
   for (int e = 0; e < mesh_.element_count(); ++e)
     for (int k = 0; k < 6; ++k) initial_area_elements_[e][k] = signed_area_element(element_nodes(mesh_, e), k);

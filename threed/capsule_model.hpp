@@ -54,8 +54,9 @@ class CapsuleModel {
   /// part with discretization.node_motion = normal.
   Eigen::VectorXd velocity(const Eigen::VectorXd& state) const;
   /// The preconditioner of the implicit step's stage matrix I - gamma_dt J at `state`
-  /// (common/time_integrators.hpp): the multigrid of threed/stiffness_multigrid.hpp with the
-  /// spectral operator, set up at the state and valid until the next call; empty (none) otherwise.
+  /// (common/time_integrators.hpp): with time.integrator = ros2 and the spectral operator the
+  /// multigrid of threed/stiffness_multigrid.hpp, set up at the state and valid until the next
+  /// call; empty (none) otherwise.
   LinearOperator stage_preconditioner(const Eigen::VectorXd& state, double gamma_dt) const;
 
   /// volume and area by quadrature on the curved elements; a = half the x extent, b = largest
@@ -93,7 +94,7 @@ class CapsuleModel {
   std::vector<std::array<double, 6>> initial_area_elements_;  // per element and local node, at t = 0
   mutable TankTreadingRecorder tank_treading_;  // fed by timeseries_row, which comes in time order
   mutable VelocitySolver solver_;  // eq. (2.2), with its warm start and quadrature between states
-  mutable std::optional<StiffnessMultigrid> multigrid_;  // with the spectral operator: stage_preconditioner
+  mutable std::optional<StiffnessMultigrid> multigrid_;  // with ros2 and the spectral operator: stage_preconditioner
   /// diagnostics() of the nodes from their samples by the kDiagnosticsOrder rule, which the
   /// timeseries row shares with the mode amplitudes.
   static ShapeDiagnostics diagnostics_of(const Eigen::Matrix3Xd& nodes, const SurfaceSamples& samples);
@@ -123,5 +124,6 @@ class CapsuleModel {
 };
 
 static_assert(Model<CapsuleModel>);  // the contract of the time loop, common/model.hpp
+static_assert(StagePreconditioned<CapsuleModel>);  // the implicit step's preconditioner reaches the time loop
 
 }  // namespace bendcap::threed

@@ -19,6 +19,13 @@ namespace {
 constexpr double kDt = 0.025;  // the figure-2 case's step
 const double kGamma = 1.0 + 1.0 / std::sqrt(2.0);  // ROS2's
 
+/// The figure-2 spheroid stepped by ros2 (the model sets up its preconditioner only then).
+Params implicit_figure2(int level) {
+  Params p = test::figure2_params(level);
+  p.time.integrator = IntegratorKind::ros2;
+  return p;
+}
+
 SpectralMechanics figure2_mechanics(int level) {
   const TriangleMesh mesh = capsule_mesh(test::figure2_params(level).shape, level);
   return {unit_sphere_mesh(level).nodes, mesh.nodes, SpectralMechanics::default_degree(mesh.node_count()), 0.0};
@@ -57,7 +64,7 @@ TEST(StiffnessMultigrid, OneLevelIsTheExactInverseOfItsStageMatrix) {
 TEST(StiffnessMultigrid, KeepsTheStageIterationsOfTheFigure2SpheroidFromGrowingWithTheLevel) {
   std::vector<int> plain, preconditioned;
   for (const int level : {2, 3}) {
-    const CapsuleModel model(test::figure2_params(level));
+    const CapsuleModel model(implicit_figure2(level));
     const Eigen::VectorXd y = model.initial_state();
     const Eigen::VectorXd F = model.velocity(y);
     const LinearOperator A = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
@@ -89,7 +96,7 @@ TEST(StiffnessMultigrid, KeepsTheStageIterationsOfTheFigure2SpheroidFromGrowingW
 // dt (-0.135 % at dt = 0.0125): it is made in the first steps, where the flat reference's stiff
 // transient meets ROS2's stability function at dt |lambda| of order 1-10, and carried after.
 TEST(StiffnessMultigrid, Ros2RelaxesTheFigure2SpheroidToTheConvergedShape) {
-  const CapsuleModel model(test::figure2_params(2));
+  const CapsuleModel model(implicit_figure2(2));
   auto a_at = [&](IntegratorKind kind, double dt, double t_end) {
     Eigen::VectorXd y = model.initial_state();
     TimeStepper stepper(kind);

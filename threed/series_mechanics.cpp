@@ -32,14 +32,14 @@ void store(Eigen::MatrixXd& M, int q, int column, const Eigen::Matrix3d& T) {
     for (int j = 0; j < 3; ++j) M(q, column + 3 * i + j) = T(i, j);
 }
 
-Eigen::Matrix3d load(const Eigen::MatrixXd& M, int q, int column) {
+}  // namespace
+
+Eigen::Matrix3d SeriesMechanics::tensor_at(const Eigen::MatrixXd& M, int row, int column) {
   Eigen::Matrix3d T;
   for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) T(r, c) = M(q, column + 3 * r + c);
+    for (int c = 0; c < 3; ++c) T(r, c) = M(row, column + 3 * r + c);
   return T;
 }
-
-}  // namespace
 
 int SeriesMechanics::field_columns(Fields fields) {
   switch (fields) {
@@ -124,7 +124,7 @@ Eigen::MatrixXd SeriesMechanics::series(const Eigen::MatrixXd& a, const Membrane
   for (int q = 0; q < Q; ++q) {
     const Eigen::Vector3d shear = bending.modulus * (k_t(q, 0) * row3(dual_t, q) + k_p(q, 0) * row3(dual_p, q));
     fields.block<1, 3>(q, kQ) = shear.transpose();
-    const Eigen::Matrix3d tau = load(fields, q, kTau);
+    const Eigen::Matrix3d tau = tensor_at(fields, q, kTau);
     const Eigen::Vector3d n = fields.block<1, 3>(q, kNormal).transpose();
     const double h = fields(q, kArea);
     const Eigen::Vector3d up_t = row3(dual_t, q), up_p = row3(dual_p, q);

@@ -40,6 +40,8 @@ class SeriesMechanics {
   static constexpr int kNormal = 0, kArea = 3, kB = 4, kQ = 13, kTau = 16;
   /// How many field columns series() returns before the load's three: 0, 4 or 25.
   static int field_columns(Fields fields);
+  /// The 3 x 3 tensor stored row-major in columns column .. column + 8 of row `row` of M (B, tau).
+  static Eigen::Matrix3d tensor_at(const Eigen::MatrixXd& M, int row, int column);
 
   /// reference [(L + 1)^2 x 3]: the series of the stress-free surface, degree L = `degree`;
   /// kappa_m_reference of the bending law (4.6).

@@ -83,13 +83,6 @@ Eigen::MatrixXd least_squares(const Eigen::MatrixXd& basis, const Eigen::LLT<Eig
   return coefficients;
 }
 
-Eigen::Matrix3d load(const Eigen::MatrixXd& M, int i, int column) {
-  Eigen::Matrix3d T;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) T(r, c) = M(i, column + 3 * r + c);
-  return T;
-}
-
 }  // namespace
 
 int SpectralMechanics::default_degree(int node_count) {
@@ -129,12 +122,12 @@ MembraneLoads SpectralMechanics::loads(const Eigen::Matrix3Xd& nodes, const Memb
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector3d normal = L.normals.col(i);
     const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - normal * normal.transpose();
-    const Eigen::Matrix3d B = P * load(values, i, S::kB) * P;
+    const Eigen::Matrix3d B = P * S::tensor_at(values, i, S::kB) * P;
     L.B[i] = 0.5 * (B + B.transpose());
     L.kappa_m(i) = 0.5 * L.B[i].trace();
     L.m[i] = bending.moment_tensor(L.B[i], P, series_.kappa_m_reference());
     L.q.col(i) = P * values.block<1, 3>(i, S::kQ).transpose();
-    L.tau[i] = load(values, i, S::kTau);
+    L.tau[i] = S::tensor_at(values, i, S::kTau);
     L.principal_tensions.col(i) = principal_tensions(L.tau[i], normal);
   }
   return L;

@@ -71,12 +71,17 @@ TEST(Gmres, RestartsAndStillConverges) {
   EXPECT_LE((b - A * x).norm() / b.norm(), kSolveTol);
 }
 
+/// 10^e for e evenly spaced over [0, decades]: the diagonal of a badly scaled system.
+Eigen::VectorXd powers_of_ten(int n, double decades) {
+  return Eigen::VectorXd::LinSpaced(n, 0.0, decades).unaryExpr([](double e) { return std::pow(10.0, e); });
+}
+
 // A = W D with W well conditioned and D diagonal over four decades: P = D^{-1} makes A P = W, so the
 // preconditioned solve takes W's iterations, and x = P y solves A x = b to the solver's tolerance.
 TEST(Gmres, RightPreconditioningSolvesTheOriginalSystemInTheIterationsOfThePreconditionedOne) {
   constexpr int kSize = 150;
   const Eigen::MatrixXd W = well_conditioned_matrix(kSize);
-  const Eigen::VectorXd d = Eigen::VectorXd::LinSpaced(kSize, 0.0, 4.0).unaryExpr([](double e) { return std::pow(10.0, e); });
+  const Eigen::VectorXd d = powers_of_ten(kSize, 4.0);
   const Eigen::MatrixXd A = W * d.asDiagonal();
   const Eigen::VectorXd b = Eigen::VectorXd::Ones(kSize);
   Eigen::VectorXd x_plain, x_scaled, x;
@@ -96,7 +101,7 @@ TEST(Gmres, RightPreconditioningSolvesTheOriginalSystemInTheIterationsOfThePreco
 TEST(Gmres, AFlexiblePreconditionerThatChangesFromCallToCallStillConverges) {
   constexpr int kSize = 150;
   const Eigen::MatrixXd W = well_conditioned_matrix(kSize);
-  const Eigen::VectorXd d = Eigen::VectorXd::LinSpaced(kSize, 0.0, 3.0).unaryExpr([](double e) { return std::pow(10.0, e); });
+  const Eigen::VectorXd d = powers_of_ten(kSize, 3.0);
   const Eigen::MatrixXd A = W * d.asDiagonal();
   const Eigen::VectorXd b = Eigen::VectorXd::Ones(kSize);
   int calls = 0;

@@ -94,7 +94,7 @@ TEST(TimeIntegrators, RkcRefusesAStepBeyondItsStageLimit) {
 }
 
 // Rates 1 .. 1e8 at dt = 0.01 (dt rho = 1e6, where rkc would need ~1 200 stages), from a state
-// with every mode at 1: ROS2, L-stable, removes the stiff modes either way. Unpreconditioned, a
+// with every mode at 1: ROS2, L-stable, damps the stiff modes either way. Unpreconditioned, a
 // stage takes up to one GMRES iteration per distinct rate, and its relative residual is dominated
 // by the stiff modes, so the first stages leave the slow mode 5e-3 off; with the exact inverse of
 // the stage matrix as preconditioner, one iteration a stage (a step costs 2 + 2 evaluations) and
@@ -120,11 +120,16 @@ TEST(TimeIntegrators, Ros2IsLStableAndItsStagesTakeThePreconditionersIterations)
         ros2.advance(y, s * dt, dt, rhs);
       ASSERT_EQ(ros2.trouble(), "");
     }
-    EXPECT_LT(y.tail(n - 5).cwiseAbs().maxCoeff(), 1e-6) << "preconditioned " << preconditioned;
+    // Modes 5 on (rates >= 24, exp(-24) = 4e-11 by t = 1): with exact stages ROS2's own damping
+    // (measured 1.1e-10); unpreconditioned, what each stage's residual of 1e-3 leaves in them
+    // (measured 4e-7 to 1.04e-6, depending on the build's floating-point contractions).
+    const double stiff = y.tail(n - 5).cwiseAbs().maxCoeff();
     if (preconditioned) {
+      EXPECT_LT(stiff, 1e-9);
       EXPECT_NEAR(y(0), std::exp(-1.0), 1e-4);
       EXPECT_EQ(ros2.evaluations(), 4L * steps);
     } else {
+      EXPECT_LT(stiff, 1e-5);
       EXPECT_NEAR(y(0), std::exp(-1.0), 1e-2);
       EXPECT_GT(ros2.evaluations(), 10L * steps);
     }

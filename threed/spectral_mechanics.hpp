@@ -37,8 +37,6 @@ class SpectralMechanics {
   const SphericalHarmonics& harmonics() const { return series_.harmonics(); }
   /// The mechanics on the coefficients.
   const SeriesMechanics& series() const { return series_; }
-  /// Y_k at the material labels [n x size].
-  const Eigen::MatrixXd& basis() const { return basis_; }
 
   /// The least-squares coefficients [size x 3] of the series through the nodes [3 x n].
   Eigen::MatrixXd fit(const Eigen::Matrix3Xd& nodes) const;

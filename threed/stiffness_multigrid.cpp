@@ -30,7 +30,9 @@ StiffnessMultigrid::StiffnessMultigrid(const SpectralMechanics& fine, const Memb
     : fine_(fine), membrane_(membrane), bending_(bending) {
   if (!(mobility > 0.0)) throw std::invalid_argument("the multigrid's mobility scale must be > 0");
   for (int degree = fine.degree();; degree /= 2) {
-    Level level{fine.series().truncated(degree), Eigen::VectorXd((degree + 1) * (degree + 1)), {}, {}, 0.0};
+    if (degree < fine.degree()) coarse_.push_back(fine.series().truncated(degree));
+    Level level{degree < fine.degree() ? coarse_.back() : fine.series(), Eigen::VectorXd((degree + 1) * (degree + 1)), {},
+                {}, 0.0};
     // S_k per coefficient: -mobility / (2l + 1), l >= 1; -2 mobility / 3 at l = 0.
     for (int l = 0; l <= degree; ++l)
       level.mobility.segment(l * l, 2 * l + 1).setConstant(l == 0 ? -2.0 * mobility / 3.0 : -mobility / (2 * l + 1));
@@ -47,8 +49,7 @@ std::vector<int> StiffnessMultigrid::degrees() const {
 
 Eigen::MatrixXd StiffnessMultigrid::stage_product(int k, const Eigen::MatrixXd& v) const {
   const Level& level = levels_[k];
-  const double norm = v.norm();
-  if (norm == 0.0) return v;
+  if (v.norm() == 0.0) return v;
   const double eps = difference_step(level.state, v);
   const Eigen::MatrixXd moved = level.state + eps * v;
   const Eigen::MatrixXd Kv =

@@ -24,6 +24,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/LU>
+#include <deque>
 #include <vector>
 
 #include "common/bending_laws.hpp"
@@ -62,12 +63,10 @@ class StiffnessMultigrid {
 
   /// M_k v for the level k (0 the finest) and series v [(L_k + 1)^2 x 3], after prepare().
   Eigen::MatrixXd stage_product(int k, const Eigen::MatrixXd& v) const;
-  /// The spectral radius estimate of gamma dt S_k K_k at the last prepare().
-  double spectral_radius(int k) const { return levels_[k].rho; }
 
  private:
   struct Level {
-    SeriesMechanics mechanics;
+    const SeriesMechanics& mechanics;  // level 0: the fine one; the others in coarse_
     Eigen::VectorXd mobility;  // [(L_k + 1)^2]: S_k per coefficient
     Eigen::MatrixXd state;     // [(L_k + 1)^2 x 3]: the state's series truncated to L_k
     Eigen::MatrixXd load;      // the series of Delta f h at it
@@ -81,6 +80,7 @@ class StiffnessMultigrid {
   const SpectralMechanics& fine_;
   MembraneLaw membrane_;
   BendingLaw bending_;
+  std::deque<SeriesMechanics> coarse_;  // the truncated mechanics of levels 1, 2, ... (stable addresses)
   std::vector<Level> levels_;
   double gamma_dt_ = 0.0;
   Eigen::PartialPivLU<Eigen::MatrixXd> coarsest_;  // of the dense M of the last level

@@ -71,18 +71,24 @@ TEST(Gmres, RestartsAndStillConverges) {
   EXPECT_LE((b - A * x).norm() / b.norm(), kSolveTol);
 }
 
-/// 10^e for e evenly spaced over [0, decades]: the diagonal of a badly scaled system.
-Eigen::VectorXd powers_of_ten(int n, double decades) {
-  return Eigen::VectorXd::LinSpaced(n, 0.0, decades).unaryExpr([](double e) { return std::pow(10.0, e); });
+/// A = W D: W well conditioned, D diagonal with 10^e for e evenly spaced over [0, decades].
+struct ScaledSystem {
+  Eigen::MatrixXd W;
+  Eigen::VectorXd d;
+  Eigen::MatrixXd A;
+};
+ScaledSystem scaled_system(int n, double decades) {
+  ScaledSystem s{well_conditioned_matrix(n),
+                 Eigen::VectorXd::LinSpaced(n, 0.0, decades).unaryExpr([](double e) { return std::pow(10.0, e); }), {}};
+  s.A = s.W * s.d.asDiagonal();
+  return s;
 }
 
 // A = W D with W well conditioned and D diagonal over four decades: P = D^{-1} makes A P = W, so the
 // preconditioned solve takes W's iterations, and x = P y solves A x = b to the solver's tolerance.
 TEST(Gmres, RightPreconditioningSolvesTheOriginalSystemInTheIterationsOfThePreconditionedOne) {
   constexpr int kSize = 150;
-  const Eigen::MatrixXd W = well_conditioned_matrix(kSize);
-  const Eigen::VectorXd d = powers_of_ten(kSize, 4.0);
-  const Eigen::MatrixXd A = W * d.asDiagonal();
+  const auto [W, d, A] = scaled_system(kSize, 4.0);
   const Eigen::VectorXd b = Eigen::VectorXd::Ones(kSize);
   Eigen::VectorXd x_plain, x_scaled, x;
   const SolveReport plain = gmres(A, b, x_plain);
@@ -100,9 +106,7 @@ TEST(Gmres, RightPreconditioningSolvesTheOriginalSystemInTheIterationsOfThePreco
 // what the flexible form allows: the solve still converges to the true residual.
 TEST(Gmres, AFlexiblePreconditionerThatChangesFromCallToCallStillConverges) {
   constexpr int kSize = 150;
-  const Eigen::MatrixXd W = well_conditioned_matrix(kSize);
-  const Eigen::VectorXd d = powers_of_ten(kSize, 3.0);
-  const Eigen::MatrixXd A = W * d.asDiagonal();
+  const auto [W, d, A] = scaled_system(kSize, 3.0);
   const Eigen::VectorXd b = Eigen::VectorXd::Ones(kSize);
   int calls = 0;
   Eigen::VectorXd x;

@@ -196,6 +196,9 @@ void write_checkpoint(const fs::path& path, const RunCheckpoint& c) {
   p.numbers("stepper.direction", c.stepper.direction.data(), static_cast<std::size_t>(c.stepper.direction.size()));
   p.number("stepper.evaluations", static_cast<double>(c.stepper.evaluations));
   p.number("stepper.stages", c.stepper.stages);
+  p.number("stepper.substep", c.stepper.substep);
+  p.number("stepper.substeps", static_cast<double>(c.stepper.substeps));
+  p.number("stepper.rejections", static_cast<double>(c.stepper.rejections));
   const ShapeDiagnostics& d = c.initial;
   p.numbers("initial", std::vector<double>{d.volume, d.area, d.a, d.b, d.D});
   p.number("max_volume_change", c.max_volume_change);
@@ -290,6 +293,14 @@ RunCheckpoint parse_checkpoint(std::string_view bytes_view, const std::string& f
   c.stepper.evaluations = whole_number(r.number("stepper.evaluations", file), 0.0, 9e15, "stepper.evaluations", file);
   c.stepper.stages = static_cast<int>(
       whole_number(r.number("stepper.stages", file), 1.0, TimeStepper::kMaxStages, "stepper.stages", file));
+  // The sub-step fields came with time.tolerance: a checkpoint written before has none, and its run
+  // took fixed steps (0: no sub-step proposed yet).
+  if (r.arrays.contains("stepper.substep")) {
+    c.stepper.substep = real_number(r.number("stepper.substep", file), 0.0, std::numeric_limits<double>::max(),
+                                    "stepper.substep", file);
+    c.stepper.substeps = whole_number(r.number("stepper.substeps", file), 0.0, 9e15, "stepper.substeps", file);
+    c.stepper.rejections = whole_number(r.number("stepper.rejections", file), 0.0, 9e15, "stepper.rejections", file);
+  }
   const std::vector<double>& d = r.numbers("initial", file, 5);
   all_finite(d, "initial", file);
   if (!(d[0] > 0.0)) throw CheckpointError(file + ": damaged checkpoint: field 'initial' has a volume <= 0");

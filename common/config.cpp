@@ -398,6 +398,7 @@ std::vector<ConfigField> shared_fields(RunParams& p) {
       BENDCAP_CONFIG_FIELD(p, time, integrator),
       BENDCAP_CONFIG_FIELD(p, time, dt),
       BENDCAP_CONFIG_FIELD(p, time, t_end),
+      BENDCAP_CONFIG_FIELD(p, time, tolerance),
       BENDCAP_CONFIG_FIELD(p, time, volume_change_limit),
       BENDCAP_CONFIG_FIELD(p, output, every),
       BENDCAP_CONFIG_FIELD(p, output, snapshots),

@@ -88,6 +88,11 @@ void check_time_and_output(const RunParams& p, Checker& c) {
   }
   c.in_range(positive(p.time.volume_change_limit), "time.volume_change_limit", p.time.volume_change_limit,
              "a number > 0");
+  c.in_range(non_negative(p.time.tolerance) && p.time.tolerance < 1.0, "time.tolerance", p.time.tolerance,
+             "a number in [0, 1) (0: fixed steps)");
+  c.require(p.time.tolerance == 0.0 || p.time.integrator == IntegratorKind::ros2, "time.tolerance",
+            toml_text(p.time.tolerance), "sub-steps chosen by the local error are ros2's only",
+            "time.integrator = \"ros2\", or time.tolerance = 0");
 
   c.in_range(positive(p.output.every), "output.every", p.output.every, "a number > 0");
   c.in_range(all(p.output.snapshots, non_negative), "output.snapshots", p.output.snapshots,

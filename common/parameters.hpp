@@ -99,6 +99,10 @@ struct TimeParams {
   IntegratorKind integrator = IntegratorKind::euler;
   double dt = 5e-4;    ///< time step [time]
   double t_end = 0.75; ///< final time [time]
+  /// ros2 only: the local error allowed in a sub-step, as a fraction of the state's RMS size (node
+  /// positions: of the capsule's size); each step of dt is then taken in sub-steps of the length
+  /// that error allows (common/time_integrators.hpp). 0: fixed steps of dt.
+  double tolerance = 0.0;
   /// The largest |V(t)/V(0) - 1| tolerated after any step before the run stops as numerically
   /// unstable: the paper's runs kept the volume to 1e-4; a runaway instability passes 5 % within
   /// a few steps, while a stable run at any resolution of the paper stays far below it.

@@ -53,6 +53,7 @@ std::string run_summary_json(const RunParams& params, SolverKind solver, const J
   summary["t"] = double(report.last_step) * report.dt;
   summary["dt"] = report.dt;
   summary["velocity_evaluations"] = report.evaluations;
+  summary["substeps"] = {{"accepted", report.substeps}, {"rejected", report.rejected_substeps}};
   summary["wall_seconds"] = report.wall_seconds;
   summary["thread_choice"] = {{"threads", report.threads},
                               {"evaluations_with_one_thread", report.evaluations_with_one_thread},

@@ -27,11 +27,22 @@
 //           spectral mechanics: threed/stiffness_multigrid.hpp). Its cost per step is 2 + the GMRES
 //           iterations, which the preconditioner keeps from growing with the stiffness. A stage
 //           that does not converge in kStageIterations refuses the step.
+//           With a tolerance (time.tolerance > 0) a step of dt is taken as sub-steps h <= dt whose
+//           length follows the local error: ROS2's embedded first-order solution y + h k1 differs
+//           from y + h (3 k1 + k2) / 2 by e = h (k1 + k2) / 2 (Verwer et al. 1999, section 2), and
+//           a sub-step is accepted when |e| <= tolerance |y| (2-norms: the RMS error as a fraction
+//           of the state's RMS size, for node positions a fraction of the capsule's size). The next
+//           h is h min(5, max(0.2, 0.9 (tolerance |y| / |e|)^(1/2))), carried from step to step; a
+//           rejected sub-step, or one whose stage solve did not converge (h / 4), is retried from
+//           the same y and f(y). Small sub-steps then take the stiff start of a relaxation, where
+//           fixed steps lose accuracy (ROS2's stability function at dt |lambda| ~ 1-10), and long
+//           ones the slow approach to equilibrium.
 
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 #include "common/gmres.hpp"
@@ -46,13 +57,15 @@ struct NoStagePreconditioner {
 
 class TimeStepper {
  public:
-  explicit TimeStepper(IntegratorKind kind) : kind_(kind) {}
+  /// tolerance > 0 (ros2 only): sub-steps chosen by the local error (the header); 0: fixed steps.
+  explicit TimeStepper(IntegratorKind kind, double tolerance = 0.0) : kind_(kind), tolerance_(tolerance) {}
 
   /// Advances y from t to t + dt in place; rhs(t, y) returns dy/dt as an Eigen::VectorXd.
   /// preconditioner(y, gamma_dt) (ros2 only) returns an approximate inverse of I - gamma_dt J(y)
   /// as a LinearOperator, or an empty one for none.
   /// A step the integrator refuses (rkc: more than kMaxStages stages; ros2: a stage solve that did
-  /// not converge) leaves y unchanged and trouble() non-empty until the next step.
+  /// not converge, or with a tolerance a sub-step below kMinSubstep dt) leaves y unchanged and
+  /// trouble() non-empty until the next step.
   template <class Rhs, class StagePreconditioner = NoStagePreconditioner>
   void advance(Eigen::VectorXd& y, double t, double dt, Rhs&& rhs, StagePreconditioner&& preconditioner = {});
 
@@ -67,15 +80,21 @@ class TimeStepper {
   static constexpr double kStageTolerance = 1e-3;
   /// ros2: the most GMRES iterations of one stage (no restart before it).
   static constexpr int kStageIterations = 200;
+  /// ros2 with a tolerance: the shortest sub-step, as a fraction of dt, before the step is refused.
+  static constexpr double kMinSubstep = 1e-8;
 
   long evaluations() const { return evaluations_; }  ///< rhs calls so far (power iterations included)
-  int last_stages() const { return stages_; }        ///< stages of the last step (ros2: its evaluations)
+  int last_stages() const { return stages_; }        ///< stages of the last (sub-)step (ros2: its evaluations)
+  long substeps() const { return substeps_; }        ///< ros2 with a tolerance: sub-steps accepted so far
+  long rejections() const { return rejections_; }    ///< ros2 with a tolerance: sub-steps rejected so far
+  /// ros2 with a tolerance: the length of the next sub-step to try (0 before the first).
+  double substep() const { return substep_; }
   double spectral_radius() const { return rho_; }    ///< rkc: the current estimate of rho
 
   /// Everything the stepper carries from one step to the next: with it a run continues bit for
   /// bit after a checkpoint (rkc: the spectral radius, the steps since it was estimated, the
-  /// refresh interval and the power-method vector; every integrator: the evaluation count and the
-  /// last stage count).
+  /// refresh interval and the power-method vector; ros2 with a tolerance: the next sub-step and
+  /// the sub-step counts; every integrator: the evaluation count and the last stage count).
   struct State {
     double rho = 0.0;
     long steps_since_estimate = kMaxRadiusRefresh;
@@ -83,8 +102,14 @@ class TimeStepper {
     Eigen::VectorXd direction;
     long evaluations = 0;
     int stages = 1;
+    double substep = 0.0;
+    long substeps = 0;
+    long rejections = 0;
   };
-  State state() const { return {rho_, steps_since_estimate_, refresh_interval_, direction_, evaluations_, stages_}; }
+  State state() const {
+    return {rho_, steps_since_estimate_, refresh_interval_, direction_, evaluations_, stages_, substep_, substeps_,
+            rejections_};
+  }
   void restore(const State& s) {
     rho_ = s.rho;
     steps_since_estimate_ = s.steps_since_estimate;
@@ -92,6 +117,9 @@ class TimeStepper {
     direction_ = s.direction;
     evaluations_ = s.evaluations;
     stages_ = s.stages;
+    substep_ = s.substep;
+    substeps_ = s.substeps;
+    rejections_ = s.rejections;
   }
 
  private:
@@ -106,10 +134,16 @@ class TimeStepper {
   void advance_rkc(Eigen::VectorXd& y, double t, double dt, Rhs& rhs);
   template <class Rhs, class StagePreconditioner>
   void advance_ros2(Eigen::VectorXd& y, double t, double dt, Rhs& rhs, StagePreconditioner& preconditioner);
+  template <class Rhs, class StagePreconditioner>
+  void advance_ros2_substeps(Eigen::VectorXd& y, double t, double dt, Rhs& rhs, StagePreconditioner& preconditioner);
+  template <class Rhs, class StagePreconditioner>
+  std::string ros2_stages(const Eigen::VectorXd& y, const Eigen::VectorXd& f0, double t, double h, Rhs& rhs,
+                          StagePreconditioner& preconditioner, Eigen::VectorXd& k1, Eigen::VectorXd& k2);
 
   static constexpr long kMaxRadiusRefresh = 25;  // the most steps between spectral-radius estimates
   static constexpr double kRadiusDrift = 0.1;    // relative change of rho that halves the interval
   IntegratorKind kind_;
+  double tolerance_;  // ros2: the local error of a sub-step relative to |y|; 0: fixed steps
   long evaluations_ = 0;
   int stages_ = 1;
   double rho_ = 0.0;
@@ -117,6 +151,8 @@ class TimeStepper {
   long refresh_interval_ = 1;  // steps between estimates, adapted to how fast rho changes
   Eigen::VectorXd direction_;  // power-method vector, kept between estimates
   std::string trouble_;        // why the last step was refused ("" when it was taken)
+  double substep_ = 0.0;       // ros2 with a tolerance: the next sub-step to try (0: none yet)
+  long substeps_ = 0, rejections_ = 0;
 };
 
 template <class Rhs, class StagePreconditioner>
@@ -251,37 +287,95 @@ void TimeStepper::advance_rkc(Eigen::VectorXd& y, double t, double dt, Rhs& rhs)
 }
 
 template <class Rhs, class StagePreconditioner>
-void TimeStepper::advance_ros2(Eigen::VectorXd& y, double t, double dt, Rhs& rhs, StagePreconditioner& preconditioner) {
+std::string TimeStepper::ros2_stages(const Eigen::VectorXd& y, const Eigen::VectorXd& f0, double t, double h, Rhs& rhs,
+                                     StagePreconditioner& preconditioner, Eigen::VectorXd& k1, Eigen::VectorXd& k2) {
   const double gamma = 1.0 + 1.0 / std::sqrt(2.0);
-  const long start = evaluations_;
-  const Eigen::VectorXd f0 = eval(rhs, t, y);
-  // (I - gamma dt J) v with J v = (f(y + eps v) - f(y)) / eps, |eps v| = sqrt(machine eps) max(1, |y|).
+  // (I - gamma h J) v with J v = (f(y + eps v) - f(y)) / eps, |eps v| = sqrt(machine eps) max(1, |y|).
   const double step = 1e-7 * std::max(1.0, y.norm());
   const LinearOperator stage_matrix = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
     const double norm = v.norm();
     if (norm == 0.0) return v;
     const double eps = step / norm;
-    return v - (gamma * dt / eps) * (eval(rhs, t, Eigen::VectorXd(y + eps * v)) - f0);
+    return v - (gamma * h / eps) * (eval(rhs, t, Eigen::VectorXd(y + eps * v)) - f0);
   };
-  const LinearOperator P = preconditioner(y, gamma * dt);
+  const LinearOperator P = preconditioner(y, gamma * h);
   GmresOptions options;
   options.restart = options.max_iterations = kStageIterations;
   options.tolerance = kStageTolerance;
-  auto refuse = [&](const SolveReport& report, int stage) {
-    char buf[384];
+  auto unsolved = [&](const SolveReport& report, int stage) {
+    char buf[256];
     std::snprintf(buf, sizeof buf,
-                  "ros2 step refused: stage %d's linear solve did not converge (%d GMRES iterations, residual %.3g, "
-                  "tolerance %.3g); the cure: a smaller time.dt",
+                  "stage %d's linear solve did not converge (%d GMRES iterations, residual %.3g, tolerance %.3g)",
                   stage, report.iterations, report.residual, kStageTolerance);
-    trouble_ = buf;
+    return std::string(buf);
   };
-  Eigen::VectorXd k1, k2;  // zero initial guesses
-  if (const SolveReport report = gmres(stage_matrix, f0, k1, options, P); !report.converged) return refuse(report, 1);
-  const Eigen::VectorXd f1 = eval(rhs, t + dt, Eigen::VectorXd(y + dt * k1));
+  k1.resize(0), k2.resize(0);  // zero initial guesses
+  if (const SolveReport report = gmres(stage_matrix, f0, k1, options, P); !report.converged) return unsolved(report, 1);
+  const Eigen::VectorXd f1 = eval(rhs, t + h, Eigen::VectorXd(y + h * k1));
   if (const SolveReport report = gmres(stage_matrix, Eigen::VectorXd(f1 - 2.0 * k1), k2, options, P); !report.converged)
-    return refuse(report, 2);
+    return unsolved(report, 2);
+  return "";
+}
+
+template <class Rhs, class StagePreconditioner>
+void TimeStepper::advance_ros2(Eigen::VectorXd& y, double t, double dt, Rhs& rhs, StagePreconditioner& preconditioner) {
+  if (tolerance_ > 0.0) return advance_ros2_substeps(y, t, dt, rhs, preconditioner);
+  const long start = evaluations_;
+  const Eigen::VectorXd f0 = eval(rhs, t, y);
+  Eigen::VectorXd k1, k2;
+  if (const std::string unsolved = ros2_stages(y, f0, t, dt, rhs, preconditioner, k1, k2); !unsolved.empty()) {
+    trouble_ = "ros2 step refused: " + unsolved + "; the cure: a smaller time.dt, or time.tolerance > 0";
+    return;
+  }
   y += dt * (1.5 * k1 + 0.5 * k2);
   stages_ = static_cast<int>(evaluations_ - start);
+}
+
+template <class Rhs, class StagePreconditioner>
+void TimeStepper::advance_ros2_substeps(Eigen::VectorXd& y, double t, double dt, Rhs& rhs,
+                                        StagePreconditioner& preconditioner) {
+  const Eigen::VectorXd y_start = y;  // where a refused step leaves y
+  Eigen::VectorXd f0 = eval(rhs, t, y);
+  // The first sub-step: the time |f| takes to move y by a hundredth of |y| (Hairer, Norsett &
+  // Wanner, Solving ODEs I, section II.4), at most dt; the controller lengthens it from there.
+  if (substep_ == 0.0) substep_ = f0.norm() > 0.0 ? std::min(dt, 0.01 * y.norm() / f0.norm()) : dt;
+  double done = 0.0;
+  Eigen::VectorXd k1, k2;
+  for (;;) {
+    const double remaining = dt - done;
+    const bool last = substep_ >= remaining;
+    const double h = last ? remaining : substep_;
+    const long start = evaluations_;
+    const std::string unsolved = ros2_stages(y, f0, t + done, h, rhs, preconditioner, k1, k2);
+    // The local error estimate relative to tolerance |y|: accepted at <= 1.
+    const double error = unsolved.empty() ? 0.5 * h * (k1 + k2).norm() / (tolerance_ * std::max(y.norm(), 1e-300))
+                                          : std::numeric_limits<double>::infinity();
+    const double factor =
+        unsolved.empty() && std::isfinite(error) ? std::clamp(0.9 / std::sqrt(std::max(error, 1e-10)), 0.2, 5.0) : 0.25;
+    if (error <= 1.0) {
+      y += h * (1.5 * k1 + 0.5 * k2);
+      ++substeps_;
+      stages_ = static_cast<int>(evaluations_ - start) + 1;  // with its f(y)
+      // A last sub-step cut short to end the step argues for a longer one only when it would grow.
+      substep_ = last && factor > 1.0 ? std::max(substep_, factor * h) : factor * h;
+      if (last) return;
+      done += h;
+      f0 = eval(rhs, t + done, y);
+      continue;
+    }
+    ++rejections_;
+    substep_ = factor * h;
+    if (substep_ < kMinSubstep * dt) {
+      const std::string last_try = unsolved.empty() ? "local error " + std::to_string(error) + " tolerances" : unsolved;
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "ros2 step refused: its sub-steps shrank below %.3g at t = %.10g", kMinSubstep * dt,
+                    t + done);
+      trouble_ = std::string(buf) + " (the last: " + last_try +
+                 "); the cure: a larger time.tolerance, or a finer mesh if the shape is no longer resolved";
+      y = y_start;
+      return;
+    }
+  }
 }
 
 }  // namespace bendcap

@@ -46,6 +46,8 @@ struct TimeLoopReport {
   long first_step = 0;         ///< the step this invocation started from (a checkpoint's, or 0)
   long last_step = 0;          ///< the last whole step taken
   long evaluations = 0;        ///< velocity evaluations since t = 0
+  long substeps = 0;           ///< time.tolerance > 0: sub-steps accepted since t = 0
+  long rejected_substeps = 0;  ///< time.tolerance > 0: sub-steps rejected since t = 0
   double dt = 0.0;             ///< the step used: t_end / steps, at most time.dt
   double wall_seconds = 0.0;   ///< since t = 0, over every restart
   ShapeDiagnostics initial, final;
@@ -226,7 +228,7 @@ TimeLoopReport run_time_loop(const M& model, const RunParams& params, const Time
       params.output.checkpoint_every > 0.0 ? steps_between(params.output.checkpoint_every, report.dt) : 0;
 
   StepOutputs<M> outputs(model, params, steps, report.dt, out_dir, setup.resume);
-  TimeStepper stepper(time.integrator);
+  TimeStepper stepper(time.integrator, time.tolerance);
   Eigen::VectorXd state;
   double wall_before = 0.0;  // wall time of earlier invocations
   if (setup.resume) {
@@ -296,7 +298,8 @@ TimeLoopReport run_time_loop(const M& model, const RunParams& params, const Time
       write_final_checkpoint(step, model.save_history());
       last_checkpoint = clock::now();
     }
-    progress.update(step * report.dt, time.t_end, step, steps, report.dt, stepper.last_stages(), now.D);
+    const double step_shown = time.tolerance > 0.0 ? std::min(stepper.substep(), report.dt) : report.dt;
+    progress.update(step * report.dt, time.t_end, step, steps, step_shown, stepper.last_stages(), now.D);
     if ((report.signal = interrupt_signal()) != 0 && step < steps) {
       report.status = RunStatus::interrupted;
       break;
@@ -306,6 +309,8 @@ TimeLoopReport run_time_loop(const M& model, const RunParams& params, const Time
     write_final_checkpoint(report.last_step, history_of_last_step ? *history_of_last_step : model.save_history());
   }
   report.evaluations = stepper.evaluations();
+  report.substeps = stepper.substeps();
+  report.rejected_substeps = stepper.rejections();
   report.final = model.diagnostics(state);
   report.final_state = std::move(state);
   report.wall_seconds = wall();

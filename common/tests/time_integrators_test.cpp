@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 namespace bendcap {
 namespace {
@@ -153,6 +154,69 @@ TEST(TimeIntegrators, Ros2RefusesAStepWhoseStageSolveDoesNotConverge) {
   EXPECT_NE(why.find("ros2 step refused: stage 1's linear solve did not converge (200 GMRES iterations"), std::string::npos)
       << why;
   EXPECT_NE(why.find("a smaller time.dt"), std::string::npos) << why;
+}
+
+// The Prothero-Robinson problem u' = -lambda (u - g(tau)) + g'(tau), g = 2 + cos tau, tau' = 1
+// (autonomous, as the capsule models are: the stepper's Jacobian has no df/dt term),
+// lambda = 1e4, from u = 4: a transient of rate 1e4 and then the smooth g, the shape of a
+// relaxation from a stiff start. In steps of dt = 0.5 to t = 2, ROS2 with a tolerance takes
+// sub-steps: short ones through the transient, long ones after it; their number grows like
+// tolerance^(-1/2) (the error estimate is O(h^2)), and the error at t = 2 stays within a small
+// multiple of the tolerance.
+struct SubstepRun {
+  double error;
+  long substeps;
+  double first, last;  // the first and the last proposed sub-step
+};
+SubstepRun prothero_robinson(double tolerance) {
+  const double lambda = 1e4;
+  auto g = [](double tau) { return 2.0 + std::cos(tau); };
+  auto rhs = [&](double, const Eigen::VectorXd& v) {
+    return Eigen::Vector2d(-lambda * (v(0) - g(v(1))) - std::sin(v(1)), 1.0).eval();
+  };
+  Eigen::VectorXd y = Eigen::Vector2d(4.0, 0.0);
+  TimeStepper ros2(IntegratorKind::ros2, tolerance);
+  SubstepRun run{};
+  for (int s = 0; s < 4; ++s) {
+    ros2.advance(y, 0.5 * s, 0.5, rhs);
+    EXPECT_EQ(ros2.trouble(), "");
+    if (s == 0) run.first = 0.01 * 4.0 / std::hypot(lambda, 1.0);  // the starting guess: 0.01 |y| / |f|
+  }
+  run.error = std::abs(y(0) - g(2.0)) / g(2.0);  // the transient, e^(-2e4), is long gone
+  run.substeps = ros2.substeps();
+  run.last = ros2.substep();
+  return run;
+}
+
+TEST(TimeIntegrators, Ros2SubstepsFollowTheTolerance) {
+  const double tolerances[] = {1e-4, 1e-5, 1e-6};
+  std::vector<SubstepRun> runs;
+  for (double tol : tolerances) runs.push_back(prothero_robinson(tol));
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    // A global error of a few local tolerances: the errors of the smooth part do not pile up,
+    // because each step's error decays at the rate lambda.
+    EXPECT_LT(runs[i].error, 3.0 * tolerances[i]) << "tolerance " << tolerances[i];
+    EXPECT_GT(runs[i].last, 100.0 * runs[i].first) << "the sub-steps lengthen after the transient";
+  }
+  // Sub-steps ~ tolerance^(-1/2); the transient's few dozen, nearly the same at every tolerance,
+  // flatten the slope a little.
+  const double slope = std::log(double(runs[2].substeps) / runs[0].substeps) / std::log(1e-2);
+  EXPECT_NEAR(slope, -0.5, 0.1) << runs[0].substeps << " and " << runs[2].substeps << " sub-steps";
+}
+
+// y' = y^2 from y = 1 blows up at t = 1: the sub-steps shrink towards it, and the step of dt = 2
+// is refused there, not stepped over, with y as it was.
+TEST(TimeIntegrators, Ros2RefusesAStepWhoseSubstepsVanish) {
+  auto rhs = [](double, const Eigen::VectorXd& v) { return Eigen::VectorXd(v.cwiseProduct(v)); };
+  Eigen::VectorXd y = Eigen::VectorXd::Ones(1);
+  TimeStepper ros2(IntegratorKind::ros2, 1e-4);
+  ros2.advance(y, 0.0, 2.0, rhs);
+  EXPECT_EQ(y(0), 1.0);
+  const std::string& why = ros2.trouble();
+  const std::string prefix = "ros2 step refused: its sub-steps shrank below 2e-08 at t = ";
+  ASSERT_EQ(why.substr(0, prefix.size()), prefix) << why;
+  EXPECT_NEAR(std::stod(why.substr(prefix.size())), 1.0, 1e-3) << why;  // ROS2's own blow-up lags a little
+  EXPECT_NE(why.find("a larger time.tolerance"), std::string::npos) << why;
 }
 
 }  // namespace

@@ -66,10 +66,11 @@ class ToyModel {
 /// The configuration text a checkpoint of the toy runs carries (the time loop stores, never reads it).
 constexpr const char* kToyConfig = "[bending]\nmodulus = 1.0\n";
 
-RunParams toy_params(IntegratorKind integrator, long steps) {
+RunParams toy_params(IntegratorKind integrator, long steps, double tolerance = 0.0) {
   RunParams p;
   p.bending.modulus = 1.0;
   p.time.integrator = integrator;
+  p.time.tolerance = tolerance;
   p.time.dt = 1.0 / 64.0;  // exact in binary: any t_end = k dt keeps the step
   p.time.t_end = double(steps) / 64.0;
   p.output.every = p.time.dt;
@@ -83,32 +84,49 @@ TimeLoopReport run(const ToyModel& model, const RunParams& p, const fs::path& di
   return run_time_loop(model, p, TimeLoopSetup{dir, true, SolverKind::axisym, kToyConfig, resume});
 }
 
-class TimeLoopRestart : public ::testing::TestWithParam<IntegratorKind> {};
+/// An integrator, and its time.tolerance (ros2's sub-steps).
+struct Integration {
+  IntegratorKind integrator;
+  double tolerance = 0.0;
+};
+
+class TimeLoopRestart : public ::testing::TestWithParam<Integration> {};
 
 TEST_P(TimeLoopRestart, TwoNStepsEqualNStepsRestartNSteps) {
   const fs::path dir = scratch_dir();
   const long n = 30;  // past the rkc spectral-radius refresh (25 steps), so that it matters
-  const TimeLoopReport straight = run(ToyModel(), toy_params(GetParam(), 2 * n), dir / "straight");
-  run(ToyModel(), toy_params(GetParam(), n), dir / "split");
+  auto params = [](long steps) { return toy_params(GetParam().integrator, steps, GetParam().tolerance); };
+  const TimeLoopReport straight = run(ToyModel(), params(2 * n), dir / "straight");
+  run(ToyModel(), params(n), dir / "split");
   const RunCheckpoint c = read_checkpoint(dir / "split" / "checkpoint.bin");
   EXPECT_EQ(c.step, n);
   ToyModel resumed;
   resumed.restore_history(c.history);
-  const TimeLoopReport split = run(resumed, toy_params(GetParam(), 2 * n), dir / "split", &c);
+  const TimeLoopReport split = run(resumed, params(2 * n), dir / "split", &c);
   EXPECT_EQ(split.status, RunStatus::complete);
   EXPECT_EQ(split.first_step, n);
   EXPECT_EQ(split.final_state, straight.final_state);  // ==: bit for bit
   EXPECT_EQ(split.evaluations, straight.evaluations);
+  EXPECT_EQ(split.substeps, straight.substeps);
+  EXPECT_EQ(split.rejected_substeps, straight.rejected_substeps);
+  if (GetParam().tolerance > 0.0) {
+    EXPECT_GT(straight.substeps, 2 * n) << "the stiff start takes sub-steps";
+  }
   EXPECT_EQ(read_all(dir / "split" / "timeseries.csv"), read_all(dir / "straight" / "timeseries.csv"));
 
   // Without the model's history the continuation differs: the test can tell.
-  const TimeLoopReport forgetful = run(ToyModel(), toy_params(GetParam(), 2 * n), dir / "forgetful", &c);
+  const TimeLoopReport forgetful = run(ToyModel(), params(2 * n), dir / "forgetful", &c);
   EXPECT_NE(forgetful.final_state, straight.final_state);
 }
 
 INSTANTIATE_TEST_SUITE_P(Integrators, TimeLoopRestart,
-                         ::testing::Values(IntegratorKind::euler, IntegratorKind::rk4, IntegratorKind::rkc),
-                         [](const auto& test) { return std::string(name_of(test.param)); });
+                         ::testing::Values(Integration{IntegratorKind::euler}, Integration{IntegratorKind::rk4},
+                                           Integration{IntegratorKind::rkc}, Integration{IntegratorKind::ros2},
+                                           Integration{IntegratorKind::ros2, 1e-4}),
+                         [](const auto& test) {
+                           return std::string(name_of(test.param.integrator)) +
+                                  (test.param.tolerance > 0.0 ? "_substeps" : "");
+                         });
 
 // The signal arrives inside step 3 (rk4: evaluations 9-12); the loop notices it before the next
 // evaluation, abandons step 3, and keeps step 2 with the model history of step 2, so a restart

@@ -47,6 +47,7 @@ void expect_same_shared(const RunParams& a, const RunParams& b) {
   EXPECT_EQ(a.time.integrator, b.time.integrator);
   EXPECT_EQ(a.time.dt, b.time.dt);
   EXPECT_EQ(a.time.t_end, b.time.t_end);
+  EXPECT_EQ(a.time.tolerance, b.time.tolerance);
   EXPECT_EQ(a.output.every, b.output.every);
   EXPECT_EQ(a.output.snapshots, b.output.snapshots);
   EXPECT_EQ(a.time.volume_change_limit, b.time.volume_change_limit);
@@ -126,9 +127,10 @@ kind = "uniaxial_extension"
 rate = 2
 
 [time]
-integrator = "rk4"
+integrator = "ros2"
 dt = 1e-4
 t_end = 1.5
+tolerance = 3e-5
 
 [output]
 every = 0.05
@@ -179,9 +181,10 @@ TEST(ConfigParse, EverySectionAndKeyIsRead) {
   EXPECT_EQ(p.discretization.quadrature_points, 12);
   EXPECT_EQ(p.discretization.filter, 0.0);
   EXPECT_EQ(p.discretization.elliptic_integrals, axisym::EllipticIntegrals::gsl);
-  EXPECT_EQ(p.time.integrator, IntegratorKind::rk4);
+  EXPECT_EQ(p.time.integrator, IntegratorKind::ros2);
   EXPECT_EQ(p.time.dt, 1e-4);
   EXPECT_EQ(p.time.t_end, 1.5);
+  EXPECT_EQ(p.time.tolerance, 3e-5);
   EXPECT_EQ(p.output.every, 0.05);
   EXPECT_EQ(p.output.snapshots, (std::vector<double>{0.5, 1.0}));  // sorted
 
@@ -240,6 +243,7 @@ TEST(ConfigRoundTrip, NonDefaultValuesSurviveToTomlAndBack) {
   a.fluid.viscosity = 0.1 + 0.2;
   a.time.dt = 1.0 / 3.0;
   a.time.volume_change_limit = 0.1 + 0.7;
+  a.time.tolerance = 1.0 / 3.0 * 1e-4;
   a.output.checkpoint_every = 1.0 / 7.0;
   a.discretization.filter = 1.0 / 3.0;
   expect_same(parse_config<axisym::Params>(to_toml(a), "resolved.toml"), a);

@@ -29,7 +29,7 @@
 //           that does not converge in kStageIterations refuses the step.
 //           With a tolerance (time.tolerance > 0) a step of dt is taken as sub-steps h <= dt whose
 //           length follows the local error: ROS2's embedded first-order solution y + h k1 differs
-//           from y + h (3 k1 + k2) / 2 by e = h (k1 + k2) / 2 (Verwer et al. 1999, section 2), and
+//           from y + h (3 k1 + k2) / 2 by e = h (k1 + k2) / 2 (Verwer et al. 1999), and
 //           a sub-step is accepted when |e| <= tolerance |y| (2-norms: the RMS error as a fraction
 //           of the state's RMS size, for node positions a fraction of the capsule's size). The next
 //           h is h min(5, max(0.2, 0.9 (tolerance |y| / |e|)^(1/2))), carried from step to step; a
@@ -344,7 +344,10 @@ void TimeStepper::advance_ros2_substeps(Eigen::VectorXd& y, double t, double dt,
   for (;;) {
     const double remaining = dt - done;
     const bool last = substep_ >= remaining;
-    const double h = last ? remaining : substep_;
+    // A sub-step that would leave a sliver of the step (under a fifth of itself) takes half of
+    // what remains instead, so that the last two are alike.
+    double h = last ? remaining : substep_;
+    if (!last && remaining - substep_ < 0.2 * substep_) h = 0.5 * remaining;
     const long start = evaluations_;
     const std::string unsolved = ros2_stages(y, f0, t + done, h, rhs, preconditioner, k1, k2);
     // The local error estimate relative to tolerance |y|: accepted at <= 1.
@@ -356,8 +359,8 @@ void TimeStepper::advance_ros2_substeps(Eigen::VectorXd& y, double t, double dt,
       y += h * (1.5 * k1 + 0.5 * k2);
       ++substeps_;
       stages_ = static_cast<int>(evaluations_ - start) + 1;  // with its f(y)
-      // A last sub-step cut short to end the step argues for a longer one only when it would grow.
-      substep_ = last && factor > 1.0 ? std::max(substep_, factor * h) : factor * h;
+      // A sub-step cut short to fit the step argues for a longer one only when it would grow.
+      substep_ = h < substep_ && factor > 1.0 ? std::max(substep_, factor * h) : factor * h;
       if (last) return;
       done += h;
       f0 = eval(rhs, t + done, y);

@@ -94,26 +94,40 @@ TEST(StiffnessMultigrid, KeepsTheStageIterationsOfTheFigure2SpheroidFromGrowingW
 // case's step a(0.25) is within the performance issue's 0.1 % (measured 0.068 %), and at an eighth
 // of it within 1e-4 (measured 2.7e-5): the same solution. In between the error is not monotone in
 // dt (-0.135 % at dt = 0.0125): it is made in the first steps, where the flat reference's stiff
-// transient meets ROS2's stability function at dt |lambda| of order 1-10, and carried after.
+// transient meets ROS2's stability function at dt |lambda| of order 1-10, and carried after. With
+// sub-steps by the local error (tolerance 1e-4, one step of 0.25) the start takes short sub-steps
+// and the rest long ones: within 1e-4 too (measured 6.8e-5; the error is about the tolerance), for
+// fewer evaluations than the eighth step (measured 409 against 592).
 TEST(StiffnessMultigrid, Ros2RelaxesTheFigure2SpheroidToTheConvergedShape) {
   const CapsuleModel model(implicit_figure2(2));
-  auto a_at = [&](IntegratorKind kind, double dt, double t_end) {
+  struct Run {
+    double a;
+    long evaluations;
+  };
+  auto run = [&](IntegratorKind kind, double dt, double tolerance = 0.0) {
     Eigen::VectorXd y = model.initial_state();
-    TimeStepper stepper(kind);
-    const int steps = static_cast<int>(std::lround(t_end / dt));
+    TimeStepper stepper(kind, tolerance);
+    const int steps = static_cast<int>(std::lround(0.25 / dt));
     for (int s = 0; s < steps; ++s) {
       stepper.advance(y, s * dt, dt, [&](double, const Eigen::VectorXd& v) { return model.velocity(v); },
                       [&](const Eigen::VectorXd& v, double gamma_dt) { return model.stage_preconditioner(v, gamma_dt); });
       EXPECT_EQ(stepper.trouble(), "");
     }
-    return model.diagnostics(y).a;
+    return Run{model.diagnostics(y).a, stepper.evaluations()};
   };
-  const double reference = a_at(IntegratorKind::rkc, 0.001, 0.25);
-  const double at_case_step = std::abs(a_at(IntegratorKind::ros2, kDt, 0.25) / reference - 1.0);
-  const double at_eighth = std::abs(a_at(IntegratorKind::ros2, kDt / 8, 0.25) / reference - 1.0);
-  RecordProperty("relative_errors", std::to_string(at_case_step) + ", " + std::to_string(at_eighth));
-  EXPECT_LT(at_case_step, 1e-3);
-  EXPECT_LT(at_eighth, 1e-4);
+  const double reference = run(IntegratorKind::rkc, 0.001).a;
+  const Run at_case_step = run(IntegratorKind::ros2, kDt);
+  const Run at_eighth = run(IntegratorKind::ros2, kDt / 8);
+  const Run substeps = run(IntegratorKind::ros2, 0.25, 1e-4);
+  auto error = [&](const Run& r) { return std::abs(r.a / reference - 1.0); };
+  RecordProperty("relative_errors", std::to_string(error(at_case_step)) + ", " + std::to_string(error(at_eighth)) +
+                                        ", " + std::to_string(error(substeps)));
+  RecordProperty("evaluations", std::to_string(at_case_step.evaluations) + ", " + std::to_string(at_eighth.evaluations) +
+                                    ", " + std::to_string(substeps.evaluations));
+  EXPECT_LT(error(at_case_step), 1e-3);
+  EXPECT_LT(error(at_eighth), 1e-4);
+  EXPECT_LT(error(substeps), 1e-4);
+  EXPECT_LT(substeps.evaluations, at_eighth.evaluations);
 }
 
 }  // namespace

@@ -480,9 +480,10 @@ TEST(ConfigErrors, ADottedKeyThatMakesAFieldATableSaysSo) {
 // Each file starts with "# expect: SUBSTRING", "# solver: axisym|threed" and, when the error is
 // on a line, "# line: N".
 
-std::vector<fs::path> bad_files() {
+/// The .toml files of data/cases/SUBDIR, sorted.
+std::vector<fs::path> case_files(const std::string& subdir) {
   std::vector<fs::path> files;
-  const fs::path dir = fs::path(BENDCAP_SOURCE_DIR) / "data" / "cases" / "bad";
+  const fs::path dir = fs::path(BENDCAP_SOURCE_DIR) / "data" / "cases" / subdir;
   if (!fs::is_directory(dir)) return files;
   for (const auto& entry : fs::directory_iterator(dir)) {
     if (entry.path().extension() == ".toml") files.push_back(entry.path());
@@ -500,6 +501,8 @@ std::string header_value(const fs::path& file, const std::string& name) {
   }
   return "";
 }
+
+std::vector<fs::path> bad_files() { return case_files("bad"); }
 
 TEST(BadConfigCorpus, HasAtLeastNinetySixFiles) { EXPECT_GE(bad_files().size(), 96u); }
 
@@ -530,6 +533,16 @@ INSTANTIATE_TEST_SUITE_P(Corpus, BadConfig, testing::ValuesIn(bad_files()),
                          [](const testing::TestParamInfo<fs::path>& param) {
                            return param.param.stem().string();
                          });
+
+// ---- The shipped cases: data/cases/axisym/*.toml and threed/*.toml --------------------------------
+
+TEST(ShippedCases, EveryOneIsAValidConfiguration) {
+  const std::vector<fs::path> axisym_cases = case_files("axisym"), threed_cases = case_files("threed");
+  EXPECT_GE(axisym_cases.size(), 8u);
+  EXPECT_GE(threed_cases.size(), 10u);
+  for (const fs::path& file : axisym_cases) EXPECT_NO_THROW(load_config<axisym::Params>(file)) << file;
+  for (const fs::path& file : threed_cases) EXPECT_NO_THROW(load_config<threed::Params>(file)) << file;
+}
 
 // ---- derived_groups (common/parameters.cpp) ----------------------------------------------------
 

@@ -35,7 +35,7 @@ RunCheckpoint sample() {
   c.dt = 1.0 / 3.0;
   c.state = Eigen::VectorXd::LinSpaced(30, -1.0, 1.0).array().sin() / 7.0;
   c.state(3) = std::numeric_limits<double>::denorm_min();
-  c.stepper = {123.456 + 1e-13, 7, 13, Eigen::VectorXd::Constant(30, std::numbers::pi), 98765, 11};
+  c.stepper = {123.456 + 1e-13, 7, 13, Eigen::VectorXd::Constant(30, std::numbers::pi), 98765, 11, 1.0 / 3e3, 4567, 89};
   c.history = {{"last_velocity", {0.1, 0.2, 0.3}}, {"empty", {}}, {"tracked_angles", {1e-300, -2.5e300}}};
   c.initial = {4.18879020478639, 12.566370614359172, 0.1 + 0.2, 1.0 / 7.0, 0.5};
   c.max_volume_change = 3.3e-17;
@@ -60,6 +60,9 @@ TEST(Checkpoint, RoundTripIsBitForBit) {
   EXPECT_EQ(b.stepper.direction, a.stepper.direction);
   EXPECT_EQ(b.stepper.evaluations, a.stepper.evaluations);
   EXPECT_EQ(b.stepper.stages, a.stepper.stages);
+  EXPECT_EQ(b.stepper.substep, a.stepper.substep);
+  EXPECT_EQ(b.stepper.substeps, a.stepper.substeps);
+  EXPECT_EQ(b.stepper.rejections, a.stepper.rejections);
   EXPECT_EQ(b.history, a.history);
   EXPECT_EQ(b.initial.volume, a.initial.volume);
   EXPECT_EQ(b.initial.a, a.initial.a);
@@ -159,6 +162,9 @@ TEST(Checkpoint, FieldsOutOfTheirRangeAreRefusedNamingTheField) {
       {"stepper.direction", inf, 29, "field 'stepper.direction' has a non-finite entry 29 of 30"},
       {"stepper.evaluations", nan, 0, "field 'stepper.evaluations' is nan"},
       {"stepper.stages", 1e6, 0, "field 'stepper.stages' is 1000000 (expected a whole number in 1..500)"},
+      {"stepper.substep", -1.0, 0, "field 'stepper.substep' is -1 (expected a finite number"},
+      {"stepper.substeps", 2.5, 0, "field 'stepper.substeps' is 2.5"},
+      {"stepper.rejections", nan, 0, "field 'stepper.rejections' is nan"},
       {"initial", 0.0, 0, "field 'initial' has a volume <= 0"},
       {"initial", nan, 3, "field 'initial' has a non-finite entry 3 of 5"},
       {"max_volume_change", -1.0, 0, "field 'max_volume_change' is -1"},
@@ -175,6 +181,28 @@ TEST(Checkpoint, FieldsOutOfTheirRangeAreRefusedNamingTheField) {
   write_file_atomic(dir / "edited.bin", with_number(good, "step", 1234567.0));
   EXPECT_EQ(read_error(dir / "edited.bin"), "");
   fs::remove_all(dir);
+}
+
+// A checkpoint written before time.tolerance existed has no sub-step fields (here: their names
+// changed, so the reader finds none): its run took fixed steps, and it reads with no sub-step
+// proposed and none counted.
+TEST(Checkpoint, OneWithoutTheSubstepFieldsReadsAsFixedSteps) {
+  const fs::path dir = scratch_dir();
+  write_checkpoint(dir / "good.bin", sample());
+  std::string bytes = read_all(dir / "good.bin");
+  for (const std::string name : {"stepper.substep", "stepper.substeps", "stepper.rejections"}) {
+    const std::uint32_t length = static_cast<std::uint32_t>(name.size());
+    const std::string entry = std::string(reinterpret_cast<const char*>(&length), sizeof length) + name + '\x01';
+    const std::size_t at = bytes.find(entry);
+    ASSERT_NE(at, std::string::npos) << name;
+    bytes[at + sizeof length] = 'S';  // "Stepper.…": an entry the reader does not know
+  }
+  write_file_atomic(dir / "old.bin", restamped_checkpoint(std::move(bytes)));
+  const RunCheckpoint c = read_checkpoint(dir / "old.bin");
+  EXPECT_EQ(c.stepper.substep, 0.0);
+  EXPECT_EQ(c.stepper.substeps, 0);
+  EXPECT_EQ(c.stepper.rejections, 0);
+  EXPECT_EQ(c.stepper.stages, sample().stepper.stages);
 }
 
 // The readable header (outside the payload checksum) must say what the payload holds.

@@ -26,15 +26,18 @@ std::string duration_text(double seconds) {
 
 }  // namespace
 
-std::string trouble_message(long step, double t, const std::string& check, long good_step, double dt,
+std::string trouble_message(long step, double t, const std::string& check, long good_step, double dt, double tolerance,
                             const std::filesystem::path& good_checkpoint, const std::filesystem::path& good_shape,
                             const std::string& resolution_key) {
+  // With sub-steps (time.tolerance > 0) their error, not time.dt, is what a user turns down.
+  const std::string time_cure = tolerance > 0.0 ? "a smaller time.tolerance (now " + time_text(tolerance) + ")"
+                                                : "a smaller time.dt (now " + time_text(dt) +
+                                                      "), time.integrator = \"rkc\" for stiff (bending-dominated) runs";
   return "step " + std::to_string(step) + " (t = " + time_text(t) + ") failed the check: " + check +
          "\n  last good state (step " + std::to_string(good_step) + ", t = " + time_text(good_step * dt) +
          "): " + good_checkpoint.string() + " (restartable with --restart), its shape in " + good_shape.string() +
-         "/\n  likely cure: a smaller time.dt (now " + time_text(dt) +
-         "), time.integrator = \"rkc\" for stiff (bending-dominated) runs, or a finer mesh "
-         "(" + resolution_key + ") for shapes the mesh no longer resolves";
+         "/\n  likely cure: " + time_cure + ", or a finer mesh (" + resolution_key +
+         ") for shapes the mesh no longer resolves";
 }
 
 std::string progress_line(double t, double t_end, long step, long steps, double dt, int stages, double D,

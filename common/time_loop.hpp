@@ -78,7 +78,7 @@ struct TimeLoopSetup {
 };
 
 /// The message of a failed step: the step, the time, the check, the last good state, the cure.
-std::string trouble_message(long step, double t, const std::string& check, long good_step, double dt,
+std::string trouble_message(long step, double t, const std::string& check, long good_step, double dt, double tolerance,
                             const std::filesystem::path& good_checkpoint, const std::filesystem::path& good_shape,
                             const std::string& resolution_key);
 
@@ -199,8 +199,8 @@ std::string take_step(const M& model, TimeStepper& stepper, ThreadGovernor& gove
 /// After a failed step: the last good state (the checkpoint `good`) as DIR/last_good_checkpoint.bin
 /// and its shape in DIR/last_good/; the report says what failed, where, and the cure.
 template <Model M>
-void keep_last_good(const M& model, const RunCheckpoint& good, const TimeLoopSetup& setup, const std::string& trouble,
-                    TimeLoopReport& report) {
+void keep_last_good(const M& model, const RunCheckpoint& good, const TimeLoopSetup& setup, double tolerance,
+                    const std::string& trouble, TimeLoopReport& report) {
   const std::filesystem::path& out_dir = setup.out_dir;
   report.status = RunStatus::failed;
   report.checkpoint = out_dir / "last_good_checkpoint.bin";
@@ -210,8 +210,8 @@ void keep_last_good(const M& model, const RunCheckpoint& good, const TimeLoopSet
   const InterruptsDeferred deferred;
   model.write_snapshot(shape_dir, good.step * report.dt, good.state);
   const long step = good.step + 1;
-  report.trouble = trouble_message(step, step * report.dt, trouble, good.step, report.dt, report.checkpoint, shape_dir,
-                                   setup.resolution_key);
+  report.trouble = trouble_message(step, step * report.dt, trouble, good.step, report.dt, tolerance, report.checkpoint,
+                                   shape_dir, setup.resolution_key);
 }
 
 template <Model M>
@@ -287,7 +287,7 @@ TimeLoopReport run_time_loop(const M& model, const RunParams& params, const Time
       trouble = volume_trouble(now.volume, report.initial.volume, time.volume_change_limit);
     }
     if (!trouble.empty()) {
-      keep_last_good(model, checkpoint(step - 1, good), setup, trouble, report);
+      keep_last_good(model, checkpoint(step - 1, good), setup, time.tolerance, trouble, report);
       state = good.state;
       break;
     }

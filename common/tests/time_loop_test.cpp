@@ -189,6 +189,17 @@ TEST(TimeLoopTrouble, AFailedCheckKeepsTheLastGoodStateAndSaysWhere) {
   EXPECT_FALSE(fs::is_empty(dir / "last_good"));
 }
 
+// With ros2's sub-steps the cure names their tolerance, which is what sets the step then.
+TEST(TimeLoopTrouble, AFailedCheckOfSubstepsNamesTheTolerance) {
+  const fs::path dir = scratch_dir();
+  ToyModel model;
+  model.trouble_below = 0.9;
+  const TimeLoopReport r = run(model, toy_params(IntegratorKind::ros2, 100, 1e-4), dir);
+  EXPECT_EQ(r.status, RunStatus::failed);
+  EXPECT_NE(r.trouble.find("likely cure: a smaller time.tolerance (now 0.0001), or a finer mesh"), std::string::npos)
+      << r.trouble;
+}
+
 TEST(TimeLoopTrouble, AFailedSolveInAnyStageFailsTheStep) {
   const fs::path dir = scratch_dir();
   ToyModel model;

@@ -12,8 +12,8 @@ target_compile_definitions(bendcap-validate PRIVATE BENDCAP_SOURCE_DIR="${PROJEC
 
 if(BENDCAP_BUILD_BENCHMARKS AND TARGET bendcap_threed)
   find_package(LAPACK REQUIRED)  # dgeev for the spectra (dense_eigenvalues.hpp)
-  add_executable(bendcap-bench bench.cpp contention_bench.cpp dense_eigenvalues.cpp solver_process.cpp
-                               viscosity_ratio_bench.cpp)
+  add_executable(bendcap-bench bench.cpp contention_bench.cpp dense_eigenvalues.cpp integrator_bench.cpp
+                               solver_process.cpp viscosity_ratio_bench.cpp)
   target_link_libraries(bendcap-bench PRIVATE bendcap::axisym bendcap::threed bendcap::warnings LAPACK::LAPACK)
   target_compile_definitions(bendcap-bench PRIVATE BENDCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

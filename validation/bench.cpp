@@ -11,6 +11,8 @@
 //                            count against one thread (validation/contention_bench.hpp)
 //   bendcap-bench --section lambda [--level4]   whole 3D shear runs, lambda = 5 against 1, per
 //                            evaluation (validation/viscosity_ratio_bench.hpp)
+//   bendcap-bench --section integrators [--level4]   whole figure-2 runs, rkc against ros2 with and
+//                            without sub-steps (validation/integrator_bench.hpp)
 //   bendcap-bench --spectrum LEVEL [--operator nodal|spectral] [--part bending|elastic]
 //                            the linearised operators about the sphere at one 3D level
 //   bendcap-bench --help
@@ -40,6 +42,7 @@
 #include "threed/linear_stability.hpp"
 #include "validation/contention_bench.hpp"
 #include "validation/dense_eigenvalues.hpp"
+#include "validation/integrator_bench.hpp"
 #include "validation/median.hpp"
 #include "validation/viscosity_ratio_bench.hpp"
 
@@ -391,9 +394,9 @@ int main(int argc, char** argv) {
   bool busy_core = false;
   app.add_flag("--level4", level4, "also the 3D level 4 (minutes)");
   app.add_option("--section", section,
-                 "only this part: 3d, throughput, loads, axisym, level5, contention or lambda (these three not in all), or "
-                 "all (default)")
-      ->check(CLI::IsMember({"all", "3d", "throughput", "loads", "axisym", "level5", "contention", "lambda"}));
+                 "only this part: 3d, throughput, loads, axisym, level5, contention, lambda or integrators (these four "
+                 "not in all), or all (default)")
+      ->check(CLI::IsMember({"all", "3d", "throughput", "loads", "axisym", "level5", "contention", "lambda", "integrators"}));
   app.add_flag("--busy-core", busy_core, "with --section contention: keep one core busy with a process of the bench's own");
   app.add_option("--spectrum", spectrum_level, "print the spectra of the linearised operators at this 3D level instead")
       ->check(CLI::Range(0, 4));
@@ -427,5 +430,8 @@ int main(int argc, char** argv) {
   if (section == "lambda")
     bendcap::viscosity_ratio_bench(std::filesystem::canonical("/proc/self/exe").parent_path(), BENDCAP_SOURCE_DIR,
                                    last_level);
+  if (section == "integrators")
+    bendcap::integrator_bench(std::filesystem::canonical("/proc/self/exe").parent_path(), BENDCAP_SOURCE_DIR,
+                              last_level);
   return 0;
 }

@@ -177,10 +177,10 @@ SubstepRun prothero_robinson(double tolerance) {
   Eigen::VectorXd y = Eigen::Vector2d(4.0, 0.0);
   TimeStepper ros2(IntegratorKind::ros2, tolerance);
   SubstepRun run{};
+  run.first = 0.01 * y.norm() / rhs(0.0, y).norm();  // the stepper's starting guess: 0.01 |y| / |f(y)|
   for (int s = 0; s < 4; ++s) {
     ros2.advance(y, 0.5 * s, 0.5, rhs);
     EXPECT_EQ(ros2.trouble(), "");
-    if (s == 0) run.first = 0.01 * 4.0 / std::hypot(lambda, 1.0);  // the starting guess: 0.01 |y| / |f|
   }
   run.error = std::abs(y(0) - g(2.0)) / g(2.0);  // the transient, e^(-2e4), is long gone
   run.substeps = ros2.substeps();

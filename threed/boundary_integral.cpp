@@ -88,22 +88,31 @@ void near_targets(const Piece& whole, const std::array<int, 6>& own, const Point
   const int T = static_cast<int>(targets.x.size());
   const double cx = centroid(0), cy = centroid(1), cz = centroid(2);
   const double *X = targets.x.data(), *Y = targets.y.data(), *Z = targets.z.data();
-  thread_local std::vector<double> d2;
-  d2.resize(T);
-#pragma omp simd
-  for (int t = 0; t < T; ++t) d2[t] = (X[t] - cx) * (X[t] - cx) + (Y[t] - cy) * (Y[t] - cy) + (Z[t] - cz) * (Z[t] - cz);
+  const auto distance2 = [&](int t) {
+    return (X[t] - cx) * (X[t] - cx) + (Y[t] - cy) * (Y[t] - cy) + (Z[t] - cz) * (Z[t] - cz);
+  };
   out.clear();
-  for (int t = 0; t < T; ++t) {
-    if (d2[t] >= clear2 || is_far(whole, Eigen::Vector3d(X[t], Y[t], Z[t]), far_ratio)) continue;
-    if (std::find(own.begin(), own.end(), t) == own.end()) out.push_back(t);
+  // Chunks of targets, each skipped when its nearest target is clear (most are: a level-4 element
+  // has ~130 near targets of 4098), by one vectorized pass; the others target by target.
+  constexpr int kChunk = 16;
+  for (int t0 = 0; t0 < T; t0 += kChunk) {
+    const int t1 = std::min(T, t0 + kChunk);
+    double nearest2 = clear2;
+#pragma omp simd reduction(min : nearest2)
+    for (int t = t0; t < t1; ++t) nearest2 = std::min(nearest2, distance2(t));
+    if (nearest2 >= clear2) continue;
+    for (int t = t0; t < t1; ++t) {
+      if (distance2(t) >= clear2 || is_far(whole, Eigen::Vector3d(X[t], Y[t], Z[t]), far_ratio)) continue;
+      if (std::find(own.begin(), own.end(), t) == own.end()) out.push_back(t);
+    }
   }
 }
 
 /// Places the points of `rule`, mapped affinely onto the parameter triangle uv, into out from index
 /// `first` on: their local coordinates and weights w_uv in the parameter plane (rule weight times
 /// the affine map's Jacobian). Their positions, normals and weights on the surface are
-/// map_to_surface's work.
-void place_rule_points(const TriangleRule& rule, const Corners& uv, QuadraturePoints& out, int first) {
+/// map_to_surface's work (threed/placed_points.hpp).
+void place_rule_points(const TriangleRule& rule, const Corners& uv, PlacedPoints& out, int first) {
   // xi = p0 + (p1 - p0) u + (p2 - p0) v: d xi d eta = |det| du dv.
   const Eigen::Vector2d e1 = uv[1] - uv[0], e2 = uv[2] - uv[0];
   const double jacobian = std::abs(e1(0) * e2(1) - e1(1) * e2(0));
@@ -117,37 +126,10 @@ void place_rule_points(const TriangleRule& rule, const Corners& uv, QuadraturePo
 }
 
 /// Appends the points of `rule` on the parameter triangle uv to out (placed, not yet mapped).
-void add_rule_points(const TriangleRule& rule, const Corners& uv, QuadraturePoints& out) {
+void add_rule_points(const TriangleRule& rule, const Corners& uv, PlacedPoints& out) {
   const int first = out.size();
   out.resize(first + rule.size());
   place_rule_points(rule, uv, out, first);
-}
-
-/// Puts the placed points [begin, end) of out on element X: position, unit normal and weight w_uv
-/// times the area element, as surface_point() does, vectorized over the points (one call per
-/// element for all its correction points: a piece alone is too short to vectorize).
-void map_to_surface(const Eigen::Matrix<double, 3, 6>& X, QuadraturePoints& out, int begin, int end) {
-  double Xs[3][6];
-  for (int c = 0; c < 3; ++c)
-    for (int k = 0; k < 6; ++k) Xs[c][k] = X(c, k);
-  const double *pxi = out.xi.data(), *peta = out.eta.data(), *pw_uv = out.w_uv.data();
-  double *px = out.x.data(), *py = out.y.data(), *pz = out.z.data();
-  double *pnx = out.nx.data(), *pny = out.ny.data(), *pnz = out.nz.data(), *pw = out.w.data();
-  // `ivdep` rather than `omp simd`: under `omp simd` the shape-function arrays become per-lane
-  // memory and the loop stays scalar.
-#pragma GCC ivdep
-  for (int q = begin; q < end; ++q) {
-    double N[6], N_xi[6], N_eta[6];
-    shape_function_values(pxi[q], peta[q], N, N_xi, N_eta);
-    double x[3] = {0.0, 0.0, 0.0}, t1[3] = {0.0, 0.0, 0.0}, t2[3] = {0.0, 0.0, 0.0};
-    for (int k = 0; k < 6; ++k)
-      for (int c = 0; c < 3; ++c) x[c] += N[k] * Xs[c][k], t1[c] += N_xi[k] * Xs[c][k], t2[c] += N_eta[k] * Xs[c][k];
-    const double ax = t1[1] * t2[2] - t1[2] * t2[1], ay = t1[2] * t2[0] - t1[0] * t2[2], az = t1[0] * t2[1] - t1[1] * t2[0];
-    const double h = std::sqrt(ax * ax + ay * ay + az * az);  // area element |x_xi x x_eta|
-    px[q] = x[0], py[q] = x[1], pz[q] = x[2];
-    pnx[q] = ax / h, pny[q] = ay / h, pnz[q] = az / h;
-    pw[q] = pw_uv[q] * h;
-  }
 }
 
 /// The polar rule of element X centred on its local node k, in the metric J^T J = L^T L of the
@@ -240,6 +222,7 @@ LayerPotentials::LayerPotentials(const BoundaryIntegral& integral, const Eigen::
     : mesh_(&integral.mesh()), integral_(&integral), targets_(std::move(targets)),
       target_of_node_(mesh_->node_count(), -1), corrections_(mesh_->element_count()) {
   for (int t = 0; t < target_count(); ++t) target_of_node_[targets_[t]] = t;
+  add_rule_points(integral_->regular_rule(), kWholeElement, regular_rule_);
   update(nodes);
 }
 
@@ -254,7 +237,6 @@ void LayerPotentials::build_layout(const Eigen::Matrix3Xd& nodes) {
   nodes_ = layout_nodes_ = nodes;
   const PointField positions = target_positions(nodes, targets_);
   ++layouts_built_;
-  corrections_moved_ = false;  // placed only: the next application puts them on the surface
   const int E = mesh_->element_count(), Q = integral_->regular_rule().size();
   regular_.resize(static_cast<size_t>(E) * Q);
   const long budget = kMaxPointsPerTarget * target_count();
@@ -262,8 +244,7 @@ void LayerPotentials::build_layout(const Eigen::Matrix3Xd& nodes) {
 #pragma omp parallel for schedule(dynamic, 4)
   for (int e = 0; e < E; ++e) {
     if (interrupt_signal() != 0) continue;  // the layout is abandoned below: skip the rest
-    place_rule_points(integral_->regular_rule(), kWholeElement, regular_, e * Q);
-    map_to_surface(element_nodes(*mesh_, nodes_, e), regular_, e * Q, (e + 1) * Q);
+    map_to_surface(QuadraticElement(element_nodes(*mesh_, nodes_, e)), regular_rule_, 0, Q, regular_, e * Q);
     if (points.load(std::memory_order_relaxed) > budget) {
       corrections_[e] = ElementCorrection{};
       continue;
@@ -329,8 +310,8 @@ void LayerPotentials::move_layout(const Eigen::Matrix3Xd& nodes) {
   nodes_ = nodes;
   const int E = mesh_->element_count(), Q = integral_->regular_rule().size();
 #pragma omp parallel for schedule(static)
-  for (int e = 0; e < E; ++e) map_to_surface(element_nodes(*mesh_, nodes_, e), regular_, e * Q, (e + 1) * Q);
-  corrections_moved_ = false;  // the next application moves them, element by element as it sums them
+  for (int e = 0; e < E; ++e)
+    map_to_surface(QuadraticElement(element_nodes(*mesh_, nodes_, e)), regular_rule_, 0, Q, regular_, e * Q);
 }
 
 void LayerPotentials::build_correction(int e, const PointField& positions, ElementCorrection& c, long max_points) const {
@@ -465,7 +446,7 @@ Eigen::Matrix3Xd LayerPotentials::apply(const Eigen::Matrix3Xd& nodal, bool subt
   PointField& at_regular = at_regular_;
   at_regular.resize(regular_.size());
 #pragma omp parallel for schedule(static)
-  for (int e = 0; e < E; ++e) interpolate(regular_, e * Q, (e + 1) * Q, element_nodes(*mesh_, nodal, e), at_regular);
+  for (int e = 0; e < E; ++e) interpolate(QuadraticElement(element_nodes(*mesh_, nodal, e)), regular_rule_, 0, Q, at_regular, e * Q);
   Eigen::Matrix3Xd out(3, T);
 #pragma omp parallel for schedule(static)
   for (int t = 0; t < T; ++t) {
@@ -478,18 +459,21 @@ Eigen::Matrix3Xd LayerPotentials::apply(const Eigen::Matrix3Xd& nodal, bool subt
   slots.resize(3, slot_count_);
 #pragma omp parallel
   {
-    // Per thread, kept between applications as at_regular_ and slots_ are.
+    // Per thread, kept between applications as at_regular_ and slots_ are: the element's points on
+    // the surface and the field there, computed from its placed points as it sums them.
+    thread_local QuadraturePoints points;
     thread_local PointField at_points;
     thread_local TargetBlock block;
 #pragma omp for schedule(dynamic, 4)
     for (int e = 0; e < E; ++e) {
-      ElementCorrection& c = corrections_[e];
-      // Here rather than in update(): the element's points are then still in cache when summed.
-      if (!corrections_moved_) map_to_surface(element_nodes(*mesh_, nodes_, e), c.points, 0, c.points.size());
+      const ElementCorrection& c = corrections_[e];
       const int J = static_cast<int>(c.targets.size());
       if (J == 0) continue;
-      at_points.resize(c.points.size());
-      interpolate(c.points, 0, c.points.size(), element_nodes(*mesh_, nodal, e), at_points);
+      const int n = c.points.size();
+      points.resize(n);
+      at_points.resize(n);
+      map_to_surface(QuadraticElement(element_nodes(*mesh_, nodes_, e)), c.points, 0, n, points, 0);
+      interpolate(QuadraticElement(element_nodes(*mesh_, nodal, e)), c.points, 0, n, at_points, 0);
       auto sums = slots.middleCols(c.first_slot, J);
       sums.setZero();
       for (size_t g = 0; g < c.groups.size(); ++g) {
@@ -498,24 +482,23 @@ Eigen::Matrix3Xd LayerPotentials::apply(const Eigen::Matrix3Xd& nodal, bool subt
         if (u1 - u0 <= end - begin) {  // few targets, many points: vectorize over the points
           for (int u = u0; u < u1; ++u) {
             const int t = c.targets[c.users[u]];
-            sums.col(c.users[u]) += sum_over_points<kind>(c.points, at_points, begin, end, nodes_.col(targets_[t]), target_value(t));
+            sums.col(c.users[u]) += sum_over_points<kind>(points, at_points, begin, end, nodes_.col(targets_[t]), target_value(t));
           }
           continue;
         }
         block.resize(u1 - u0);  // many targets: vectorize over them, kTargetLanes at a time
         for (int u = u0; u < u1; ++u) block.set(u - u0, nodes_.col(targets_[c.targets[c.users[u]]]), target_value(c.targets[c.users[u]]));
-        sum_to_targets<kind>(c.points, at_points, begin, end, block);
+        sum_to_targets<kind>(points, at_points, begin, end, block);
         for (int u = u0; u < u1; ++u) sums.col(c.users[u]) += block.sum(u - u0);
       }
       for (size_t a = 0; a < c.adaptive_slots.size(); ++a) {
         const int j = c.adaptive_slots[a], t = c.targets[j];
-        sums.col(j) += sum_over_blocks<kind, kPieceRuleWidth>(c.points, at_points, c.leaves.data() + c.first_leaf[a],
+        sums.col(j) += sum_over_blocks<kind, kPieceRuleWidth>(points, at_points, c.leaves.data() + c.first_leaf[a],
                                                               c.first_leaf[a + 1] - c.first_leaf[a],
                                                               nodes_.col(targets_[t]), target_value(t));
       }
     }
   }
-  corrections_moved_ = true;
   for (const ElementCorrection& c : corrections_)
     for (size_t j = 0; j < c.targets.size(); ++j) out.col(c.targets[j]) += slots.col(c.first_slot + static_cast<int>(j));
   return out;

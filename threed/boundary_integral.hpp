@@ -28,9 +28,9 @@
 // they stay close, see LayerPotentials::update): every target sums the regular rule over ALL
 // elements in one vectorized loop; each singular or near element then corrects its targets by (its
 // accurate points) - (its regular points). The pieces of an element's subdivision are shared by
-// all its near targets, so their surface points are computed once per state; the corrections are
-// summed per element and then added in a fixed order (results do not depend on the number of
-// threads).
+// all its near targets, so their surface points are computed once per element and application,
+// from the placed points the layout keeps (threed/placed_points.hpp); the corrections are summed
+// per element and then added in a fixed order (results do not depend on the number of threads).
 
 #include <Eigen/Core>
 #include <array>
@@ -39,6 +39,7 @@
 #include <vector>
 
 #include "threed/mesh.hpp"
+#include "threed/placed_points.hpp"
 #include "threed/stokes_sums.hpp"
 #include "threed/triangle_quadrature.hpp"
 
@@ -102,7 +103,7 @@ class LayerPotentials {
   /// levels of depth 1 and 2, each summed by the near targets whose subdivision would stop at that
   /// depth. The nearer targets (adaptive slots) each sum their own list of leaf pieces instead.
   struct ElementCorrection {
-    QuadraturePoints points;
+    PlacedPoints points;
     std::vector<int> targets;                 ///< slot j -> index into targets_
     std::vector<std::pair<int, int>> groups;  ///< [begin, end) into points
     std::vector<int> first_user;              ///< [groups + 1] CSR offsets into users
@@ -119,8 +120,8 @@ class LayerPotentials {
   void build_layout(const Eigen::Matrix3Xd& nodes);
   /// Whether the layout fits the state `nodes` (see update).
   bool layout_fits(const Eigen::Matrix3Xd& nodes) const;
-  /// Moves the layout to the state `nodes`: the regular points now, the correction points in the
-  /// next application.
+  /// Moves the layout to the state `nodes`: the regular points (the correction points are put on
+  /// the surface by each application, from their placed points).
   void move_layout(const Eigen::Matrix3Xd& nodes);
   /// own[k]: the target index of element e's local node k, or -1.
   std::array<int, 6> own_targets(int e) const;
@@ -159,12 +160,9 @@ class LayerPotentials {
   long layouts_built_ = 0;
   std::vector<int> targets_;
   std::vector<int> target_of_node_;  // index into targets_, or -1
-  QuadraturePoints regular_;  // element-major: point q of element e at e * Q + q
-  // ElementCorrection is mutable below: the first application after a new or moved layout puts the
-  // correction points on the surface of nodes_ as it sums them (so one LayerPotentials must not be
-  // applied from two threads at once).
-  mutable std::vector<ElementCorrection> corrections_;
-  mutable bool corrections_moved_ = false;  // whether the correction points lie on the surface of nodes_
+  PlacedPoints regular_rule_;  // the regular rule on the whole element
+  QuadraturePoints regular_;   // on the surface of nodes_, element-major: point q of element e at e * Q + q
+  std::vector<ElementCorrection> corrections_;  // their points placed only
   int slot_count_ = 0;
   bool within_budget_ = true;
   // Workspaces of apply(), kept between applications: new memory every time would be new pages,

@@ -11,7 +11,6 @@
 #include <utility>
 #include <vector>
 
-#include "threed/mesh.hpp"
 
 namespace bendcap::threed {
 
@@ -38,31 +37,20 @@ struct UninitializedAllocator : std::allocator<T> {
 using PointArray = std::vector<double, UninitializedAllocator<double>>;
 
 /// Quadrature points on the surface, structure of arrays: position, outward unit normal, weight
-/// (rule weight times area element), and where they lie in their element: local coordinates
-/// (xi, eta) and the weight in the parameter plane (w = w_uv times the area element), from which a
-/// moved surface's points follow again.
+/// (rule weight times area element).
 struct QuadraturePoints {
   PointArray x, y, z;
   PointArray nx, ny, nz;
   PointArray w;
-  PointArray xi, eta, w_uv;
 
   int size() const { return static_cast<int>(w.size()); }
   void resize(size_t n) {
-    for (PointArray* v : {&x, &y, &z, &nx, &ny, &nz, &w, &xi, &eta, &w_uv}) v->resize(n);
+    for (PointArray* v : {&x, &y, &z, &nx, &ny, &nz, &w}) v->resize(n);
   }
-  /// Empties the arrays, keeping their memory for the next state.
-  void clear() {
-    for (PointArray* v : {&x, &y, &z, &nx, &ny, &nz, &w, &xi, &eta, &w_uv}) v->clear();
-  }
-  /// Appends a point whose weight is given on the surface (w_uv is left 0: such a point cannot be
-  /// moved with its element).
-  void push_back(const Eigen::Vector3d& position, const Eigen::Vector3d& normal, double weight, double xi_q,
-                 double eta_q) {
+  void push_back(const Eigen::Vector3d& position, const Eigen::Vector3d& normal, double weight) {
     x.push_back(position(0)), y.push_back(position(1)), z.push_back(position(2));
     nx.push_back(normal(0)), ny.push_back(normal(1)), nz.push_back(normal(2));
     w.push_back(weight);
-    xi.push_back(xi_q), eta.push_back(eta_q), w_uv.push_back(0.0);
   }
 };
 
@@ -71,28 +59,6 @@ struct PointField {
   PointArray x, y, z;
   void resize(size_t n) { x.resize(n), y.resize(n), z.resize(n); }
 };
-
-/// The field f at the points [begin, end) of p, interpolated from the six node values of their
-/// element: f(p) = sum_k N_k(p) f(node_k). @param element_values [3 x 6] the element's node values.
-inline void interpolate(const QuadraturePoints& p, int begin, int end, const Eigen::Matrix<double, 3, 6>& element_values,
-                        PointField& out) {
-  double V[3][6];
-  for (int c = 0; c < 3; ++c)
-    for (int k = 0; k < 6; ++k) V[c][k] = element_values(c, k);
-  const double *XI = p.xi.data(), *ETA = p.eta.data();
-  double *FX = out.x.data(), *FY = out.y.data(), *FZ = out.z.data();
-  // Vectorized by the compiler once the shape functions are inlined and scalarized (under
-  // `omp simd` their arrays would become per-lane memory, and the loop would not vectorize).
-#pragma GCC ivdep
-  for (int q = begin; q < end; ++q) {
-    double N[6], N_xi[6], N_eta[6];  // the derivatives are not used (and not computed once inlined)
-    shape_function_values(XI[q], ETA[q], N, N_xi, N_eta);
-    double f[3] = {0.0, 0.0, 0.0};
-    for (int k = 0; k < 6; ++k)
-      for (int c = 0; c < 3; ++c) f[c] += N[k] * V[c][k];
-    FX[q] = f[0], FY[q] = f[1], FZ[q] = f[2];
-  }
-}
 
 /// The two kernels of eq. (2.2): the Stokeslet G acting on a density f, and the stresslet
 /// K_ij = T_ijk n_k acting on (u - u0), u0 the field at the target (zero for the plain sum).

@@ -29,7 +29,7 @@ RandomPoints random_points(int n, unsigned seed) {
   for (int q = 0; q < n; ++q) {
     const Eigen::Vector3d x(uniform(random), uniform(random), 3.0 + uniform(random));
     const Eigen::Vector3d normal = Eigen::Vector3d(uniform(random), uniform(random), uniform(random)).normalized();
-    r.points.push_back(x, normal, uniform(random), 0.0, 0.0);
+    r.points.push_back(x, normal, uniform(random));
     r.field.x[q] = uniform(random), r.field.y[q] = uniform(random), r.field.z[q] = uniform(random);
   }
   return r;

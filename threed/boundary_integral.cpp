@@ -12,6 +12,7 @@
 
 #include "common/interrupt.hpp"
 #include "threed/surface_geometry.hpp"
+#include "threed/target_chunks.hpp"
 
 namespace bendcap::threed {
 namespace {
@@ -74,38 +75,25 @@ PointField target_positions(const Eigen::Matrix3Xd& nodes, const std::vector<int
   return p;
 }
 
+/// The reach of the near test of the element whose whole piece is `whole`: its corners and centroid
+/// lie within `reach` of the centroid, so a target farther from the centroid than
+/// far_ratio size + reach passes is_far.
+double near_reach(const Piece& whole, double far_ratio) {
+  double reach = 0.0;
+  for (int k = 0; k < 3; ++k) reach = std::max(reach, (whole.points[k] - whole.points[3]).norm());
+  return far_ratio * whole.size + reach;
+}
+
 /// The targets (indices, increasing) that are not far from the element whose whole piece is
 /// `whole` (is_far with the ratio `far_ratio`), other than its own nodes; own[k] is the target
 /// index of its local node k, or -1.
-void near_targets(const Piece& whole, const std::array<int, 6>& own, const PointField& targets, double far_ratio,
+void near_targets(const Piece& whole, const std::array<int, 6>& own, const TargetChunks& targets, double far_ratio,
                   std::vector<int>& out) {
-  // A cheap bound first: corners and centroid lie within `reach` of the centroid, so a target
-  // farther than far_ratio size + reach passes is_far.
-  const Eigen::Vector3d centroid = whole.points[3];
-  double reach = 0.0;
-  for (int k = 0; k < 3; ++k) reach = std::max(reach, (whole.points[k] - centroid).norm());
-  const double clear = far_ratio * whole.size + reach, clear2 = clear * clear;
-  const int T = static_cast<int>(targets.x.size());
-  const double cx = centroid(0), cy = centroid(1), cz = centroid(2);
-  const double *X = targets.x.data(), *Y = targets.y.data(), *Z = targets.z.data();
-  const auto distance2 = [&](int t) {
-    return (X[t] - cx) * (X[t] - cx) + (Y[t] - cy) * (Y[t] - cy) + (Z[t] - cz) * (Z[t] - cz);
-  };
   out.clear();
-  // Chunks of targets, each skipped when its nearest target is clear (most are: a level-4 element
-  // has ~130 near targets of 4098), by one vectorized pass; the others target by target.
-  constexpr int kChunk = 16;
-  for (int t0 = 0; t0 < T; t0 += kChunk) {
-    const int t1 = std::min(T, t0 + kChunk);
-    double nearest2 = clear2;
-#pragma omp simd reduction(min : nearest2)
-    for (int t = t0; t < t1; ++t) nearest2 = std::min(nearest2, distance2(t));
-    if (nearest2 >= clear2) continue;
-    for (int t = t0; t < t1; ++t) {
-      if (distance2(t) >= clear2 || is_far(whole, Eigen::Vector3d(X[t], Y[t], Z[t]), far_ratio)) continue;
-      if (std::find(own.begin(), own.end(), t) == own.end()) out.push_back(t);
-    }
-  }
+  targets.for_each_within(whole.points[3], near_reach(whole, far_ratio), [&](int t, const Eigen::Vector3d& x) {
+    if (!is_far(whole, x, far_ratio) && std::find(own.begin(), own.end(), t) == own.end()) out.push_back(t);
+  });
+  std::sort(out.begin(), out.end());
 }
 
 /// Places the points of `rule`, mapped affinely onto the parameter triangle uv, into out from index
@@ -236,6 +224,8 @@ void LayerPotentials::update(const Eigen::Matrix3Xd& nodes) {
 void LayerPotentials::build_layout(const Eigen::Matrix3Xd& nodes) {
   nodes_ = layout_nodes_ = nodes;
   const PointField positions = target_positions(nodes, targets_);
+  spatial_order_ = TargetChunks::spatial_order(positions);
+  const TargetChunks chunks(positions, spatial_order_);
   ++layouts_built_;
   const int E = mesh_->element_count(), Q = integral_->regular_rule().size();
   regular_.resize(static_cast<size_t>(E) * Q);
@@ -249,7 +239,7 @@ void LayerPotentials::build_layout(const Eigen::Matrix3Xd& nodes) {
       corrections_[e] = ElementCorrection{};
       continue;
     }
-    build_correction(e, positions, corrections_[e], budget);
+    build_correction(e, chunks, corrections_[e], budget);
     points.fetch_add(corrections_[e].points.size(), std::memory_order_relaxed);
   }
   if (interrupt_signal() != 0) {
@@ -273,7 +263,8 @@ bool LayerPotentials::layout_fits(const Eigen::Matrix3Xd& nodes) const {
     const double r2 = d.squaredNorm(), r2_0 = d0.squaredNorm();
     return r2 >= lower * r2_0 && r2 <= upper * r2_0;
   };
-  const PointField positions = target_positions(nodes, targets_);
+  // The chunks of the layout's spatial order, their boxes at this state.
+  const TargetChunks chunks(target_positions(nodes, targets_), spatial_order_);
   bool fits = true;
   // Dynamic: the elements' near targets differ in number (with the z = 0 symmetry the elements
   // below the plane have few), so halving the element range unbalances the threads.
@@ -293,9 +284,17 @@ bool LayerPotentials::layout_fits(const Eigen::Matrix3Xd& nodes) const {
       for (int k = 0; k < 6; ++k)
         fits = fits && kept(nodes.col(targets_[*t]) - X.col(k), layout_nodes_.col(targets_[*t]) - X0.col(k));
     if (!fits) continue;
-    thread_local std::vector<int> near;
-    near_targets(make_piece(X, kWholeElement, 0), own, positions, kFarRatio * (1.0 - kLayoutStrain), near);
-    fits = std::includes(near_begin, c.targets.end(), near.begin(), near.end());
+    // No target outside the element's slots (own nodes and near targets) is near now: each slot's
+    // target marked in `listed` while the element is searched.
+    thread_local std::vector<char> listed;
+    listed.resize(target_count(), 0);
+    for (const int t : c.targets) listed[t] = 1;
+    const Piece whole = make_piece(X, kWholeElement, 0);
+    const double ratio = kFarRatio * (1.0 - kLayoutStrain);
+    chunks.for_each_within(whole.points[3], near_reach(whole, ratio), [&](int t, const Eigen::Vector3d& x) {
+      if (!listed[t] && !is_far(whole, x, ratio)) fits = false;
+    });
+    for (const int t : c.targets) listed[t] = 0;
   }
   return fits;
 }
@@ -314,13 +313,13 @@ void LayerPotentials::move_layout(const Eigen::Matrix3Xd& nodes) {
     map_to_surface(QuadraticElement(element_nodes(*mesh_, nodes_, e)), regular_rule_, 0, Q, regular_, e * Q);
 }
 
-void LayerPotentials::build_correction(int e, const PointField& positions, ElementCorrection& c, long max_points) const {
+void LayerPotentials::build_correction(int e, const TargetChunks& targets, ElementCorrection& c, long max_points) const {
   const ElementNodes X = element_nodes(*mesh_, nodes_, e);
   const std::array<int, 6> own = own_targets(e);
   c.clear();
   add_subtracted_regular_rule(c);
   add_singular_targets(X, own, c);
-  if (!add_near_targets(X, own, positions, c, max_points)) return;  // over the budget: the state is rejected
+  if (!add_near_targets(X, own, targets, c, max_points)) return;  // over the budget: the state is rejected
   share_subtracted_regular_rule(c);
 }
 
@@ -364,7 +363,7 @@ void LayerPotentials::add_singular_targets(const ElementNodes& X, const std::arr
 }
 
 bool LayerPotentials::add_near_targets(const ElementNodes& X, const std::array<int, 6>& own,
-                                       const PointField& positions, ElementCorrection& c, long max_points) const {
+                                       const TargetChunks& targets, ElementCorrection& c, long max_points) const {
   const TriangleRule& piece_rule = integral_->piece_rule();
   // Scratch kept between elements and states, one set per thread: no allocation per element.
   thread_local std::vector<Piece> pieces;
@@ -372,7 +371,7 @@ bool LayerPotentials::add_near_targets(const ElementNodes& X, const std::array<i
   SubdivisionTree tree(X, pieces);
   for (std::vector<int>& users : level_users) users.clear();
   int level_first_point[2] = {-1, -1};
-  near_targets(pieces[0], own, positions, kFarRatio, near);
+  near_targets(pieces[0], own, targets, kFarRatio, near);
   for (const int t : near) {
     const Eigen::Vector3d x0 = nodes_.col(targets_[t]);
     if (level_first_point[0] < 0) {  // the first near target: the complete tree to depth 2

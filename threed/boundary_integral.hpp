@@ -41,6 +41,7 @@
 #include "threed/mesh.hpp"
 #include "threed/placed_points.hpp"
 #include "threed/stokes_sums.hpp"
+#include "threed/target_chunks.hpp"
 #include "threed/triangle_quadrature.hpp"
 
 namespace bendcap::threed {
@@ -125,10 +126,10 @@ class LayerPotentials {
   void move_layout(const Eigen::Matrix3Xd& nodes);
   /// own[k]: the target index of element e's local node k, or -1.
   std::array<int, 6> own_targets(int e) const;
-  /// Fills c (emptied first) for element e and the current nodes, the targets at `positions`: its
+  /// Fills c (emptied first) for element e and the current nodes, the targets in `targets`: its
   /// points placed (in their elements, not yet on the surface); stops, unfinished, once it holds
   /// more than max_points points.
-  void build_correction(int e, const PointField& positions, ElementCorrection& c, long max_points) const;
+  void build_correction(int e, const TargetChunks& targets, ElementCorrection& c, long max_points) const;
   // The parts of build_correction, in the order they fill c:
   /// Group 0: the regular rule with negated weights (its users are set last).
   void add_subtracted_regular_rule(ElementCorrection& c) const;
@@ -142,7 +143,7 @@ class LayerPotentials {
   /// targets: long groups that vectorize, where a piece per target does not. The targets nearer
   /// still subdivide adaptively, down to kMaxSplits. False, c unfinished, once c holds more than
   /// max_points points.
-  bool add_near_targets(const ElementNodes& X, const std::array<int, 6>& own, const PointField& positions,
+  bool add_near_targets(const ElementNodes& X, const std::array<int, 6>& own, const TargetChunks& targets,
                         ElementCorrection& c, long max_points) const;
   /// Group 0 is summed by every slot.
   static void share_subtracted_regular_rule(ElementCorrection& c);
@@ -160,6 +161,7 @@ class LayerPotentials {
   long layouts_built_ = 0;
   std::vector<int> targets_;
   std::vector<int> target_of_node_;  // index into targets_, or -1
+  std::vector<int> spatial_order_;   // the targets in chunks by bisection at the layout state (TargetChunks)
   PlacedPoints regular_rule_;  // the regular rule on the whole element
   QuadraturePoints regular_;   // on the surface of nodes_, element-major: point q of element e at e * Q + q
   std::vector<ElementCorrection> corrections_;  // their points placed only

@@ -170,37 +170,46 @@ std::string speedup_text(const std::vector<double>& speedups) {
   return text;
 }
 
-/// Stokeslet pairs per second of a plain loop: targets x sources, structure of arrays, one thread.
-double plain_loop_pairs_per_second(int targets, int sources) {
-  std::mt19937 random(7);
-  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
-  std::vector<double> x(sources), y(sources), z(sources), fx(sources), fy(sources), fz(sources), w(sources);
-  for (int q = 0; q < sources; ++q)
-    x[q] = uniform(random), y[q] = uniform(random), z[q] = uniform(random) + 3.0, fx[q] = uniform(random),
-    fy[q] = uniform(random), fz[q] = uniform(random), w[q] = uniform(random);
-  std::vector<double> out(3 * targets);
-  std::vector<double> seconds;
-  repeat(3, 1.0, [&] {
+/// The plain loop: the Stokeslet summed over targets x sources from contiguous arrays
+/// (structure of arrays, one thread), the machine's limit for this kernel.
+class PlainLoop {
+ public:
+  PlainLoop(int targets, int sources) : targets_(targets), x_(sources), y_(sources), z_(sources), fx_(sources),
+                                        fy_(sources), fz_(sources), w_(sources), out_(3 * targets) {
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+    for (int q = 0; q < sources; ++q)
+      x_[q] = uniform(random), y_[q] = uniform(random), z_[q] = uniform(random) + 3.0, fx_[q] = uniform(random),
+      fy_[q] = uniform(random), fz_[q] = uniform(random), w_[q] = uniform(random);
+  }
+  long pairs() const { return static_cast<long>(targets_) * static_cast<long>(x_.size()); }
+  /// The seconds of one pass over all pairs.
+  double seconds() {
+    const int sources = static_cast<int>(x_.size());
     const auto start = clock_type::now();
-    for (int t = 0; t < targets; ++t) {
+    for (int t = 0; t < targets_; ++t) {
       const double x0 = 0.001 * t, y0 = -0.001 * t, z0 = 0.0;
       double sx = 0.0, sy = 0.0, sz = 0.0;
 #pragma omp simd reduction(+ : sx, sy, sz)
       for (int q = 0; q < sources; ++q) {
-        const double dx = x[q] - x0, dy = y[q] - y0, dz = z[q] - z0;
+        const double dx = x_[q] - x0, dy = y_[q] - y0, dz = z_[q] - z0;
         const double inv_r = 1.0 / std::sqrt(dx * dx + dy * dy + dz * dz);
-        const double c = (dx * fx[q] + dy * fy[q] + dz * fz[q]) * inv_r * inv_r;
-        sx += w[q] * inv_r * (fx[q] + dx * c);
-        sy += w[q] * inv_r * (fy[q] + dy * c);
-        sz += w[q] * inv_r * (fz[q] + dz * c);
+        const double c = (dx * fx_[q] + dy * fy_[q] + dz * fz_[q]) * inv_r * inv_r;
+        sx += w_[q] * inv_r * (fx_[q] + dx * c);
+        sy += w_[q] * inv_r * (fy_[q] + dy * c);
+        sz += w_[q] * inv_r * (fz_[q] + dz * c);
       }
-      out[3 * t] = sx, out[3 * t + 1] = sy, out[3 * t + 2] = sz;
+      out_[3 * t] = sx, out_[3 * t + 1] = sy, out_[3 * t + 2] = sz;
     }
-    seconds.push_back(1e-3 * ms_since(start));
-  });
-  std::printf("  (plain-loop checksum %.3e)\n", out[0] + out[3 * targets - 1]);
-  return double(targets) * sources / median(seconds);
-}
+    return 1e-3 * ms_since(start);
+  }
+  /// Two of the sums: printed, so that the compiler cannot drop the loop.
+  double checksum() const { return out_[0] + out_[out_.size() - 1]; }
+
+ private:
+  int targets_;
+  std::vector<double> x_, y_, z_, fx_, fy_, fz_, w_, out_;
+};
 
 // One line of the spectrum of the Jacobian J: its largest real part, how many eigenvalues grow
 // (real part above 1e-3), the spectral radius, and what the Jacobian and its eigenvalues cost.
@@ -284,7 +293,8 @@ void threed_steps(int last_level) {
 
 }
 
-// The single layer's Stokeslet throughput against a plain loop over as many pairs.
+// The single layer's Stokeslet throughput, and one whole evaluation at lambda = 1 (moved layout),
+// against a plain loop over as many pairs as the quadrature has, the three timed in turn.
 void stokeslet_throughput(int last_level) {
   std::printf("\n## 3D Stokeslet throughput, one thread (pairs = source point - target evaluations)\n");
   set_threads(1);
@@ -296,19 +306,30 @@ void stokeslet_throughput(int last_level) {
     const bendcap::threed::BoundaryIntegral integral(model.mesh());
     const bendcap::threed::LayerPotentials layers = integral.at(nodes);
     const Eigen::Matrix3Xd density = Eigen::Matrix3Xd::Random(3, nodes.cols());
-    std::vector<double> seconds;
-    repeat(3, 2.0, [&] {
-      const auto start = clock_type::now();
-      const Eigen::Matrix3Xd S = layers.single_layer(density);
-      seconds.push_back(1e-3 * ms_since(start));
-    });
-    const double production = double(layers.pair_count()) / median(seconds);
     const int targets = layers.target_count();
-    const double plain = plain_loop_pairs_per_second(targets, static_cast<int>(layers.pair_count() / targets));
+    PlainLoop plain(targets, static_cast<int>(layers.pair_count() / targets));
+    // The model's quadrature is that of `layers` (the same rules and state), moved with the state.
+    Eigen::VectorXd state = model.initial_state();
+    std::vector<double> single_s, plain_s, evaluation_s;
+    repeat(3, level == 4 ? 20.0 : 4.0, [&] {
+      auto start = clock_type::now();
+      const Eigen::Matrix3Xd S = layers.single_layer(density);
+      single_s.push_back(1e-3 * ms_since(start));
+      plain_s.push_back(plain.seconds());
+      start = clock_type::now();
+      const bendcap::threed::CapsuleEvaluation ev = model.evaluate(state);
+      evaluation_s.push_back(1e-3 * ms_since(start));
+      state += 1e-9 * Eigen::Map<const Eigen::VectorXd>(ev.velocity.data(), ev.velocity.size());
+    });
+    const double plain_rate = double(plain.pairs()) / median(plain_s);
+    const double plain_s_for_pairs = double(layers.pair_count()) / plain_rate;
+    std::printf("  (plain-loop checksum %.3e)\n", plain.checksum());
     std::printf("level %d: %ld pairs; single layer %.3g pairs/s, plain loop %.3g pairs/s, ratio %.2f\n", level,
-                layers.pair_count(), production, plain, production / plain);
+                layers.pair_count(), double(layers.pair_count()) / median(single_s), plain_rate,
+                plain_s_for_pairs / median(single_s));
+    std::printf("         evaluation (lambda = 1, moved layout) %.2f ms = %.2f x the plain loop's %.2f ms for its pairs\n",
+                1e3 * median(evaluation_s), median(evaluation_s) / plain_s_for_pairs, 1e3 * plain_s_for_pairs);
   }
-
 }
 
 // The membrane loads, node-wise against spectral, and their share of an evaluation.

@@ -84,8 +84,8 @@ double near_reach(const Piece& whole, double far_ratio) {
   return far_ratio * whole.size + reach;
 }
 
-/// The targets (indices, increasing) that are not far from the element whose whole piece is
-/// `whole` (is_far with the ratio `far_ratio`), other than its own nodes; own[k] is the target
+/// The targets (indices, in the chunks' order) that are not far from the element whose whole piece
+/// is `whole` (is_far with the ratio `far_ratio`), other than its own nodes; own[k] is the target
 /// index of its local node k, or -1.
 void near_targets(const Piece& whole, const std::array<int, 6>& own, const TargetChunks& targets, double far_ratio,
                   std::vector<int>& out) {
@@ -93,7 +93,6 @@ void near_targets(const Piece& whole, const std::array<int, 6>& own, const Targe
   targets.for_each_within(whole.points[3], near_reach(whole, far_ratio), [&](int t, const Eigen::Vector3d& x) {
     if (!is_far(whole, x, far_ratio) && std::find(own.begin(), own.end(), t) == own.end()) out.push_back(t);
   });
-  std::sort(out.begin(), out.end());
 }
 
 /// Places the points of `rule`, mapped affinely onto the parameter triangle uv, into out from index

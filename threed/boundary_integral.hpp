@@ -169,6 +169,7 @@ class LayerPotentials {
   bool within_budget_ = true;
   // Workspaces of apply(), kept between applications: new memory every time would be new pages,
   // a page fault per 4 kB on first touch, tens of thousands in a lambda = 5 run (common/heap_tuning.hpp).
+  // So one LayerPotentials must not be applied from two threads at once.
   mutable PointField at_regular_;   // the field at the regular points
   mutable Eigen::Matrix3Xd slots_;  // the corrections per (element, target) slot
 };

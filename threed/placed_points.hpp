@@ -4,7 +4,7 @@
 // degree 2 in its local coordinates (xi, eta); written in the monomial basis
 // m = (1, xi, eta, xi^2, xi eta, eta^2) once per element,
 //   x(xi, eta) = C m,   x_xi = c1 + 2 c3 xi + c4 eta,   x_eta = c2 + c4 xi + 2 c5 eta,
-// a point costs a third of the multiply-adds of the six shape functions of threed/mesh.hpp and
+// a point costs about half the multiply-adds of the six shape functions of threed/mesh.hpp and
 // their derivatives (the same polynomial, to rounding). The boundary integrals keep only the placed
 // points of their corrections, (xi, eta, w_uv): a third of the memory of the surface points, which
 // each application computes again, element by element, into a workspace that stays in cache.

@@ -11,7 +11,6 @@
 #include <utility>
 #include <vector>
 
-
 namespace bendcap::threed {
 
 /// The allocator of the per-state point arrays: resize() leaves the new doubles uninitialized

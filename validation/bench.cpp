@@ -1,8 +1,9 @@
 // bendcap-bench: what one time step costs, part by part, for both solvers, on the figure-2
 // spheroid under bending (lambda = 1 and 5), with 1 and 2 OpenMP threads; and how close the 3D
-// Stokeslet sums come to a plain loop over the same number of pairs. Medians over repeated
-// velocity evaluations (one explicit-Euler step each); the thread counts take turns in rounds
-// (compare_threads), so that the speed-up compares evaluations made seconds apart.
+// Stokeslet sums, and a whole 3D evaluation, come to a plain loop over the same number of pairs.
+// Medians over repeated velocity evaluations (one explicit-Euler step each); the thread counts
+// take turns in rounds (compare_threads), so that the speed-up compares evaluations made seconds
+// apart.
 //   bendcap-bench            axisym 64, 128, 256 elements; 3D levels 2 and 3
 //   bendcap-bench --level4   also 3D level 4
 //   bendcap-bench --section 3d|throughput|loads|axisym   one part only

@@ -23,7 +23,7 @@ void bisect(const PointField& p, std::vector<int>& order, int begin, int end, in
   }
   const int mid = begin + ((end - begin) / 2 + chunk - 1) / chunk * chunk;  // < end: end - begin > chunk
   const PointArray& c = *axes[widest];
-  // Ordered as fmin would: a NaN coordinate sorts after every number (a strict weak order).
+  // A NaN coordinate sorts after every number (still a strict weak order).
   std::nth_element(order.begin() + begin, order.begin() + mid, order.begin() + end, [&c](int i, int j) {
     return std::isnan(c[j]) ? !std::isnan(c[i]) : c[i] < c[j];
   });

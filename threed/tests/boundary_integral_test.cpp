@@ -230,6 +230,40 @@ TEST(QuadratureLayout, IsRebuiltForALargeStrainAndAgainEvaluationChangesNothing)
   EXPECT_EQ(layers.single_layer(f), S);
 }
 
+/// Two unit spheres at level 2, one mesh: the second's nodes follow the first's, shifted by `gap`
+/// + 2 along x (surfaces `gap` apart).
+TriangleMesh two_spheres(double gap) {
+  const TriangleMesh one = unit_sphere_mesh(2);
+  const int n = one.node_count();
+  TriangleMesh two;
+  two.nodes.resize(3, 2 * n);
+  two.nodes << one.nodes, one.nodes.colwise() + Eigen::Vector3d(2.0 + gap, 0.0, 0.0);
+  two.elements = one.elements;
+  for (std::array<int, 6> element : one.elements) {
+    for (int& node : element) node += n;
+    two.elements.push_back(element);
+  }
+  return two;
+}
+
+// The second sphere moved rigidly toward the first changes no element and no distance to a near
+// target: only the far test sees it. At a gap of 1.5 every target of one sphere is far from every
+// element of the other (a level-2 element is ~0.45 across, its reach ~2.6 times that); at 0.3 the
+// facing elements have new near targets, so the layout must be built again, and its integrals are
+// those of a new layout, bit for bit. A 0.1 approach from 1.6 keeps it.
+TEST(QuadratureLayout, IsRebuiltWhenAnotherPartOfTheSurfaceComesNear) {
+  const TriangleMesh apart = two_spheres(1.6);
+  const BoundaryIntegral integral(apart);
+  LayerPotentials layers = integral.at(apart.nodes);
+  const Eigen::Matrix3Xd closer = two_spheres(1.5).nodes, near = two_spheres(0.3).nodes;
+  layers.update(closer);
+  EXPECT_EQ(layers.layouts_built(), 1);
+  layers.update(near);
+  EXPECT_EQ(layers.layouts_built(), 2);
+  const Eigen::Matrix3Xd f = smooth_density(near);
+  EXPECT_EQ(layers.single_layer(f), integral.single_layer(near, f));
+}
+
 TEST(BoundaryIntegralSlow, IdentityErrorsConvergeAtTheExpectedOrders) {
   // Measured orders (levels 2..4): int G dS 3.9, G . n 3.7, radial field 3.8, direct PV 2.9 on
   // the sphere and 2.7 on the 1:2:3 ellipsoid.

@@ -1,19 +1,19 @@
 #pragma once
 // The spectral membrane mechanics on the nodes of a mesh: each node carries a fixed material
 // label s_i, a point of the unit sphere (its place on the subdivided octahedron); the surface is
-// the series x(s) = sum_k a_k Y_k(s) of degree L fitted to the nodes by least squares, one fixed
-// matrix per mesh, and its loads are those of threed/series_mechanics.hpp (curvature (3.7),
+// the series x(s) = sum_k a_k Y_k(s) of degree L fitted to the nodes by least squares (the basis
+// kept at one node per orbit of the labels' reflection symmetry, threed/octant_basis.hpp), and its loads are those of threed/series_mechanics.hpp (curvature (3.7),
 // moments (4.6), transverse shear (3.10), tensions (4.3)-(4.5), traction jump (3.9) of
 // [Pozrikidis2001] in Galerkin form). Delta f at the nodes is the series of Delta f h over the
 // series of h = dA / dOmega. Nothing above degree L carries a load: the mesh-scale modes that the
 // node-wise derivatives of the paper's scheme make grow have no part in it.
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include "common/bending_laws.hpp"
 #include "common/membrane_laws.hpp"
 #include "threed/membrane_mechanics.hpp"
+#include "threed/octant_basis.hpp"
 #include "threed/series_mechanics.hpp"
 
 namespace bendcap::threed {
@@ -50,9 +50,8 @@ class SpectralMechanics {
                       Fields fields = Fields::all) const;
 
  private:
-  Eigen::MatrixXd basis_;             // [n x size]: Y_k at the material labels
-  Eigen::LLT<Eigen::MatrixXd> gram_;  // of basis_^T basis_ (the least-squares normal equations)
-  SeriesMechanics series_;            // on the series fitted to the reference nodes
+  OctantBasis basis_;       // Y_k at the material labels, and their least-squares fit
+  SeriesMechanics series_;  // on the series fitted to the reference nodes
 };
 
 }  // namespace bendcap::threed

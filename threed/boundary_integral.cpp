@@ -316,10 +316,10 @@ void LayerPotentials::build_correction(int e, const TargetChunks& targets, Eleme
   const ElementNodes X = element_nodes(*mesh_, nodes_, e);
   const std::array<int, 6> own = own_targets(e);
   c.clear();
-  add_subtracted_regular_rule(c);
   add_singular_targets(X, own, c);
+  const int singular = static_cast<int>(c.targets.size());
   if (!add_near_targets(X, own, targets, c, max_points)) return;  // over the budget: the state is rejected
-  share_subtracted_regular_rule(c);
+  subtract_regular_rule_at_singular_targets(c, singular);
 }
 
 void LayerPotentials::ElementCorrection::clear() {
@@ -331,6 +331,7 @@ void LayerPotentials::ElementCorrection::clear() {
   adaptive_slots.clear();
   first_leaf.assign(1, 0);
   leaves.clear();
+  subtracted_regular = -1;
 }
 
 void LayerPotentials::ElementCorrection::add_group(int begin, int end, std::span<const int> slots) {
@@ -339,11 +340,11 @@ void LayerPotentials::ElementCorrection::add_group(int begin, int end, std::span
   first_user.push_back(static_cast<int>(users.size()));
 }
 
-void LayerPotentials::add_subtracted_regular_rule(ElementCorrection& c) const {
-  const TriangleRule& rule = integral_->regular_rule();
+void LayerPotentials::add_subtracted_regular_points(ElementCorrection& c) const {
+  const TriangleRule& rule = integral_->piece_rule();
+  c.subtracted_regular = c.points.size();
   add_rule_points(rule, kWholeElement, c.points);
-  for (int q = 0; q < rule.size(); ++q) c.points.w_uv[q] = -c.points.w_uv[q];
-  c.add_group(0, rule.size(), {});  // its users, every slot, are known at the end
+  for (int q = c.subtracted_regular; q < c.points.size(); ++q) c.points.w_uv[q] = -c.points.w_uv[q];
 }
 
 void LayerPotentials::add_singular_targets(const ElementNodes& X, const std::array<int, 6>& own,
@@ -370,12 +371,17 @@ bool LayerPotentials::add_near_targets(const ElementNodes& X, const std::array<i
   SubdivisionTree tree(X, pieces);
   for (std::vector<int>& users : level_users) users.clear();
   int level_first_point[2] = {-1, -1};
+  // A piece's points, from `first` on, as leaves of an adaptive slot: whole blocks of kPieceRuleWidth.
+  const auto add_leaf = [&](int first) {
+    for (int o = 0; o < piece_rule.size(); o += kPieceRuleWidth) c.leaves.push_back(first + o);
+  };
   near_targets(pieces[0], own, targets, kFarRatio, near);
   for (const int t : near) {
     const Eigen::Vector3d x0 = nodes_.col(targets_[t]);
     if (level_first_point[0] < 0) {  // the first near target: the complete tree to depth 2
       tree.complete_to_depth_2();
       for (int level = 0; level < 2; ++level) {
+        if (level == 1) add_subtracted_regular_points(c);  // between the two levels
         level_first_point[level] = c.points.size();
         for (int p = kLevelBegin[level]; p < kLevelBegin[level + 1]; ++p) {
           pieces[p].first_point = c.points.size();
@@ -404,25 +410,28 @@ bool LayerPotentials::add_near_targets(const ElementNodes& X, const std::array<i
         add_rule_points(piece_rule, pieces[p].uv, c.points);
         if (c.points.size() > max_points) return false;
       }
-      for (int o = 0; o < piece_rule.size(); o += kPieceRuleWidth) c.leaves.push_back(pieces[p].first_point + o);
+      add_leaf(pieces[p].first_point);
     }
+    add_leaf(c.subtracted_regular);
     c.adaptive_slots.push_back(slot);
     c.first_leaf.push_back(static_cast<int>(c.leaves.size()));
   }
-  // The two whole levels, each one group.
-  for (int level = 0; level < 2; ++level) {
-    if (level_users[level].empty()) continue;
-    const int points = (kLevelBegin[level + 1] - kLevelBegin[level]) * piece_rule.size();
-    c.add_group(level_first_point[level], level_first_point[level] + points, level_users[level]);
-  }
+  // The two whole levels, each one group with the subtracted regular points between them.
+  const int regular_end = c.subtracted_regular + piece_rule.size();
+  if (!level_users[0].empty()) c.add_group(level_first_point[0], regular_end, level_users[0]);
+  if (!level_users[1].empty())
+    c.add_group(c.subtracted_regular, level_first_point[1] + (kLevelBegin[2] - kLevelBegin[1]) * piece_rule.size(),
+                level_users[1]);
   return true;
 }
 
-void LayerPotentials::share_subtracted_regular_rule(ElementCorrection& c) {
-  const int slots = static_cast<int>(c.targets.size());
-  c.users.insert(c.users.begin(), slots, 0);
-  std::iota(c.users.begin(), c.users.begin() + slots, 0);
-  for (size_t g = 1; g < c.first_user.size(); ++g) c.first_user[g] += slots;
+void LayerPotentials::subtract_regular_rule_at_singular_targets(ElementCorrection& c, int singular) const {
+  if (singular == 0) return;
+  if (c.subtracted_regular < 0) add_subtracted_regular_points(c);  // no near target placed them
+  thread_local std::vector<int> slots;
+  slots.resize(singular);
+  std::iota(slots.begin(), slots.end(), 0);
+  c.add_group(c.subtracted_regular, c.subtracted_regular + integral_->piece_rule().size(), slots);
 }
 
 long LayerPotentials::pair_count() const {

@@ -99,10 +99,13 @@ class LayerPotentials {
 
  private:
   /// An element's corrections: its accurate points in groups (point ranges), each summed by a
-  /// list of the element's target slots. Group 0 is the regular rule with negated weights, summed
-  /// by every slot; then the polar points of each singular target; then the whole subdivision
-  /// levels of depth 1 and 2, each summed by the near targets whose subdivision would stop at that
-  /// depth. The nearer targets (adaptive slots) each sum their own list of leaf pieces instead.
+  /// list of the element's target slots, and the regular rule with negated weights (the subtracted
+  /// regular points), which every slot sums once. The groups: the polar points of each singular
+  /// target; the whole subdivision levels of depth 1 and 2, each summed by the near targets whose
+  /// subdivision would stop at that depth, with the subtracted regular points that lie between the
+  /// two levels (depth 1 ends with them, depth 2 starts with them); and those points alone for the
+  /// singular targets. The nearer targets (adaptive slots) each sum their own list of leaf pieces
+  /// instead, the subtracted regular points the last of them.
   struct ElementCorrection {
     PlacedPoints points;
     std::vector<int> targets;                 ///< slot j -> index into targets_
@@ -112,6 +115,7 @@ class LayerPotentials {
     std::vector<int> adaptive_slots;          ///< slots that sum leaf pieces
     std::vector<int> first_leaf;              ///< [adaptive_slots + 1] CSR offsets into leaves
     std::vector<int> leaves;                  ///< their leaf pieces: first point of each block of kPieceRuleWidth
+    int subtracted_regular = -1;              ///< first of the subtracted regular points (piece rule), or -1
     int first_slot = 0;                       ///< offset of this element's slots in the slot array
     /// Empties it (first_slot kept).
     void clear();
@@ -131,22 +135,24 @@ class LayerPotentials {
   /// more than max_points points.
   void build_correction(int e, const TargetChunks& targets, ElementCorrection& c, long max_points) const;
   // The parts of build_correction, in the order they fill c:
-  /// Group 0: the regular rule with negated weights (its users are set last).
-  void add_subtracted_regular_rule(ElementCorrection& c) const;
   /// Singular: each of the element's own nodes that is a target, with its polar points.
   void add_singular_targets(const ElementNodes& X, const std::array<int, 6>& own, ElementCorrection& c) const;
   /// Near-singular: every other target closer than kFarRatio sizes, by subdivision until every
   /// piece it sums is far from it (is_far), the pieces shared between targets. The tree is complete
-  /// to depth 2 (pieces 1-4 at depth 1, 5-20 at depth 2, their points consecutive by depth), and a
-  /// target whose subdivision would stop at depth 1 or 2 sums that whole level (finer than it needs
-  /// where it would have stopped sooner) as one group of 32 or 128 points with the level's other
+  /// to depth 2 (pieces 1-4 at depth 1, 5-20 at depth 2, their points consecutive by depth, with the
+  /// subtracted regular points between the two depths), and a target whose subdivision would stop
+  /// at depth 1 or 2 sums that whole level (finer than it needs where it would have stopped sooner)
+  /// and the subtracted regular points as one group of 40 or 136 points with the level's other
   /// targets: long groups that vectorize, where a piece per target does not. The targets nearer
   /// still subdivide adaptively, down to kMaxSplits. False, c unfinished, once c holds more than
   /// max_points points.
   bool add_near_targets(const ElementNodes& X, const std::array<int, 6>& own, const TargetChunks& targets,
                         ElementCorrection& c, long max_points) const;
-  /// Group 0 is summed by every slot.
-  static void share_subtracted_regular_rule(ElementCorrection& c);
+  /// The group of the subtracted regular points for the `singular` first slots (the others sum
+  /// them with their near points), placed now if no near target placed them.
+  void subtract_regular_rule_at_singular_targets(ElementCorrection& c, int singular) const;
+  /// The subtracted regular points: the piece rule on the whole element, weights negated.
+  void add_subtracted_regular_points(ElementCorrection& c) const;
 
   /// out_t = sum over all regular points + sum_e (accurate - regular points of e), for the field
   /// `nodal` [3 x n] interpolated to the points; with subtract_target_value the kernel acts on

@@ -5,6 +5,7 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <numeric>
 #include <stdexcept>
@@ -24,6 +25,9 @@ namespace {
 // centred on the element's node nearest to the target gave 2.5e-3 with ~150 points.
 constexpr double kFarRatio = 2.0;
 constexpr int kMaxSplits = 8;
+// The layout check's sure pass: a target's distances to an element's nodes changed by at most this
+// fraction of the nearest (kLayoutStrain less a margin for rounding).
+constexpr double kSureStrain = 0.99 * LayerPotentials::kLayoutStrain;
 // The pieces [kLevelBegin[l], kLevelBegin[l + 1]) of the complete subdivision tree have depth l + 1.
 constexpr int kLevelBegin[3] = {1, 5, 21};
 
@@ -275,13 +279,21 @@ bool LayerPotentials::layout_fits(const Eigen::Matrix3Xd& nodes) const {
     for (int i = 0; i < 6; ++i)
       for (int j = i + 1; j < 6; ++j) fits = fits && kept(X.col(i) - X.col(j), X0.col(i) - X0.col(j));
     // Its near targets (after the slots of its own nodes): each as far from its nodes as it was; no
-    // other one nearer than the far ratio shrunk by the strain allowed.
+    // other one nearer than the far ratio shrunk by the strain allowed. With u the displacements
+    // since the layout state, | |d| - |d0| | <= |u_t - u_k| <= |u_t - u_0| + max_k |u_k - u_0|: a
+    // target for which that bound is within the strain allowed of its nearest node distance passes
+    // for all six nodes (by a margin that rounding cannot cross); the others are checked node by node.
     const ElementCorrection& c = corrections_[e];
-    const std::array<int, 6> own = own_targets(e);
-    const auto near_begin = c.targets.begin() + std::count_if(own.begin(), own.end(), [](int t) { return t >= 0; });
-    for (auto t = near_begin; t != c.targets.end() && fits; ++t)
-      for (int k = 0; k < 6; ++k)
-        fits = fits && kept(nodes.col(targets_[*t]) - X.col(k), layout_nodes_.col(targets_[*t]) - X0.col(k));
+    const int singular = static_cast<int>(c.targets.size() - c.node_distance.size());
+    const Eigen::Vector3d u0 = X.col(0) - X0.col(0);
+    double spread = 0.0;
+    for (int k = 1; k < 6; ++k) spread = std::max(spread, (X.col(k) - X0.col(k) - u0).norm());
+    for (size_t s = 0; s < c.node_distance.size() && fits; ++s) {
+      const int node = targets_[c.targets[singular + s]];
+      const Eigen::Vector3d u = nodes.col(node) - layout_nodes_.col(node);
+      if ((u - u0).norm() + spread <= kSureStrain * c.node_distance[s]) continue;
+      for (int k = 0; k < 6; ++k) fits = fits && kept(nodes.col(node) - X.col(k), layout_nodes_.col(node) - X0.col(k));
+    }
     if (!fits) continue;
     // No target outside the element's slots (own nodes and near targets) is near now: each slot's
     // target marked in `listed` while the element is searched.
@@ -331,6 +343,7 @@ void LayerPotentials::ElementCorrection::clear() {
   adaptive_slots.clear();
   first_leaf.assign(1, 0);
   leaves.clear();
+  node_distance.clear();
   subtracted_regular = -1;
 }
 
@@ -391,6 +404,9 @@ bool LayerPotentials::add_near_targets(const ElementNodes& X, const std::array<i
     }
     const int slot = static_cast<int>(c.targets.size());
     c.targets.push_back(t);
+    double nearest = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 6; ++k) nearest = std::min(nearest, (x0 - X.col(k)).norm());
+    c.node_distance.push_back(nearest);
     if (const int depth = tree.shallow_depth(x0); depth <= 2) {
       level_users[depth - 1].push_back(slot);
       continue;

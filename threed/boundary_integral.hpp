@@ -115,6 +115,8 @@ class LayerPotentials {
     std::vector<int> adaptive_slots;          ///< slots that sum leaf pieces
     std::vector<int> first_leaf;              ///< [adaptive_slots + 1] CSR offsets into leaves
     std::vector<int> leaves;                  ///< their leaf pieces: first point of each block of kPieceRuleWidth
+    std::vector<double> node_distance;        ///< per near target (the slots after the singular ones): its
+                                              ///< distance to the nearest node of the element at the layout state
     int subtracted_regular = -1;              ///< first of the subtracted regular points (piece rule), or -1
     int first_slot = 0;                       ///< offset of this element's slots in the slot array
     /// Empties it (first_slot kept).

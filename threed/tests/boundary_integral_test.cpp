@@ -264,6 +264,23 @@ TEST(QuadratureLayout, IsRebuiltWhenAnotherPartOfTheSurfaceComesNear) {
   EXPECT_EQ(layers.single_layer(f), integral.single_layer(near, f));
 }
 
+// Two spheres 0.1 apart have near targets across the gap. Both moved by one rigid motion, the
+// layout is kept (the check's sure pass: no relative displacement); the second sphere moved 0.02
+// farther away changes no element and brings no target nearer, but changes the distance of the
+// facing near targets by up to 20 %: the check node by node sees it and the layout is built again.
+TEST(QuadratureLayout, IsRebuiltWhenANearTargetMovesAwayFromItsElement) {
+  const TriangleMesh near = two_spheres(0.1);
+  const BoundaryIntegral integral(near);
+  LayerPotentials layers = integral.at(near.nodes);
+  layers.update(near.nodes.colwise() + Eigen::Vector3d(0.3, -0.2, 0.1));
+  EXPECT_EQ(layers.layouts_built(), 1);
+  const Eigen::Matrix3Xd apart = two_spheres(0.12).nodes;
+  layers.update(apart);
+  EXPECT_EQ(layers.layouts_built(), 2);
+  const Eigen::Matrix3Xd f = smooth_density(apart);
+  EXPECT_EQ(layers.single_layer(f), integral.single_layer(apart, f));
+}
+
 TEST(BoundaryIntegralSlow, IdentityErrorsConvergeAtTheExpectedOrders) {
   // Measured orders (levels 2..4): int G dS 3.9, G . n 3.7, radial field 3.8, direct PV 2.9 on
   // the sphere and 2.7 on the 1:2:3 ellipsoid.

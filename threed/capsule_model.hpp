@@ -105,8 +105,8 @@ class CapsuleModel {
  public:
   // For the time loop's checkpoints and checks (common/time_loop.hpp).
 
-  /// The mutable history: the velocity solver's (VelocitySolver::save: the secant initial
-  /// guess's solutions and states, the last solve, the quadrature layout), "tracked_angles" (t, angle pairs of the tt_angle rows), "last_row_plane"
+  /// The mutable history: the velocity solver's (VelocitySolver::save: the past solves of the
+  /// initial guess, the last solve, the quadrature layout), "tracked_angles" (t, angle pairs of the tt_angle rows), "last_row_plane"
   /// (t and the trace points of the last row, for tt_frequency_orbit).
   ModelHistory save_history() const;
   /// Restores save_history(); CheckpointError when it does not fit this mesh.

@@ -1,5 +1,6 @@
 #include "threed/velocity_solver.hpp"
 
+#include <Eigen/Cholesky>
 #include <chrono>
 #include <span>
 
@@ -47,7 +48,7 @@ VelocitySolver::Outcome VelocitySolver::solve(const Eigen::Matrix3Xd& nodes, con
     return out;
   }
   // Eq. (2.2), (I - K) u = rhs, with the double layer A of K applied matrix-free to the velocity at
-  // the targets (carried to all nodes), from rhs plus the secant guess of the correction K u.
+  // the targets (carried to all nodes), from rhs plus the extrapolated correction K u (initial_guess).
   const double c = equation_.double_layer_factor();
   const auto K = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
     const Eigen::Matrix3Xd Av = layers.double_layer(symmetry.to_all_nodes(Eigen::Map<const Eigen::Matrix3Xd>(v.data(), 3, T)));
@@ -63,42 +64,40 @@ VelocitySolver::Outcome VelocitySolver::solve(const Eigen::Matrix3Xd& nodes, con
                       GmresOptions{.tolerance = kTolerance});
   }
   lap(out.timings.solve);
-  previous_correction_ = std::move(last_correction_);
-  previous_nodes_ = std::move(last_nodes_);
-  last_correction_ = u - b;
-  last_nodes_ = nodes;
+  // A state solved again replaces its entry: two equal states would make a step of zero.
+  if (!past_.empty() && past_.front().nodes.cols() == nodes.cols() && past_.front().nodes == nodes) past_.pop_front();
+  past_.push_front({nodes, u - b});
+  if (past_.size() > kGuessSolves) past_.pop_back();
   last_solve_ = out.solve;
   out.at_targets = Eigen::Map<const Eigen::Matrix3Xd>(u.data(), 3, T);
   return out;
 }
 
 Eigen::VectorXd VelocitySolver::initial_guess(const Eigen::Matrix3Xd& nodes, const Eigen::Ref<const Eigen::VectorXd>& rhs) const {
-  const Eigen::Index size = rhs.size();
-  if (last_correction_.size() != size) return rhs;
-  if (previous_correction_.size() != size || last_nodes_.cols() != nodes.cols() || previous_nodes_.cols() != nodes.cols())
-    return rhs + last_correction_;
-  const Eigen::Matrix3Xd step = last_nodes_ - previous_nodes_;
-  const double step_squared = step.squaredNorm();
-  if (step_squared == 0.0) return rhs + last_correction_;
-  const double s = (nodes - last_nodes_).cwiseProduct(step).sum() / step_squared;
-  return rhs + last_correction_ + s * (last_correction_ - previous_correction_);
+  if (past_.empty() || past_.front().correction.size() != rhs.size() || past_.front().nodes.cols() != nodes.cols())
+    return rhs;
+  const int m = static_cast<int>(past_.size()) - 1;
+  const auto flat = [](const Eigen::Matrix3Xd& x) { return Eigen::Map<const Eigen::VectorXd>(x.data(), x.size()); };
+  Eigen::MatrixXd D(nodes.size(), m);
+  for (int j = 0; j < m; ++j) D.col(j) = flat(past_[j].nodes) - flat(past_[j + 1].nodes);
+  // The normal equations, each diagonal entry raised by a relative 1e-10: nearly parallel steps
+  // then give bounded coefficients (LDLT zeroes the part of a vanishing pivot).
+  Eigen::MatrixXd gram = D.transpose() * D;
+  gram.diagonal() *= 1.0 + 1e-10;
+  const Eigen::VectorXd a = gram.ldlt().solve(D.transpose() * (flat(nodes) - flat(past_.front().nodes)));
+  Eigen::VectorXd w = past_.front().correction;
+  for (int j = 0; j < m; ++j) w += a(j) * (past_[j].correction - past_[j + 1].correction);
+  return rhs + w;
 }
-
-namespace {
-
-/// The coefficients of a vector or matrix, column by column.
-template <class Dense>
-std::vector<double> as_list(const Dense& m) {
-  return {m.data(), m.data() + m.size()};
-}
-
-}  // namespace
 
 void VelocitySolver::save(ModelHistory& h) const {
-  h["last_correction"] = as_list(last_correction_);
-  h["last_nodes"] = as_list(last_nodes_);
-  h["previous_correction"] = as_list(previous_correction_);
-  h["previous_nodes"] = as_list(previous_nodes_);
+  std::vector<double>& guess_nodes = h["guess_nodes"];
+  std::vector<double>& guess_corrections = h["guess_corrections"];
+  guess_nodes.clear(), guess_corrections.clear();
+  for (const PastSolve& past : past_) {
+    guess_nodes.insert(guess_nodes.end(), past.nodes.data(), past.nodes.data() + past.nodes.size());
+    guess_corrections.insert(guess_corrections.end(), past.correction.data(), past.correction.data() + past.correction.size());
+  }
   h["last_solve"] = {double(last_solve_.iterations), last_solve_.residual, last_solve_.converged ? 1.0 : 0.0};
   // The state the quadrature layout was built for: a restart rebuilds it there (LayerPotentials::update).
   std::vector<double>& layout = h["quadrature_layout_nodes"];
@@ -128,16 +127,20 @@ void VelocitySolver::restore(const ModelHistory& history, const TriangleMesh& me
   if (const std::span<const double> layout = optional_entry("quadrature_layout_nodes", n); !layout.empty())
     layers_.emplace(integral_.at(nodes_of(layout), symmetry.targets()));
   last_solve_ = {static_cast<int>(solve[0]), solve[1], solve[2] != 0.0};
-  // Without the corrections (a checkpoint of an earlier version, which kept whole solutions) the
-  // first solve starts from its right-hand side, as the run's first did.
+  // Without the past solves (a checkpoint of an earlier version, which kept two under other names)
+  // the first solve starts from its right-hand side, as the run's first did.
   const std::size_t unknowns = 3 * symmetry.targets().size();
-  const auto vector_of = [](std::span<const double> v) {
-    return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
-  };
-  last_correction_ = vector_of(optional_entry("last_correction", unknowns));
-  previous_correction_ = vector_of(optional_entry("previous_correction", unknowns));
-  last_nodes_ = nodes_of(optional_entry("last_nodes", n));
-  previous_nodes_ = nodes_of(optional_entry("previous_nodes", n));
+  past_.clear();
+  const auto nodes_it = history.find("guess_nodes"), corrections_it = history.find("guess_corrections");
+  if (nodes_it == history.end() || corrections_it == history.end()) return;
+  const std::vector<double>& guess_nodes = nodes_it->second;
+  const std::vector<double>& guess_corrections = corrections_it->second;
+  const std::size_t solves = guess_nodes.size() / n;
+  if (guess_nodes.size() != solves * n || guess_corrections.size() != solves * unknowns || solves > kGuessSolves)
+    throw CheckpointError("the checkpoint's 3D model history does not fit this mesh");
+  for (std::size_t k = 0; k < solves; ++k)
+    past_.push_back({nodes_of(std::span(guess_nodes).subspan(k * n, n)),
+                     Eigen::Map<const Eigen::VectorXd>(guess_corrections.data() + k * unknowns, static_cast<Eigen::Index>(unknowns))});
 }
 
 }  // namespace bendcap::threed

@@ -3,11 +3,12 @@
 // targets of the mirror symmetry from the traction jump. The quadrature of the boundary
 // integrals (LayerPotentials) is rebuilt in place for every state; at lambda != 1 the double
 // layer is solved for, matrix-free, by restarted GMRES or the paper's successive substitution,
-// from the right-hand side plus a secant guess of the double layer's part of the solution
-// (initial_guess). That state between evaluations is what a checkpoint must carry for a restart
+// from the right-hand side plus an extrapolation of the double layer's part of the solution over
+// the last solves (initial_guess). That state between evaluations is what a checkpoint must carry for a restart
 // to continue bit for bit.
 
 #include <Eigen/Core>
+#include <deque>
 #include <optional>
 #include <string>
 
@@ -53,10 +54,13 @@ class VelocitySolver {
   /// (docs/notes/gmres_deflation_measured.md).
   static constexpr double kTolerance = 1e-8;
 
-  /// Into / from a model history: "last_correction", "last_nodes", "previous_correction",
-  /// "previous_nodes" (the secant's two corrections and their states), "last_solve",
-  /// "quadrature_layout_nodes" (the state the quadrature layout was built for). restore throws
-  /// CheckpointError for a history that does not fit.
+  /// The solves the initial guess extrapolates from, the last ones of a run.
+  static constexpr int kGuessSolves = 10;
+
+  /// Into / from a model history: "guess_nodes" and "guess_corrections" (the past solves of the
+  /// initial guess, most recent first: their states [3n each] and corrections [3T each], one after
+  /// the other), "last_solve", "quadrature_layout_nodes" (the state the quadrature layout was built
+  /// for). restore throws CheckpointError for a history that does not fit.
   void save(ModelHistory& history) const;
   void restore(const ModelHistory& history, const TriangleMesh& mesh, const MirrorSymmetry& symmetry);
 
@@ -65,19 +69,25 @@ class VelocitySolver {
   FlowParams flow_;
   LinearSolverKind linear_solver_;
   BoundaryIntegral integral_;
-  /// The initial guess of (I - K) u = rhs for the state `nodes`: rhs + w, with w the secant
-  /// through the corrections w_k = u_k - rhs_k = K u_k of the last two solutions,
-  /// w1 + s (w1 - w0), s = <x - x1, x1 - x0> / |x1 - x0|^2 (x the node positions), which follows
-  /// them along the path of the states (rkc's stages lie nearly on a line); w1 while there is only
-  /// one, zero before the first. The right-hand side (the single layer) carries the stiff,
-  /// mesh-scale part of the velocity, exact at every state; the double layer smooths, so the part
-  /// that is extrapolated is smooth: 18 % fewer iterations than the secant through the solutions
-  /// themselves (docs/performance.md, "Viscosity ratio").
+  /// The initial guess of (I - K) u = rhs for the state `nodes` x: rhs + w, with w extrapolated
+  /// from the corrections w_k = u_k - rhs_k = K u_k of the past solves (x_0, w_0 the last): the
+  /// steps between their states, d_j = x_j - x_(j+1), combined by least squares into the step
+  /// from x_0 to x, x - x_0 ~ sum_j a_j d_j, give w = w_0 + sum_j a_j (w_j - w_(j+1)) (a
+  /// multisecant: with two past solves the secant along their step). w_0 while there is one,
+  /// zero before the first. The right-hand side (the single layer) carries the stiff, mesh-scale
+  /// part of the velocity, exact at every state; the double layer smooths, so the part that is
+  /// extrapolated is smooth (18 % fewer iterations than the secant through the solutions
+  /// themselves); the steps of rkc's stages are not on one line, and ten solves instead of two
+  /// save a further 23 % (docs/performance.md, "Viscosity ratio").
   Eigen::VectorXd initial_guess(const Eigen::Matrix3Xd& nodes, const Eigen::Ref<const Eigen::VectorXd>& rhs) const;
 
+  /// A past solve: its state [3 x n] and the correction u - rhs of its solution [3T].
+  struct PastSolve {
+    Eigen::Matrix3Xd nodes;
+    Eigen::VectorXd correction;
+  };
   std::optional<LayerPotentials> layers_;  // the quadrature of the last state, rebuilt in place
-  Eigen::VectorXd last_correction_, previous_correction_;  // u - rhs of the last two solutions [3 T]
-  Eigen::Matrix3Xd last_nodes_, previous_nodes_;           // the states they solve for
+  std::deque<PastSolve> past_;             // most recent first, at most kGuessSolves
   SolveReport last_solve_{0, 0.0, true};
 };
 

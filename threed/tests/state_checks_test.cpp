@@ -68,7 +68,7 @@ TEST(ThreedStateChecks, TheHistoryRoundTripsAndTheRowsDependOnIt) {
   a.velocity(y);  // a GMRES solve: sets the warm start and the last solve
   a.timeseries_row(0.0, y);
   const ModelHistory h = a.save_history();
-  EXPECT_EQ(h.at("last_correction").size(), y.size());
+  EXPECT_EQ(h.at("guess_corrections").size(), y.size());  // one past solve
   EXPECT_EQ(h.at("last_solve").size(), 3u);
   EXPECT_EQ(h.at("tracked_angles").size(), 2u);
   CapsuleModel b(spheroid_params(5.0));
@@ -77,7 +77,7 @@ TEST(ThreedStateChecks, TheHistoryRoundTripsAndTheRowsDependOnIt) {
   EXPECT_EQ(b.timeseries_row(0.01, y), a.timeseries_row(0.01, y));
   EXPECT_EQ(b.velocity(y), a.velocity(y));  // the same warm start: the same iterations, bit for bit
   ModelHistory wrong = h;
-  wrong["last_correction"].push_back(0.0);
+  wrong["guess_corrections"].push_back(0.0);
   EXPECT_THROW(b.restore_history(wrong), CheckpointError);
 }
 

@@ -85,6 +85,40 @@ TEST(VelocitySolver, SecantInitialGuessSavesIterationsAlongAPathOfStates) {
   EXPECT_LE((secant.at_targets - last.at_targets).norm(), 10 * VelocitySolver::kTolerance * last.at_targets.norm());
 }
 
+// States whose steps turn, x_k = x_0 + h (k w_1 + k^2 w_2), as the stages of rkc combine the
+// state with velocities of earlier stages: the step from x_3 to x_4 is not along the one before,
+// so the secant through the last two solves misses an O(h) part of it. The least squares over the
+// steps of four past solves, which span w_1 and w_2, holds the whole step: that guess is off by
+// O(h^2) only (measured at h = 1e-4: 1e-7 of the solution, against 4e-5 for the secant; at 1e-3
+// 1e-5 and 4e-4), and GMRES from it needs at least two iterations fewer (3 against 5).
+TEST(VelocitySolver, GuessOverMorePastSolvesFollowsAPathThatTurns) {
+  Params p;
+  p.fluid.viscosity_ratio = 5.0;
+  p.flow.kind = FlowKind::simple_shear;
+  ShapeParams shape;  // the 1:2:2 spheroid
+  const TriangleMesh mesh = capsule_mesh(shape, 2);
+  const MirrorSymmetry symmetry(mesh, false);
+  const Eigen::Matrix3Xd df = mesh.nodes;
+  Eigen::Matrix3Xd w1 = Eigen::Matrix3Xd::Zero(3, mesh.node_count()), w2 = w1;
+  w1.row(0) = mesh.nodes.row(0), w1.row(1) = -mesh.nodes.row(1);  // stretch along x, squeeze along y
+  w2.row(0) = 0.5 * mesh.nodes.row(1);                            // a shear
+  constexpr double h = 1e-4;
+  const auto state = [&](int k) -> Eigen::Matrix3Xd { return mesh.nodes + (h * k) * w1 + (h * k * k) * w2; };
+
+  VelocitySolver four_past(mesh, p), two_past(mesh, p);
+  for (int k = 0; k < 4; ++k) four_past.solve(state(k), df, symmetry);
+  for (int k = 2; k < 4; ++k) two_past.solve(state(k), df, symmetry);
+  static_assert(VelocitySolver::kGuessSolves >= 4, "the four past solves are kept");
+  const VelocitySolver::Outcome many = four_past.solve(state(4), df, symmetry);
+  const VelocitySolver::Outcome secant = two_past.solve(state(4), df, symmetry);
+  ASSERT_TRUE(many.solve.converged);
+  ASSERT_TRUE(secant.solve.converged);
+  RecordProperty("iterations_four_past", many.solve.iterations);
+  RecordProperty("iterations_two_past", secant.solve.iterations);
+  EXPECT_LE(many.solve.iterations, secant.solve.iterations - 2);
+  EXPECT_LE((many.at_targets - secant.at_targets).norm(), 10 * VelocitySolver::kTolerance * secant.at_targets.norm());
+}
+
 // Along explicit steps near their stability limit, as rkc's stages are, the stiff bending modes
 // of the load flip sign from one state to the next. The right-hand side (the single layer) carries
 // them exactly at every state, and only the double layer's part K u of the solution, which K

@@ -2,7 +2,8 @@
 // bendcap-bench --section lambda [--level4]: what the solve of eq. (2.2) at lambda = 5 costs in a
 // run, against lambda = 1: the figure-6 shear run (G = 0.05, kappa_hat = 0.01, spectral
 // mechanics, z = 0 symmetry, rkc dt = 0.02), whole 3D solver runs on one thread, the two viscosity
-// ratios taking turns. A run's evaluations follow rkc's stages, so the GMRES initial guess meets
+// ratios taking turns in each round (the ratio is taken within a round, so the machine's drift
+// between rounds does not enter it). A run's evaluations follow rkc's stages, so the GMRES initial guess meets
 // the state changes of a real run (docs/performance.md, "Viscosity ratio").
 
 #include <filesystem>

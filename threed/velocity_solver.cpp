@@ -1,6 +1,7 @@
 #include "threed/velocity_solver.hpp"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <chrono>
 #include <span>
 
@@ -136,9 +137,9 @@ void VelocitySolver::restore(const ModelHistory& history, const TriangleMesh& me
   const std::vector<double>& guess_nodes = nodes_it->second;
   const std::vector<double>& guess_corrections = corrections_it->second;
   const std::size_t solves = guess_nodes.size() / n;
-  if (guess_nodes.size() != solves * n || guess_corrections.size() != solves * unknowns || solves > kGuessSolves)
+  if (guess_nodes.size() != solves * n || guess_corrections.size() != solves * unknowns)
     throw CheckpointError("the checkpoint's 3D model history does not fit this mesh");
-  for (std::size_t k = 0; k < solves; ++k)
+  for (std::size_t k = 0; k < std::min<std::size_t>(solves, kGuessSolves); ++k)
     past_.push_back({nodes_of(std::span(guess_nodes).subspan(k * n, n)),
                      Eigen::Map<const Eigen::VectorXd>(guess_corrections.data() + k * unknowns, static_cast<Eigen::Index>(unknowns))});
 }

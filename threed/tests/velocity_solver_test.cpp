@@ -49,40 +49,60 @@ TEST(VelocitySolver, GmresSolvesTheSecondKindEquationOfACapsuleWithViscosityRati
   EXPECT_LT((u - u_exact.reshaped()).cwiseAbs().maxCoeff(), 1e-9);
 }
 
+// A solver of lambda = 5 in shear on the level-2 1:2:2 spheroid, under a smooth load (radial,
+// growing with the distance), for the initial-guess tests: the same operator, right-hand side and
+// tolerance for every solver, so that only the guess differs.
+struct ShearedSpheroid {
+  Params params = [] {
+    Params p;
+    p.fluid.viscosity_ratio = 5.0;
+    p.flow.kind = FlowKind::simple_shear;
+    return p;
+  }();
+  TriangleMesh mesh = capsule_mesh(ShapeParams{}, 2);
+  MirrorSymmetry symmetry{mesh, false};
+  Eigen::Matrix3Xd df = mesh.nodes;
+  /// Two smooth deformations: stretch along x and squeeze along y, and a shear.
+  Eigen::Matrix3Xd stretch() const {
+    Eigen::Matrix3Xd w = Eigen::Matrix3Xd::Zero(3, mesh.node_count());
+    w.row(0) = mesh.nodes.row(0), w.row(1) = -mesh.nodes.row(1);
+    return w;
+  }
+  Eigen::Matrix3Xd shear() const {
+    Eigen::Matrix3Xd w = Eigen::Matrix3Xd::Zero(3, mesh.node_count());
+    w.row(0) = 0.5 * mesh.nodes.row(1);
+    return w;
+  }
+};
+
+// The solve from the better guess takes at least two iterations fewer, and the two solutions agree:
+// each is within kTolerance of the solution in residual, and the operator's condition number is
+// below 3 (eigenvalues in [1 - 2/3, 1 + 2/3]), so they differ by a few kTolerance at most.
+void expect_two_iterations_fewer(const VelocitySolver::Outcome& better, const VelocitySolver::Outcome& worse) {
+  ASSERT_TRUE(better.solve.converged);
+  ASSERT_TRUE(worse.solve.converged);
+  ::testing::Test::RecordProperty("iterations_better_guess", better.solve.iterations);
+  ::testing::Test::RecordProperty("iterations_worse_guess", worse.solve.iterations);
+  EXPECT_LE(better.solve.iterations, worse.solve.iterations - 2);
+  EXPECT_LE((better.at_targets - worse.at_targets).norm(), 10 * VelocitySolver::kTolerance * worse.at_targets.norm());
+}
+
 // States along a line, x_k = x_0 + k h w: the secant through the solutions at x_0 and x_1 predicts
 // the velocity at x_2 to O(h^2), the last solution alone to O(h), so GMRES needs fewer iterations
 // from the secant: at h = 1e-3 it starts about 1e-3 closer, and GMRES gains about a factor 10 per
-// iteration here, so it saves at least 2. Both solve to the same tolerance: the velocities agree to it.
+// iteration here, so it saves at least 2.
 TEST(VelocitySolver, SecantInitialGuessSavesIterationsAlongAPathOfStates) {
-  Params p;
-  p.fluid.viscosity_ratio = 5.0;
-  p.flow.kind = FlowKind::simple_shear;
-  ShapeParams shape;  // the 1:2:2 spheroid
-  const TriangleMesh mesh = capsule_mesh(shape, 2);
-  const MirrorSymmetry symmetry(mesh, false);
-  Eigen::Matrix3Xd df = mesh.nodes;  // a smooth load: radial, growing with the distance
-  Eigen::Matrix3Xd w(3, mesh.node_count());  // a smooth deformation: stretch along x, squeeze along y
-  w.row(0) = mesh.nodes.row(0);
-  w.row(1) = -mesh.nodes.row(1);
-  w.row(2).setZero();
+  const ShearedSpheroid c;
+  const Eigen::Matrix3Xd w = c.stretch();
   constexpr double h = 1e-3;  // about one rkc stage of the figure-6 runs (dt = 0.02, ~7 stages, |u| ~ 1)
-  const auto state = [&](int k) -> Eigen::Matrix3Xd { return mesh.nodes + (k * h) * w; };
-
-  VelocitySolver along_the_path(mesh, p), from_the_last_state(mesh, p);
-  along_the_path.solve(state(0), df, symmetry);
-  along_the_path.solve(state(1), df, symmetry);
-  from_the_last_state.solve(state(1), df, symmetry);
-  const VelocitySolver::Outcome secant = along_the_path.solve(state(2), df, symmetry);
-  const VelocitySolver::Outcome last = from_the_last_state.solve(state(2), df, symmetry);
-
-  ASSERT_TRUE(secant.solve.converged);
-  ASSERT_TRUE(last.solve.converged);
-  RecordProperty("iterations_secant", secant.solve.iterations);
-  RecordProperty("iterations_last", last.solve.iterations);
-  EXPECT_LE(secant.solve.iterations, last.solve.iterations - 2);
-  // Each within kTolerance of the solution in residual; the operator's condition number is below
-  // 3 (eigenvalues in [1 - 2/3, 1 + 2/3]), so the two differ by a few kTolerance at most.
-  EXPECT_LE((secant.at_targets - last.at_targets).norm(), 10 * VelocitySolver::kTolerance * last.at_targets.norm());
+  const auto state = [&](int k) -> Eigen::Matrix3Xd { return c.mesh.nodes + (k * h) * w; };
+  VelocitySolver along_the_path(c.mesh, c.params), from_the_last_state(c.mesh, c.params);
+  along_the_path.solve(state(0), c.df, c.symmetry);
+  along_the_path.solve(state(1), c.df, c.symmetry);
+  from_the_last_state.solve(state(1), c.df, c.symmetry);
+  const VelocitySolver::Outcome secant = along_the_path.solve(state(2), c.df, c.symmetry);
+  const VelocitySolver::Outcome last = from_the_last_state.solve(state(2), c.df, c.symmetry);
+  expect_two_iterations_fewer(secant, last);
 }
 
 // States whose steps turn, x_k = x_0 + h (k w_1 + k^2 w_2), as the stages of rkc combine the
@@ -92,31 +112,17 @@ TEST(VelocitySolver, SecantInitialGuessSavesIterationsAlongAPathOfStates) {
 // O(h^2) only (measured at h = 1e-4: 1e-7 of the solution, against 4e-5 for the secant; at 1e-3
 // 1e-5 and 4e-4), and GMRES from it needs at least two iterations fewer (3 against 5).
 TEST(VelocitySolver, GuessOverMorePastSolvesFollowsAPathThatTurns) {
-  Params p;
-  p.fluid.viscosity_ratio = 5.0;
-  p.flow.kind = FlowKind::simple_shear;
-  ShapeParams shape;  // the 1:2:2 spheroid
-  const TriangleMesh mesh = capsule_mesh(shape, 2);
-  const MirrorSymmetry symmetry(mesh, false);
-  const Eigen::Matrix3Xd df = mesh.nodes;
-  Eigen::Matrix3Xd w1 = Eigen::Matrix3Xd::Zero(3, mesh.node_count()), w2 = w1;
-  w1.row(0) = mesh.nodes.row(0), w1.row(1) = -mesh.nodes.row(1);  // stretch along x, squeeze along y
-  w2.row(0) = 0.5 * mesh.nodes.row(1);                            // a shear
+  const ShearedSpheroid c;
+  const Eigen::Matrix3Xd w1 = c.stretch(), w2 = c.shear();
   constexpr double h = 1e-4;
-  const auto state = [&](int k) -> Eigen::Matrix3Xd { return mesh.nodes + (h * k) * w1 + (h * k * k) * w2; };
-
-  VelocitySolver four_past(mesh, p), two_past(mesh, p);
-  for (int k = 0; k < 4; ++k) four_past.solve(state(k), df, symmetry);
-  for (int k = 2; k < 4; ++k) two_past.solve(state(k), df, symmetry);
+  const auto state = [&](int k) -> Eigen::Matrix3Xd { return c.mesh.nodes + (h * k) * w1 + (h * k * k) * w2; };
+  VelocitySolver four_past(c.mesh, c.params), two_past(c.mesh, c.params);
+  for (int k = 0; k < 4; ++k) four_past.solve(state(k), c.df, c.symmetry);
+  for (int k = 2; k < 4; ++k) two_past.solve(state(k), c.df, c.symmetry);
   static_assert(VelocitySolver::kGuessSolves >= 4, "the four past solves are kept");
-  const VelocitySolver::Outcome many = four_past.solve(state(4), df, symmetry);
-  const VelocitySolver::Outcome secant = two_past.solve(state(4), df, symmetry);
-  ASSERT_TRUE(many.solve.converged);
-  ASSERT_TRUE(secant.solve.converged);
-  RecordProperty("iterations_four_past", many.solve.iterations);
-  RecordProperty("iterations_two_past", secant.solve.iterations);
-  EXPECT_LE(many.solve.iterations, secant.solve.iterations - 2);
-  EXPECT_LE((many.at_targets - secant.at_targets).norm(), 10 * VelocitySolver::kTolerance * secant.at_targets.norm());
+  const VelocitySolver::Outcome many = four_past.solve(state(4), c.df, c.symmetry);
+  const VelocitySolver::Outcome secant = two_past.solve(state(4), c.df, c.symmetry);
+  expect_two_iterations_fewer(many, secant);
 }
 
 // Along explicit steps near their stability limit, as rkc's stages are, the stiff bending modes

@@ -106,8 +106,9 @@ class CapsuleModel {
   // For the time loop's checkpoints and checks (common/time_loop.hpp).
 
   /// The mutable history: the velocity solver's (VelocitySolver::save: the past solves of the
-  /// initial guess, the last solve, the quadrature layout), "tracked_angles" (t, angle pairs of the tt_angle rows), "last_row_plane"
-  /// (t and the trace points of the last row, for tt_frequency_orbit).
+  /// initial guess, the last solve, the quadrature layout), "tracked_angles" (t, angle pairs of
+  /// the tt_angle rows), "last_row_plane" (t and the trace points of the last row, for
+  /// tt_frequency_orbit).
   ModelHistory save_history() const;
   /// Restores save_history(); CheckpointError when it does not fit this mesh.
   void restore_history(const ModelHistory& history);

@@ -85,7 +85,8 @@ OctantBasis::OctantBasis(const SphericalHarmonics& harmonics, const Eigen::Matri
     const auto R_p = reduced_.middleCols(class_begin_[p], class_begin_[p + 1] - class_begin_[p]);
     gram_[p].compute(R_p.transpose() * orbit_size.asDiagonal() * R_p);
     if (gram_[p].info() != Eigen::Success)
-      throw std::invalid_argument("the nodes do not determine a spherical-harmonic series of degree " + std::to_string(L));
+      throw std::invalid_argument("the nodes do not determine a spherical-harmonic series of degree " +
+                                  std::to_string(L));
   }
 }
 

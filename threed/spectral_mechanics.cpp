@@ -16,7 +16,9 @@ SpectralMechanics::SpectralMechanics(const Eigen::Matrix3Xd& material, const Eig
 
 Eigen::MatrixXd SpectralMechanics::fit(const Eigen::Matrix3Xd& nodes) const { return basis_.fit(nodes.transpose()); }
 
-Eigen::MatrixXd SpectralMechanics::at_nodes(const Eigen::MatrixXd& coefficients) const { return basis_.times(coefficients); }
+Eigen::MatrixXd SpectralMechanics::at_nodes(const Eigen::MatrixXd& coefficients) const {
+  return basis_.times(coefficients);
+}
 
 MembraneLoads SpectralMechanics::loads(const Eigen::Matrix3Xd& nodes, const MembraneLaw& membrane,
                                        const BendingLaw& bending, Fields wanted) const {

@@ -2,7 +2,8 @@
 // The spectral membrane mechanics on the nodes of a mesh: each node carries a fixed material
 // label s_i, a point of the unit sphere (its place on the subdivided octahedron); the surface is
 // the series x(s) = sum_k a_k Y_k(s) of degree L fitted to the nodes by least squares (the basis
-// kept at one node per orbit of the labels' reflection symmetry, threed/octant_basis.hpp), and its loads are those of threed/series_mechanics.hpp (curvature (3.7),
+// kept at one node per orbit of the labels' reflection symmetry, threed/octant_basis.hpp), and its
+// loads are those of threed/series_mechanics.hpp (curvature (3.7),
 // moments (4.6), transverse shear (3.10), tensions (4.3)-(4.5), traction jump (3.9) of
 // [Pozrikidis2001] in Galerkin form). Delta f at the nodes is the series of Delta f h over the
 // series of h = dA / dOmega. Nothing above degree L carries a load: the mesh-scale modes that the

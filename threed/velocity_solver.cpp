@@ -97,7 +97,8 @@ void VelocitySolver::save(ModelHistory& h) const {
   guess_nodes.clear(), guess_corrections.clear();
   for (const PastSolve& past : past_) {
     guess_nodes.insert(guess_nodes.end(), past.nodes.data(), past.nodes.data() + past.nodes.size());
-    guess_corrections.insert(guess_corrections.end(), past.correction.data(), past.correction.data() + past.correction.size());
+    guess_corrections.insert(guess_corrections.end(), past.correction.data(),
+                             past.correction.data() + past.correction.size());
   }
   h["last_solve"] = {double(last_solve_.iterations), last_solve_.residual, last_solve_.converged ? 1.0 : 0.0};
   // The state the quadrature layout was built for: a restart rebuilds it there (LayerPotentials::update).
@@ -141,7 +142,8 @@ void VelocitySolver::restore(const ModelHistory& history, const TriangleMesh& me
     throw CheckpointError("the checkpoint's 3D model history does not fit this mesh");
   for (std::size_t k = 0; k < std::min<std::size_t>(solves, kGuessSolves); ++k)
     past_.push_back({nodes_of(std::span(guess_nodes).subspan(k * n, n)),
-                     Eigen::Map<const Eigen::VectorXd>(guess_corrections.data() + k * unknowns, static_cast<Eigen::Index>(unknowns))});
+                     Eigen::Map<const Eigen::VectorXd>(guess_corrections.data() + k * unknowns,
+                                                       static_cast<Eigen::Index>(unknowns))});
 }
 
 }  // namespace bendcap::threed

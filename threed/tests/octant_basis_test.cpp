@@ -24,7 +24,8 @@ TEST(OctantBasis, EachHarmonicIsEvenOrOddUnderEachCoordinateReflectionAsItsClass
   std::mt19937 random(3);
   std::normal_distribution<double> normal;
   Eigen::Matrix3Xd points(3, 5);
-  for (int j = 0; j < points.cols(); ++j) points.col(j) = Eigen::Vector3d(normal(random), normal(random), normal(random)).normalized();
+  for (int j = 0; j < points.cols(); ++j)
+    points.col(j) = Eigen::Vector3d(normal(random), normal(random), normal(random)).normalized();
   const Eigen::MatrixXd Y = sh.basis_at(points);
   for (int sigma = 1; sigma < 8; ++sigma) {
     Eigen::Matrix3Xd reflected = points;

@@ -34,7 +34,7 @@ OctantBasis::OctantBasis(const SphericalHarmonics& harmonics, const Eigen::Matri
   // The orbits: nodes with the same |coordinates|, bit for bit; each node's sign pattern.
   std::map<std::array<double, 3>, int> orbit_of;
   std::vector<int> members, zero_mask;
-  Eigen::Matrix3Xd representatives(3, 0);
+  std::vector<std::array<double, 3>> first_octant;  // s_r of each orbit
   for (int i = 0; i < n; ++i) {
     std::array<double, 3> key;
     int sigma = 0, zeros = 0;
@@ -44,11 +44,7 @@ OctantBasis::OctantBasis(const SphericalHarmonics& harmonics, const Eigen::Matri
       if (labels(a, i) == 0.0) zeros |= 1 << a;
     }
     const auto [it, added] = orbit_of.emplace(key, static_cast<int>(members.size()));
-    if (added) {
-      members.push_back(0), zero_mask.push_back(zeros);
-      representatives.conservativeResize(3, representatives.cols() + 1);
-      representatives.col(representatives.cols() - 1) = Eigen::Vector3d(key[0], key[1], key[2]);
-    }
+    if (added) members.push_back(0), zero_mask.push_back(zeros), first_octant.push_back(key);
     orbit_[i] = it->second, sign_[i] = static_cast<unsigned char>(sigma);
     ++members[it->second];
   }
@@ -72,8 +68,11 @@ OctantBasis::OctantBasis(const SphericalHarmonics& harmonics, const Eigen::Matri
         if (parity_class(l, m) == p) class_order_.push_back(SphericalHarmonics::index(l, m));
   }
   class_begin_[8] = static_cast<int>(class_order_.size());
+  const int R = static_cast<int>(first_octant.size());
+  Eigen::Matrix3Xd representatives(3, R);
+  for (int r = 0; r < R; ++r)
+    representatives.col(r) = Eigen::Vector3d(first_octant[r][0], first_octant[r][1], first_octant[r][2]);
   const Eigen::MatrixXd at_representatives = harmonics.basis_at(representatives);
-  const int R = static_cast<int>(representatives.cols());
   reduced_.resize(R, size());
   for (int p = 0; p < 8; ++p)
     for (int j = class_begin_[p]; j < class_begin_[p + 1]; ++j)
@@ -111,10 +110,6 @@ Eigen::MatrixXd OctantBasis::in_harmonic_order(const Eigen::MatrixXd& by_class) 
   Eigen::MatrixXd out(size(), by_class.cols());
   for (int j = 0; j < size(); ++j) out.row(class_order_[j]) = by_class.row(j);
   return out;
-}
-
-Eigen::MatrixXd OctantBasis::transpose_times(const Eigen::MatrixXd& X) const {
-  return in_harmonic_order(reduced_transpose_times(X));
 }
 
 Eigen::MatrixXd OctantBasis::fit(const Eigen::MatrixXd& X) const {

@@ -41,8 +41,6 @@ class OctantBasis {
   /// The parity class of harmonic (l, m): bits 0, 1, 2 set where it is odd under x, y, z -> -x, -y, -z.
   static int parity_class(int l, int m);
 
-  /// B^T X [size x k] for node values X [n x k]: sum_i Y_k(s_i) X_i.
-  Eigen::MatrixXd transpose_times(const Eigen::MatrixXd& X) const;
   /// The least-squares coefficients [size x k] of the series through node values X [n x k]:
   /// (B^T B)^-1 B^T X.
   Eigen::MatrixXd fit(const Eigen::MatrixXd& X) const;
@@ -52,7 +50,7 @@ class OctantBasis {
  private:
   /// Z [orbits x k] of class p, from node values [n x k].
   Eigen::MatrixXd orbit_sums(const Eigen::MatrixXd& X, int p) const;
-  /// R_p^T Z_p for every class, rows in class order [size x k].
+  /// B^T X for node values X [n x k]: R_p^T Z_p for every class, rows in class order [size x k].
   Eigen::MatrixXd reduced_transpose_times(const Eigen::MatrixXd& X) const;
   /// Rows in class order to rows in harmonic order.
   Eigen::MatrixXd in_harmonic_order(const Eigen::MatrixXd& by_class) const;

@@ -51,7 +51,6 @@ TEST(OctantBasis, ProductsAndFitEqualThoseOfTheDenseBasisAtEveryNode) {
     const Eigen::MatrixXd B = sh.basis_at(labels);
     const Eigen::MatrixXd X = Eigen::MatrixXd::Random(labels.cols(), 3);
     const Eigen::MatrixXd C = Eigen::MatrixXd::Random(sh.size(), 4);
-    EXPECT_LT((basis.transpose_times(X) - B.transpose() * X).cwiseAbs().maxCoeff(), kRoundingTolerance) << level;
     EXPECT_LT((basis.times(C) - B * C).cwiseAbs().maxCoeff(), kRoundingTolerance) << level;
     const Eigen::MatrixXd dense_fit = (B.transpose() * B).llt().solve(B.transpose() * X);
     EXPECT_LT((basis.fit(X) - dense_fit).cwiseAbs().maxCoeff(), kRoundingTolerance * dense_fit.cwiseAbs().maxCoeff())

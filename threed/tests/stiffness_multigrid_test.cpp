@@ -1,5 +1,6 @@
 // The implicit step's preconditioner (threed/stiffness_multigrid.hpp) and the ros2 step it serves
-// (common/time_integrators.hpp) on the figure-2 spheroid of [Pozrikidis2001].
+// (common/time_integrators.hpp) on the figure-2 spheroid of [Pozrikidis2001], and ros2 in shear at
+// a viscosity ratio of 5.
 
 #include "threed/stiffness_multigrid.hpp"
 
@@ -11,7 +12,9 @@
 #include "common/gmres.hpp"
 #include "common/time_integrators.hpp"
 #include "threed/capsule_model.hpp"
+#include "threed/plane_trace.hpp"
 #include "threed/tests/capsule_runs.hpp"
+#include "threed/tests/observed_order.hpp"
 
 namespace bendcap::threed {
 namespace {
@@ -128,6 +131,53 @@ TEST(StiffnessMultigrid, Ros2RelaxesTheFigure2SpheroidToTheConvergedShape) {
   EXPECT_LT(error(at_eighth), 1e-4);
   EXPECT_LT(error(substeps), 1e-4);
   EXPECT_LT(substeps.evaluations, at_eighth.evaluations);
+}
+
+// The figure-6 capsule (sphere, law 4.5, G = 0.05, kappa_hat_B = 0.01, z = 0 symmetry) at level 2,
+// lambda = 5, to kt = 0.5: D_xy by ros2 at dt = 0.05 / 2^k, k = 0-3, against rkc at dt = 0.005
+// (within 4.5e-8 of rkc at 0.0025, twenty times below the finest ros2 error). At lambda != 1 each
+// velocity is a GMRES solve to 1e-8, so ros2's products J v, differences of two velocities over a
+// step of 1e-7 |y|, carry the solves' noise. The order stays second (measured 2.07 over the four
+// steps, errors 8.9e-5 to 9.7e-7). As in figure 2, the error is made in the first steps, so the
+// ratio between neighbouring steps ranges from 1.1 to 3.4 (at lambda = 1 from 1.8 to 4.1): the
+// bound on the fitted order allows for that spread.
+TEST(StiffnessMultigrid, Ros2ConvergesAtSecondOrderInShearAtViscosityRatioFive) {
+  Params p;
+  p.shape.kind = ShapeKind::sphere;
+  p.membrane.law = MembraneLawKind::pozrikidis2001;
+  p.membrane.elastic_modulus = 20.0;  // 1 / G
+  p.bending.modulus = 0.2;            // kappa_hat_B E_s
+  p.flow.kind = FlowKind::simple_shear;
+  p.fluid.viscosity_ratio = 5.0;
+  p.discretization.level = 2;
+  p.discretization.symmetry = SymmetryKind::z0;
+  constexpr double kTEnd = 0.5;
+  const auto D_xy = [&p](IntegratorKind kind, double dt) {
+    Params q = p;
+    q.time.integrator = kind;
+    const CapsuleModel model(q);
+    Eigen::VectorXd y = model.initial_state();
+    TimeStepper stepper(kind);
+    const int steps = static_cast<int>(std::lround(kTEnd / dt));
+    for (int s = 0; s < steps; ++s) {
+      stepper.advance(y, s * dt, dt, [&](double, const Eigen::VectorXd& v) { return model.velocity(v); },
+                      [&](const Eigen::VectorXd& v, double gamma_dt) { return model.stage_preconditioner(v, gamma_dt); });
+      EXPECT_EQ(stepper.trouble(), "");
+    }
+    return trace_measures(z0_trace(model.mesh(), CapsuleModel::as_nodes(y))).D_xy;
+  };
+  const double reference = D_xy(IntegratorKind::rkc, 0.005);
+  std::vector<int> halvings;
+  std::vector<double> errors;
+  for (int k = 0; k < 4; ++k) {
+    halvings.push_back(k);
+    errors.push_back(std::abs(D_xy(IntegratorKind::ros2, 0.05 / (1 << k)) - reference));
+  }
+  const double order = observed_order(halvings, errors);  // dt proportional to 2^-k
+  RecordProperty("errors", std::to_string(errors[0]) + " ... " + std::to_string(errors[3]));
+  RecordProperty("order", std::to_string(order));
+  EXPECT_GT(order, 1.7);
+  EXPECT_LT(errors[3], 2e-6);
 }
 
 }  // namespace

@@ -29,6 +29,24 @@ Params implicit_figure2(int level) {
   return p;
 }
 
+/// The state of `model` at t_end, stepped from its initial state by `kind` at steps of dt (ros2
+/// with the model's stage preconditioner; tolerance > 0: ros2's sub-steps), and the evaluations.
+struct Stepped {
+  Eigen::VectorXd y;
+  long evaluations;
+};
+Stepped step_to(const CapsuleModel& model, IntegratorKind kind, double t_end, double dt, double tolerance = 0.0) {
+  Eigen::VectorXd y = model.initial_state();
+  TimeStepper stepper(kind, tolerance);
+  const int steps = static_cast<int>(std::lround(t_end / dt));
+  for (int s = 0; s < steps; ++s) {
+    stepper.advance(y, s * dt, dt, [&](double, const Eigen::VectorXd& v) { return model.velocity(v); },
+                    [&](const Eigen::VectorXd& v, double gamma_dt) { return model.stage_preconditioner(v, gamma_dt); });
+    EXPECT_EQ(stepper.trouble(), "");
+  }
+  return {y, stepper.evaluations()};
+}
+
 SpectralMechanics figure2_mechanics(int level) {
   const TriangleMesh mesh = capsule_mesh(test::figure2_params(level).shape, level);
   return {unit_sphere_mesh(level).nodes, mesh.nodes, SpectralMechanics::default_degree(mesh.node_count()), 0.0};
@@ -108,15 +126,8 @@ TEST(StiffnessMultigrid, Ros2RelaxesTheFigure2SpheroidToTheConvergedShape) {
     long evaluations;
   };
   auto run = [&](IntegratorKind kind, double dt, double tolerance = 0.0) {
-    Eigen::VectorXd y = model.initial_state();
-    TimeStepper stepper(kind, tolerance);
-    const int steps = static_cast<int>(std::lround(0.25 / dt));
-    for (int s = 0; s < steps; ++s) {
-      stepper.advance(y, s * dt, dt, [&](double, const Eigen::VectorXd& v) { return model.velocity(v); },
-                      [&](const Eigen::VectorXd& v, double gamma_dt) { return model.stage_preconditioner(v, gamma_dt); });
-      EXPECT_EQ(stepper.trouble(), "");
-    }
-    return Run{model.diagnostics(y).a, stepper.evaluations()};
+    const Stepped stepped = step_to(model, kind, 0.25, dt, tolerance);
+    return Run{model.diagnostics(stepped.y).a, stepped.evaluations};
   };
   const double reference = run(IntegratorKind::rkc, 0.001).a;
   const Run at_case_step = run(IntegratorKind::ros2, kDt);
@@ -156,15 +167,8 @@ TEST(StiffnessMultigrid, Ros2ConvergesAtSecondOrderInShearAtViscosityRatioFive) 
     Params q = p;
     q.time.integrator = kind;
     const CapsuleModel model(q);
-    Eigen::VectorXd y = model.initial_state();
-    TimeStepper stepper(kind);
-    const int steps = static_cast<int>(std::lround(kTEnd / dt));
-    for (int s = 0; s < steps; ++s) {
-      stepper.advance(y, s * dt, dt, [&](double, const Eigen::VectorXd& v) { return model.velocity(v); },
-                      [&](const Eigen::VectorXd& v, double gamma_dt) { return model.stage_preconditioner(v, gamma_dt); });
-      EXPECT_EQ(stepper.trouble(), "");
-    }
-    return trace_measures(z0_trace(model.mesh(), CapsuleModel::as_nodes(y))).D_xy;
+    const Stepped stepped = step_to(model, kind, kTEnd, dt);
+    return trace_measures(z0_trace(model.mesh(), CapsuleModel::as_nodes(stepped.y))).D_xy;
   };
   const double reference = D_xy(IntegratorKind::rkc, 0.005);
   std::vector<int> halvings;
